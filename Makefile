@@ -1,0 +1,55 @@
+# The targets a user types. Each one installs missing Debian packages first,
+# so `make demo` and `make test` work on a fresh machine.
+BUILD_DIR    ?= build
+SANITIZE_DIR ?= build-sanitize
+PREFIX       ?= /usr/local
+JOBS         ?= $(shell nproc)
+CMAKE_FLAGS  ?=
+
+CANDELA := $(BUILD_DIR)/apps/candela/candela
+
+.PHONY: all deps configure build demo test test-sanitize bench install format tidy clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+$(BUILD_DIR)/build.ninja: | deps
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+configure: deps $(BUILD_DIR)/build.ninja
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+demo: build
+	@mkdir -p out
+	$(CANDELA) render -o out/demo.png
+	@echo "demo image: $(CURDIR)/out/demo.png"
+
+test: build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+$(SANITIZE_DIR)/build.ninja: | deps
+	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCANDELA_SANITIZE=ON -DCANDELA_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+
+test-sanitize: deps $(SANITIZE_DIR)/build.ninja
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
+
+bench: build
+	@for b in $(BUILD_DIR)/bench/*_bench; do $$b --benchmark_min_time=0.2; done
+
+install: build
+	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
+
+format:
+	@git ls-files '*.cpp' '*.hpp' '*.h' '*.c' | xargs clang-format -i
+
+tidy: configure
+	@git ls-files 'src/*.cpp' 'apps/*.cpp' | xargs clang-tidy -p $(BUILD_DIR) --quiet
+
+clean:
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)

@@ -1,0 +1,5 @@
+file(GLOB CANDELA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(candela_cli ${CANDELA_APP_SOURCES})
+set_target_properties(candela_cli PROPERTIES OUTPUT_NAME candela)
+target_link_libraries(candela_cli PRIVATE candela CLI11::CLI11 candela_build_flags)
+install(TARGETS candela_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

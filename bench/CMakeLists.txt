@@ -1,0 +1,6 @@
+file(GLOB CANDELA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(source ${CANDELA_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE candela benchmark::benchmark candela_build_flags)
+endforeach()

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages Candela's build and tests need (DESIGN.md,
+# "Dependencies"). Idempotent: when every package is present it does nothing.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ make pkg-config   # build
+  libgtest-dev libbenchmark-dev           # tests and microbenchmarks
+  libpng-dev                              # PNG read/write
+  libcli11-dev                            # the candela command line
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$package")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  exit 0
+fi
+
+if [[ $(id -u) -eq 0 ]]; then
+  sudo=()
+elif command -v sudo >/dev/null 2>&1; then
+  sudo=(sudo)
+else
+  echo "install-deps: need root or sudo to install: ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+"${sudo[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,13 @@
+# libcandela: the C++ core (core/ and raster/ so far; geom/, shade/ and
+# pipeline/ join it as they land). Sources are globbed per folder so that a new
+# file in a stage folder is picked up without touching this list.
+file(GLOB CANDELA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+file(GLOB CANDELA_RASTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/raster/*.cpp)
+
+add_library(candela ${CANDELA_CORE_SOURCES} ${CANDELA_RASTER_SOURCES})
+add_library(Candela::candela ALIAS candela)
+target_include_directories(candela PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/candela>)
+target_link_libraries(candela PUBLIC Threads::Threads PRIVATE PNG::PNG candela_build_flags)
+set_target_properties(candela PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+# One gtest binary per source folder, mirroring src/.
+function(candela_add_test_binary name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  if(NOT sources)
+    message(STATUS "tests/${folder}: no tests yet")
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE candela GTest::gtest_main candela_build_flags)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+candela_add_test_binary(core_tests core)
+candela_add_test_binary(raster_tests raster)
+add_subdirectory(apps)
