@@ -4,10 +4,16 @@
 file(GLOB CANDELA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 file(GLOB CANDELA_RASTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/raster/*.cpp)
 
-add_library(candela ${CANDELA_CORE_SOURCES} ${CANDELA_RASTER_SOURCES})
+# Shared, so that an installed libcandela serves programs linked with
+# `pkg-config --libs candela` without listing its private dependencies.
+add_library(candela SHARED ${CANDELA_CORE_SOURCES} ${CANDELA_RASTER_SOURCES})
 add_library(Candela::candela ALIAS candela)
 target_include_directories(candela PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/candela>)
+# Users of the headers need C++20 too; the exported target says so.
+target_compile_features(candela PUBLIC cxx_std_20)
 target_link_libraries(candela PUBLIC Threads::Threads PRIVATE PNG::PNG candela_build_flags)
+# Calls inside the library need not go through the PLT.
+target_compile_options(candela PRIVATE -fno-semantic-interposition)
 set_target_properties(candela PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

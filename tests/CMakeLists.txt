@@ -16,3 +16,10 @@ endfunction()
 candela_add_test_binary(core_tests core)
 candela_add_test_binary(raster_tests raster)
 add_subdirectory(apps)
+
+# The installed package works for an outside program. Not in the sanitizer
+# build: the consumer is an ordinary, uninstrumented program.
+if(NOT CANDELA_SANITIZE)
+  add_test(NAME install.pkg_config_and_find_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR})
+endif()
