@@ -79,7 +79,8 @@ BayerMatrix make_bayer_matrix(int size) {
     for (int y = 0; y < 2 * n; ++y) {
       for (int x = 0; x < 2 * n; ++x) {
         const int quadrant = (y >= n ? 2 : 0) + (x >= n ? 1 : 0);
-        next.values[size_t(y * 2 * n + x)] = 4 * matrix.at(x, y) + kQuadrantOffset[quadrant];
+        next.values[size_t(y) * size_t(2 * n) + size_t(x)] =
+            4 * matrix.at(x, y) + kQuadrantOffset[size_t(quadrant)];
       }
     }
     matrix = std::move(next);

@@ -60,7 +60,9 @@ struct BayerMatrix {
   std::vector<int> values;  // row-major, values[y·n + x]
 
   // The matrix tiles the plane; any x, y (negative too) is valid.
-  int at(int x, int y) const { return values[size_t((y & (size - 1)) * size + (x & (size - 1)))]; }
+  int at(int x, int y) const {
+    return values[size_t(y & (size - 1)) * size_t(size) + size_t(x & (size - 1))];
+  }
   // Threshold in (0, 1): (index + 0.5) / n², uniformly spaced over a tile.
   float threshold(int x, int y) const { return (float(at(x, y)) + 0.5f) / float(size * size); }
 };
