@@ -25,9 +25,13 @@
 // the point (x_c + e, y_c + e^2) for an infinitesimal e > 0, so it is a
 // well-defined point-in-polygon test for every polygon, and two polygons that
 // share an edge never both fill a centre on it (nor leave it empty, when
-// their union covers it). Horizontal edges meet no scanline. In Image rows
-// (row r = window y = r, drawn top-down) this is D3D's top-left rule; in GL's
-// y-up window coordinates it is "bottom-left".
+// their union covers it). Horizontal edges meet no scanline. In GL's y-up
+// window coordinates this is a "bottom-left" rule: bottom and left edges are
+// in, top and right edges out. Seen y-down (after the PNG flip) it is D3D's
+// top-left rule. It corresponds to Gallium's bottom_edge_rule, which we
+// expect llvmpipe to apply to GL's lower-left-origin framebuffers (to be
+// confirmed by the Mesa differential tests). The triangle rasterizer must use
+// the same rule so triangles and polygons sharing an edge do not double-fill.
 //
 // Winding contributions: crossing a downward edge (y decreasing along the
 // contour) from left to right adds +1 to the winding number, an upward edge

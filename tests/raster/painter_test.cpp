@@ -197,6 +197,27 @@ TEST(Painter, CyclicOverlapDefeatsEveryOrder) {
   EXPECT_EQ(newell.order.size(), 3u);
 }
 
+TEST(Painter, NewellDetectsCycleOfPairwiseSeparableTriangles) {
+  // Found by random search: every pair is ordered by one of its own planes
+  // (no straddle), yet the three obscure each other in a cycle.
+  const std::vector<DepthPolygon> scene{
+      {{{17, 25, 0.45f}, {35, 35, 0.7f}, {9, 15, 0.15f}}, color_of(0)},
+      {{{32, 34, 0.25f}, {32, 18, 0.75f}, {17, 5, 0.7f}}, color_of(1)},
+      {{{22, 4, 0.3f}, {9, 22, 0.4f}, {9, 4, 0.4f}}, color_of(2)},
+  };
+  const NewellSortResult newell = depth_sort_newell(scene, kViewport);
+  ASSERT_EQ(newell.conflicts.size(), 1u);
+  EXPECT_EQ(newell.conflicts[0].problem, OrderingProblem::kCycle);
+  std::vector<int> involved = newell.conflicts[0].polygons;
+  std::sort(involved.begin(), involved.end());
+  EXPECT_EQ(involved, (std::vector<int>{0, 1, 2}));
+  const ImageRgba8 reference = zbuffer_image(scene);
+  std::vector<int> order{0, 1, 2};
+  do {
+    EXPECT_NE(painter_image(scene, order), reference);
+  } while (std::next_permutation(order.begin(), order.end()));
+}
+
 TEST(Painter, InterpenetratingTrianglesDefeatPainter) {
   // A flat triangle at z = 0.5 pierced by one tilted from 0.2 (left) to 0.8.
   const std::vector<DepthPolygon> scene{
