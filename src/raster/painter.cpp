@@ -98,18 +98,22 @@ bool share_pixel(const SortInfo& p, const SortInfo& q, PixelRect viewport) {
   return false;
 }
 
-// Tests 1-5 all fail: P, drawn before Q, might wrongly cover part of Q.
-bool may_obscure(const DepthPolygon& p_polygon, const SortInfo& p, const DepthPolygon& q_polygon,
-                 const SortInfo& q, PixelRect viewport) {
-  if (!p.drawable || !q.drawable) return false;
+// The first of Newell's tests 1-5 that shows P, drawn before Q, cannot
+// wrongly cover part of Q; kNone when all fail.
+NewellTest first_passing_test(const DepthPolygon& p_polygon, const SortInfo& p,
+                              const DepthPolygon& q_polygon, const SortInfo& q,
+                              PixelRect viewport) {
+  if (!p.drawable || !q.drawable) return NewellTest::kNotDrawable;
   const Extents &a = p.extents, &b = q.extents;
-  if (b.z_max <= a.z_min) return false;  // Q wholly nearer than P
-  if (a.x_max <= b.x_min || b.x_max <= a.x_min) return false;
-  if (a.y_max <= b.y_min || b.y_max <= a.y_min) return false;
+  if (b.z_max <= a.z_min) return NewellTest::kDepthRangesDisjoint;  // Q wholly nearer
+  if (a.x_max <= b.x_min || b.x_max <= a.x_min) return NewellTest::kXExtentsDisjoint;
+  if (a.y_max <= b.y_min || b.y_max <= a.y_min) return NewellTest::kYExtentsDisjoint;
   const double tolerance = std::max(p.tolerance, q.tolerance);
-  if (wholly_on_side(q.plane, p_polygon.vertices, tolerance, +1)) return false;
-  if (wholly_on_side(p.plane, q_polygon.vertices, tolerance, -1)) return false;
-  return share_pixel(p, q, viewport);
+  if (wholly_on_side(q.plane, p_polygon.vertices, tolerance, +1)) return NewellTest::kPBehindQPlane;
+  if (wholly_on_side(p.plane, q_polygon.vertices, tolerance, -1))
+    return NewellTest::kQInFrontOfPPlane;
+  if (!share_pixel(p, q, viewport)) return NewellTest::kNoCommonPixel;
+  return NewellTest::kNone;
 }
 
 // The swapped tests 3' and 4': Q may be drawn before P.
@@ -168,36 +172,48 @@ std::vector<int> depth_sort_far_to_near(std::span<const DepthPolygon> polygons, 
   return order;
 }
 
-NewellSortResult depth_sort_newell(std::span<const DepthPolygon> polygons, PixelRect viewport) {
+namespace {
+
+// The Newell loop, shared by the fast and the traced entry points.
+NewellSortResult sort_newell(std::span<const DepthPolygon> polygons, PixelRect viewport,
+                             bool record_steps) {
   std::vector<SortInfo> info;
   info.reserve(polygons.size());
   for (const DepthPolygon& polygon : polygons) info.push_back(sort_info(polygon));
   NewellSortResult result;
+  auto record = [&](NewellStep step) {
+    if (record_steps) result.steps.push_back(step);
+  };
   std::vector<int> pending = depth_sort_far_to_near(polygons, DepthSortKey::kFarthestVertex);
   std::vector<uint8_t> moved(polygons.size(), 0);
-  size_t head = 0;
   auto at = [](auto& v, int i) -> auto& {
     return v[static_cast<size_t>(i)];
   };
+  size_t head = 0;
   while (head < pending.size()) {
     const int p = pending[head];
     std::vector<OrderingConflict> conflicts;
     bool restarted = false;
     for (size_t k = head + 1; k < pending.size() && !restarted; ++k) {
       const int q = pending[k];
-      if (!may_obscure(at(polygons, p), at(info, p), at(polygons, q), at(info, q), viewport))
-        continue;
-      if (!may_go_first(at(polygons, q), at(info, q), at(polygons, p), at(info, p))) {
+      const NewellTest test =
+          first_passing_test(at(polygons, p), at(info, p), at(polygons, q), at(info, q), viewport);
+      if (test != NewellTest::kNone) {
+        record({NewellAction::kPassed, p, q, test});
+      } else if (!may_go_first(at(polygons, q), at(info, q), at(polygons, p), at(info, p))) {
+        record({NewellAction::kStraddle, p, q, test});
         conflicts.push_back({OrderingProblem::kStraddle, {p, q}});
       } else if (at(moved, q)) {
         // Q already had to move to the front once: the polygons that moved
         // ahead of it since obscure each other in a cycle.
+        record({NewellAction::kCycle, p, q, test});
         OrderingConflict cycle{OrderingProblem::kCycle, {p}};
         for (size_t m = head + 1; m < k; ++m)
           if (at(moved, pending[m])) cycle.polygons.push_back(pending[m]);
         cycle.polygons.push_back(q);
         conflicts.push_back(std::move(cycle));
       } else {
+        record({NewellAction::kMovedQ, p, q, test});
         at(moved, q) = 1;
         std::rotate(pending.begin() + static_cast<std::ptrdiff_t>(head),
                     pending.begin() + static_cast<std::ptrdiff_t>(k),
@@ -207,11 +223,23 @@ NewellSortResult depth_sort_newell(std::span<const DepthPolygon> polygons, Pixel
       }
     }
     if (restarted) continue;
+    record({NewellAction::kDrawn, p, -1, NewellTest::kNone});
     result.conflicts.insert(result.conflicts.end(), conflicts.begin(), conflicts.end());
     result.order.push_back(p);
     ++head;
   }
   return result;
+}
+
+}  // namespace
+
+NewellSortResult depth_sort_newell(std::span<const DepthPolygon> polygons, PixelRect viewport) {
+  return sort_newell(polygons, viewport, false);
+}
+
+NewellSortResult trace_depth_sort_newell(std::span<const DepthPolygon> polygons,
+                                         PixelRect viewport) {
+  return sort_newell(polygons, viewport, true);
 }
 
 void draw_polygons_in_order(ImageRgba8& image, std::span<const DepthPolygon> polygons,

@@ -81,10 +81,38 @@ struct OrderingConflict {
   std::vector<int> polygons;  // for a cycle, in the order they had to move
 };
 
+// Which of Newell's tests settled a pair (P before Q is safe).
+enum class NewellTest {
+  kNone,                 // all failed
+  kNotDrawable,          // a polygon is empty or non-finite: draws nothing
+  kDepthRangesDisjoint,  // Q wholly nearer than P
+  kXExtentsDisjoint,     // test 1
+  kYExtentsDisjoint,     // test 2
+  kPBehindQPlane,        // test 3
+  kQInFrontOfPPlane,     // test 4
+  kNoCommonPixel,        // test 5
+};
+
+enum class NewellAction {
+  kPassed,    // `test` showed P may be drawn before Q
+  kMovedQ,    // all failed, the swapped tests passed: Q moved to the front
+  kCycle,     // ... but Q had moved before: cycle reported
+  kStraddle,  // all failed both ways: conflict reported
+  kDrawn,     // P drawn (q = -1)
+};
+
+// One step of the sort, for `candela explain`.
+struct NewellStep {
+  NewellAction action = NewellAction::kPassed;
+  int p = -1, q = -1;
+  NewellTest test = NewellTest::kNone;
+};
+
 struct NewellSortResult {
   std::vector<int> order;  // far to near
   int moves = 0;           // times a polygon was moved ahead of another
   std::vector<OrderingConflict> conflicts;
+  std::vector<NewellStep> steps;  // only from trace_depth_sort_newell
 };
 
 // Newell–Newell–Sancha: sort by farthest vertex, then before drawing the
@@ -97,6 +125,9 @@ struct NewellSortResult {
 // Conflicts are reported and P is drawn anyway (no splitting). Work:
 // O(n^2) tests plus the pixel overlap test, bounded by viewport's size.
 NewellSortResult depth_sort_newell(std::span<const DepthPolygon> polygons, PixelRect viewport);
+// The same sort, also recording every test and move in `steps`.
+NewellSortResult trace_depth_sort_newell(std::span<const DepthPolygon> polygons,
+                                         PixelRect viewport);
 
 // Draws polygons in `order` (far to near), each overwriting the image.
 void draw_polygons_in_order(ImageRgba8& image, std::span<const DepthPolygon> polygons,

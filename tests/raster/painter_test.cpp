@@ -149,6 +149,20 @@ TEST(Painter, NewellRepairsWrongSimpleSort) {
   EXPECT_EQ(newell.moves, 1);
   EXPECT_TRUE(newell.conflicts.empty());
   EXPECT_EQ(painter_image(scene, newell.order), reference);
+  // The trace shows the move, then both draws, with the same outcome.
+  const NewellSortResult traced = trace_depth_sort_newell(scene, kViewport);
+  EXPECT_EQ(traced.order, newell.order);
+  ASSERT_EQ(traced.steps.size(), 4u);
+  EXPECT_EQ(traced.steps[0].action, NewellAction::kMovedQ);
+  EXPECT_EQ(traced.steps[0].p, 0);
+  EXPECT_EQ(traced.steps[0].q, 1);
+  EXPECT_EQ(traced.steps[1].action, NewellAction::kPassed);  // 1 before 0 is fine
+  EXPECT_EQ(traced.steps[1].test, NewellTest::kPBehindQPlane);
+  EXPECT_EQ(traced.steps[2].action, NewellAction::kDrawn);
+  EXPECT_EQ(traced.steps[2].p, 1);
+  EXPECT_EQ(traced.steps[3].action, NewellAction::kDrawn);
+  EXPECT_EQ(traced.steps[3].p, 0);
+  EXPECT_TRUE(newell.steps.empty());
 }
 
 // Three strips along the sides of a triangle, each near (z 0.2) at its tail
