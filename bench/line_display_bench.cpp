@@ -37,7 +37,7 @@ int main() {
   std::vector<Vec2i> ends(20000);
   for (Vec2i& p : ends) p = {coord(rng), coord(rng)};
   candela::Image<uint8_t> canvas(kSize, kSize);
-  const raster::PixelBounds bounds = raster::pixel_bounds_of_size(kSize, kSize);
+  const raster::PixelRect bounds = raster::pixel_rect_of_size(kSize, kSize);
 
   auto start = Clock::now();
   double pixels = 0;

@@ -84,14 +84,15 @@ int64_t first_step_with_offset_at_least(const BresenhamSetup& setup, int64_t fir
 
 }  // namespace
 
-BresenhamStepRange bresenham_steps_within(const BresenhamSetup& setup, PixelBounds bounds) {
+BresenhamStepRange bresenham_steps_within(const BresenhamSetup& setup, PixelRect bounds) {
   if (bounds.empty()) return {};
   const bool x_major = setup.x_major;
-  BresenhamStepRange range = steps_on_major_axis(setup, x_major ? bounds.x_min : bounds.y_min,
-                                                 x_major ? bounds.x_max : bounds.y_max);
+  BresenhamStepRange range =
+      steps_on_major_axis(setup, x_major ? bounds.x_begin : bounds.y_begin,
+                          x_major ? (int64_t{bounds.x_end} - 1) : (int64_t{bounds.y_end} - 1));
   if (range.empty()) return range;
-  const int64_t minor_low = x_major ? bounds.y_min : bounds.x_min;
-  const int64_t minor_high = x_major ? bounds.y_max : bounds.x_max;
+  const int64_t minor_low = x_major ? bounds.y_begin : bounds.x_begin;
+  const int64_t minor_high = x_major ? (int64_t{bounds.y_end} - 1) : (int64_t{bounds.x_end} - 1);
   // The offsets (in the direction of travel) that land inside [minor_low, minor_high].
   const int64_t offset_low =
       setup.minor_step > 0 ? minor_low - setup.minor0 : setup.minor0 - minor_high;
@@ -111,7 +112,7 @@ std::vector<Vec2i> line_pixels_bresenham(Vec2i p0, Vec2i p1) {
   return pixels;
 }
 
-std::vector<Vec2i> line_pixels_bresenham(Vec2i p0, Vec2i p1, PixelBounds bounds) {
+std::vector<Vec2i> line_pixels_bresenham(Vec2i p0, Vec2i p1, PixelRect bounds) {
   std::vector<Vec2i> pixels;
   draw_line_bresenham(p0, p1, bounds, [&](int32_t x, int32_t y) { pixels.push_back({x, y}); });
   return pixels;

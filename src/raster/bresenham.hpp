@@ -4,7 +4,7 @@
 // midpoint formulation (Pitteway 1967; Foley et al. §3.2.2).
 //
 // Consumes: two pixel indices p0, p1 (int32, window coordinates; the line runs
-//   between the pixel centres) and, optionally, PixelBounds to draw into.
+//   between the pixel centres) and, optionally, PixelRect to draw into.
 // Produces: calls visitor(x, y) once per pixel, in order from p0 to p1; or a
 //   BresenhamTrace for `candela explain` with the decision variable per step.
 //
@@ -20,7 +20,7 @@
 //   and `decision >= 0` when it steps down.
 // - No overflow for any int32 endpoints: differences and the decision
 //   variable are 64-bit. The unclipped walk visits up to 2^32 pixels; callers
-//   drawing into a framebuffer use the PixelBounds overload, which jumps to the
+//   drawing into a framebuffer use the PixelRect overload, which jumps to the
 //   first visible pixel in closed form and walks at most the visible pixels.
 #pragma once
 
@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
-#include "raster/pixel_bounds.hpp"
+#include "raster/pixel_rect.hpp"
 
 namespace candela::raster {
 
@@ -60,7 +60,7 @@ int64_t bresenham_minor_offset(const BresenhamSetup& setup, int64_t step);
 // to the true line.
 int64_t bresenham_decision(const BresenhamSetup& setup, int64_t step, int64_t offset);
 BresenhamStepRange bresenham_steps_all(const BresenhamSetup& setup);
-BresenhamStepRange bresenham_steps_within(const BresenhamSetup& setup, PixelBounds bounds);
+BresenhamStepRange bresenham_steps_within(const BresenhamSetup& setup, PixelRect bounds);
 
 // The one walk that every public form uses. observer(x, y, decision, steps_minor)
 // is called per pixel with the decision variable tested at that pixel and its
@@ -108,7 +108,7 @@ void draw_line_bresenham(Vec2i p0, Vec2i p1, Visitor&& visitor) {
 // Clipped form: exactly the pixels of draw_line_bresenham(p0, p1) that lie in
 // bounds, in the same order, in O(visible pixels + log |d|) time.
 template <class Visitor>
-void draw_line_bresenham(Vec2i p0, Vec2i p1, PixelBounds bounds, Visitor&& visitor) {
+void draw_line_bresenham(Vec2i p0, Vec2i p1, PixelRect bounds, Visitor&& visitor) {
   const detail::BresenhamSetup setup = detail::setup_bresenham(p0, p1);
   detail::walk_bresenham(setup, detail::bresenham_steps_within(setup, bounds),
                          [&](int32_t x, int32_t y, int64_t, bool) { visitor(x, y); });
@@ -116,7 +116,7 @@ void draw_line_bresenham(Vec2i p0, Vec2i p1, PixelBounds bounds, Visitor&& visit
 
 // Convenience for tests and tools (allocates).
 std::vector<Vec2i> line_pixels_bresenham(Vec2i p0, Vec2i p1);
-std::vector<Vec2i> line_pixels_bresenham(Vec2i p0, Vec2i p1, PixelBounds bounds);
+std::vector<Vec2i> line_pixels_bresenham(Vec2i p0, Vec2i p1, PixelRect bounds);
 
 // Trace form for `candela explain`: the same walk, recorded.
 struct BresenhamTraceStep {

@@ -80,14 +80,6 @@ std::vector<Vec2> sutherland_hodgman(std::span<const Vec2> polygon, std::span<co
 
 }  // namespace
 
-double polygon_signed_area(std::span<const Vec2> polygon) {
-  double twice_area = 0;
-  for (size_t i = 0; i < polygon.size(); ++i) {
-    twice_area += cross(Vec2d(polygon[i]), Vec2d(polygon[(i + 1) % polygon.size()]));
-  }
-  return 0.5 * twice_area;
-}
-
 bool is_convex_ccw(std::span<const Vec2> polygon) {
   if (!all_finite(polygon)) return false;
   // Repeated vertices would hide the turn between their neighbours: drop them.

@@ -31,11 +31,9 @@
 
 #include "core/vec.hpp"
 #include "raster/clip2d.hpp"
+#include "raster/polygon_area.hpp"
 
 namespace candela::raster {
-
-// Signed area (shoelace formula, in double): positive for counter-clockwise.
-double polygon_signed_area(std::span<const Vec2> polygon);
 
 // True for a finite, convex, counter-clockwise polygon of positive area
 // (collinear consecutive vertices are allowed).

@@ -18,6 +18,7 @@
 #include <span>
 
 #include "core/vec.hpp"
+#include "raster/polygon_area.hpp"
 
 namespace candela::raster {
 
@@ -33,21 +34,6 @@ struct CullState {
   CullFace mode = CullFace::kBack;
   FrontFace front_face = FrontFace::kCounterClockwise;
 };
-
-// Signed area by the §3.5.1 formula; positive for counter-clockwise. Works
-// for any point type with x and y (Vec2, Vec3, Vec4 window coordinates).
-template <class Point>
-double polygon_signed_area(std::span<const Point> vertices) {
-  const size_t count = vertices.size();
-  double twice_area = 0;
-  for (size_t i = 0; i < count; ++i) {
-    const Point& p = vertices[i];
-    const Point& q = vertices[(i + 1) % count];
-    twice_area += static_cast<double>(p.x) * static_cast<double>(q.y) -
-                  static_cast<double>(q.x) * static_cast<double>(p.y);
-  }
-  return 0.5 * twice_area;
-}
 
 constexpr bool is_front_facing(double signed_area, FrontFace front_face) {
   return front_face == FrontFace::kCounterClockwise ? signed_area > 0 : signed_area < 0;

@@ -53,17 +53,11 @@
 #include <vector>
 
 #include "core/vec.hpp"
+#include "raster/pixel_rect.hpp"
 
 namespace candela::raster {
 
 enum class FillRule { kEvenOdd, kNonZero };
-
-// A half-open rectangle of pixels: x_begin <= x < x_end, y_begin <= y < y_end.
-struct PixelRect {
-  int x_begin = 0, y_begin = 0, x_end = 0, y_end = 0;
-  constexpr bool empty() const { return x_begin >= x_end || y_begin >= y_end; }
-  friend constexpr bool operator==(PixelRect, PixelRect) = default;
-};
 
 // Pixels x_begin <= x < x_end of row y.
 struct Span {

@@ -6,7 +6,7 @@
 namespace candela::raster {
 namespace detail {
 
-WuSetup setup_wu_line(Vec2 p0, Vec2 p1, PixelBounds bounds) {
+WuSetup setup_wu_line(Vec2 p0, Vec2 p1, PixelRect bounds) {
   WuSetup setup;
   const bool finite =
       std::isfinite(p0.x) && std::isfinite(p0.y) && std::isfinite(p1.x) && std::isfinite(p1.y);
@@ -29,10 +29,11 @@ WuSetup setup_wu_line(Vec2 p0, Vec2 p1, PixelBounds bounds) {
   setup.minor0 = y0;
   setup.major1 = x1;
   setup.gradient = (y1 - y0) / length;
-  const double major_low = setup.x_major ? bounds.x_min : bounds.y_min;
-  const double major_high = setup.x_major ? bounds.x_max : bounds.y_max;
-  setup.minor_low = setup.x_major ? bounds.y_min : bounds.x_min;
-  setup.minor_high = setup.x_major ? bounds.y_max : bounds.x_max;
+  const double major_low = setup.x_major ? bounds.x_begin : bounds.y_begin;
+  const double major_high =
+      setup.x_major ? (int64_t{bounds.x_end} - 1) : (int64_t{bounds.y_end} - 1);
+  setup.minor_low = setup.x_major ? bounds.y_begin : bounds.x_begin;
+  setup.minor_high = setup.x_major ? (int64_t{bounds.y_end} - 1) : (int64_t{bounds.x_end} - 1);
   // The columns whose span [c − 0.5, c + 0.5) the segment touches, clamped
   // to the bounds in double so that huge coordinates never reach an integer.
   const double first = std::max(std::floor(x0 + 0.5), major_low);
@@ -45,7 +46,7 @@ WuSetup setup_wu_line(Vec2 p0, Vec2 p1, PixelBounds bounds) {
 
 }  // namespace detail
 
-std::vector<WuSample> line_samples_wu(Vec2 p0, Vec2 p1, PixelBounds bounds) {
+std::vector<WuSample> line_samples_wu(Vec2 p0, Vec2 p1, PixelRect bounds) {
   std::vector<WuSample> samples;
   draw_line_wu(p0, p1, bounds, [&](int32_t x, int32_t y, float coverage) {
     samples.push_back({x, y, coverage});

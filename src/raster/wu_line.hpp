@@ -5,7 +5,7 @@
 // lies exactly on the line.
 //
 // Consumes: float endpoints in window coordinates (pixel (x, y) covers
-//   [x, x+1) × [y, y+1), its centre is (x + 0.5, y + 0.5)) and PixelBounds.
+//   [x, x+1) × [y, y+1), its centre is (x + 0.5, y + 0.5)) and PixelRect.
 // Produces: visitor(int32_t x, int32_t y, float coverage) with coverage in
 //   (0, 1], in order of increasing major coordinate, only for pixels inside
 //   bounds; the walk covers at most the bounds' extent on the major axis.
@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
-#include "raster/pixel_bounds.hpp"
+#include "raster/pixel_rect.hpp"
 
 namespace candela::raster {
 
@@ -43,12 +43,12 @@ struct WuSetup {
   double minor_low = 0, minor_high = -1;       // bounds on the minor axis
 };
 
-WuSetup setup_wu_line(Vec2 p0, Vec2 p1, PixelBounds bounds);
+WuSetup setup_wu_line(Vec2 p0, Vec2 p1, PixelRect bounds);
 
 }  // namespace detail
 
 template <class Visitor>
-void draw_line_wu(Vec2 p0, Vec2 p1, PixelBounds bounds, Visitor&& visitor) {
+void draw_line_wu(Vec2 p0, Vec2 p1, PixelRect bounds, Visitor&& visitor) {
   const detail::WuSetup setup = detail::setup_wu_line(p0, p1, bounds);
   const auto emit = [&](int64_t major, int64_t minor, double coverage) {
     const auto minor_value = static_cast<double>(minor);
@@ -86,6 +86,6 @@ struct WuSample {
 };
 
 // The samples of draw_line_wu as a list, for tests and `candela explain`.
-std::vector<WuSample> line_samples_wu(Vec2 p0, Vec2 p1, PixelBounds bounds);
+std::vector<WuSample> line_samples_wu(Vec2 p0, Vec2 p1, PixelRect bounds);
 
 }  // namespace candela::raster

@@ -55,11 +55,12 @@ int64_t nearest_minor(Segment s, int64_t m) {
   return best;
 }
 
-std::vector<Vec2i> reference_pixels(Segment s, PixelBounds bounds) {
+std::vector<Vec2i> reference_pixels(Segment s, PixelRect bounds) {
   const bool xm = x_major(s);
   const int64_t m0 = xm ? s.p0.x : s.p0.y, m1 = xm ? s.p1.x : s.p1.y;
   const int64_t step = m1 >= m0 ? 1 : -1;
-  const int64_t low = xm ? bounds.x_min : bounds.y_min, high = xm ? bounds.x_max : bounds.y_max;
+  const int64_t low = xm ? bounds.x_begin : bounds.y_begin,
+                high = xm ? (int64_t{bounds.x_end} - 1) : (int64_t{bounds.y_end} - 1);
   std::vector<Vec2i> pixels;
   for (int64_t m = std::clamp(m0, low, high);; m += step) {
     if ((m - m0) * step >= 0 && (m1 - m) * step >= 0 && m >= low && m <= high) {
@@ -72,7 +73,7 @@ std::vector<Vec2i> reference_pixels(Segment s, PixelBounds bounds) {
   return pixels;
 }
 
-constexpr PixelBounds kEverything{
+constexpr PixelRect kEverything{
     std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::min(),
     std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::max()};
 
@@ -191,7 +192,7 @@ TEST(Bresenham, ClippedEqualsUnclippedFilteredByBounds) {
   std::uniform_int_distribution<int32_t> corner(-50, 50), extent(-3, 30);
   for (const Segment& s : random_segments(2000, 60, 11)) {
     const int32_t x = corner(rng), y = corner(rng);
-    const PixelBounds bounds{x, y, x + extent(rng), y + extent(rng)};
+    const PixelRect bounds{x, y, x + extent(rng) + 1, y + extent(rng) + 1};
     std::vector<Vec2i> expected;
     for (Vec2i p : line_pixels_bresenham(s.p0, s.p1)) {
       if (bounds.contains(p.x, p.y)) expected.push_back(p);
@@ -203,7 +204,7 @@ TEST(Bresenham, ClippedEqualsUnclippedFilteredByBounds) {
 TEST(Bresenham, HugeEndpointsClippedToAViewportMatchTheReference) {
   constexpr int32_t kMin = std::numeric_limits<int32_t>::min();
   constexpr int32_t kMax = std::numeric_limits<int32_t>::max();
-  const PixelBounds viewport = pixel_bounds_of_size(64, 48);
+  const PixelRect viewport = pixel_rect_of_size(64, 48);
   const std::vector<Segment> segments{{{kMin, kMin}, {kMax, kMax}},
                                       {{kMin, kMax}, {kMax, kMin + 3}},
                                       {{kMax, 20}, {kMin, 30}},
@@ -227,9 +228,9 @@ TEST(Bresenham, HugeEndpointsClippedToAViewportMatchTheReference) {
 }
 
 TEST(Bresenham, EmptyOrOffscreenBoundsDrawNothing) {
-  EXPECT_TRUE(line_pixels_bresenham({0, 0}, {10, 3}, PixelBounds{}).empty());
-  EXPECT_TRUE(line_pixels_bresenham({0, 0}, {10, 3}, PixelBounds{20, 0, 30, 10}).empty());
-  EXPECT_TRUE(line_pixels_bresenham({0, 0}, {10, 3}, PixelBounds{0, 5, 10, 10}).empty());
+  EXPECT_TRUE(line_pixels_bresenham({0, 0}, {10, 3}, PixelRect{}).empty());
+  EXPECT_TRUE(line_pixels_bresenham({0, 0}, {10, 3}, PixelRect{20, 0, 31, 11}).empty());
+  EXPECT_TRUE(line_pixels_bresenham({0, 0}, {10, 3}, PixelRect{0, 5, 11, 11}).empty());
 }
 
 TEST(BresenhamTrace, RecordsTheSameWalkWithItsDecisionVariable) {

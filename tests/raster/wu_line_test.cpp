@@ -12,7 +12,7 @@
 namespace candela::raster {
 namespace {
 
-constexpr PixelBounds kCanvas{-20, -20, 120, 120};
+constexpr PixelRect kCanvas{-20, -20, 121, 121};
 
 struct Segment {
   Vec2 p0, p1;
@@ -119,7 +119,7 @@ TEST(WuLine, SameSamplesInBothDirectionsAndUnderTransposition) {
 }
 
 TEST(WuLine, BoundsKeepExactlyTheSamplesInside) {
-  const PixelBounds viewport{20, 30, 59, 69};
+  const PixelRect viewport{20, 30, 60, 70};
   for (const Segment& seg : random_segments(500, 13)) {
     std::vector<WuSample> expected;
     for (const WuSample& s : line_samples_wu(seg.p0, seg.p1, kCanvas)) {
@@ -136,11 +136,11 @@ TEST(WuLine, DegenerateAndNonFiniteInputDrawsNothing) {
   EXPECT_TRUE(line_samples_wu({kNan, 4.0f}, {30.0f, 4.0f}, kCanvas).empty());
   EXPECT_TRUE(line_samples_wu({0.0f, 4.0f}, {kInf, 4.0f}, kCanvas).empty());
   EXPECT_TRUE(line_samples_wu({-kInf, kInf}, {0.0f, kNan}, kCanvas).empty());
-  EXPECT_TRUE(line_samples_wu({0.0f, 4.0f}, {30.0f, 4.0f}, PixelBounds{}).empty());
+  EXPECT_TRUE(line_samples_wu({0.0f, 4.0f}, {30.0f, 4.0f}, PixelRect{}).empty());
 }
 
 TEST(WuLine, HugeEndpointsStayInsideTheBoundsAndFinish) {
-  const PixelBounds viewport = pixel_bounds_of_size(64, 48);
+  const PixelRect viewport = pixel_rect_of_size(64, 48);
   const std::vector<Segment> segments{{{-1e30f, -1e30f}, {1e30f, 1e30f}},
                                       {{-1e30f, 10.0f}, {1e30f, 30.0f}},
                                       {{20.0f, -3e38f}, {25.0f, 3e38f}},
