@@ -1,0 +1,327 @@
+// Tests for the triangle rasterizer (raster/triangle*.hpp): exact coverage
+// against an independent integer reference, watertightness of random
+// triangulations, order independence, tile / whole-box agreement,
+// barycentrics and robustness.
+#include "raster/triangle.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace candela::raster {
+namespace {
+
+using Pixel = std::pair<int, int>;  // (x, y)
+using Triangle = std::array<Vec2, 3>;
+
+// ---------------------------------------------------------------------------
+// Reference: written from the definitions, sharing nothing with setup but the
+// snapping function. Orders the snapped vertices counter-clockwise, then a
+// centre is inside when it is strictly left of every directed edge, or on an
+// edge that is a left edge (going down, dy < 0) or a top edge (horizontal,
+// going left: dy == 0, dx < 0) — the y-up top-left rule.
+struct Fixed {
+  int64_t x, y;
+};
+
+std::array<Fixed, 3> snapped(const Triangle& t) {
+  std::array<Fixed, 3> p;
+  for (int i = 0; i < 3; ++i) p[i] = {*snap_to_fixed(t[i].x), *snap_to_fixed(t[i].y)};
+  return p;
+}
+
+int64_t cross(Fixed p, Fixed q, Fixed s) {
+  return (q.x - p.x) * (s.y - p.y) - (q.y - p.y) * (s.x - p.x);
+}
+
+bool reference_covers(std::array<Fixed, 3> p, int px, int py) {
+  if (cross(p[0], p[1], p[2]) < 0) std::swap(p[1], p[2]);
+  const Fixed s{int64_t{px} * 256 + 128, int64_t{py} * 256 + 128};
+  for (int i = 0; i < 3; ++i) {
+    const Fixed from = p[i], to = p[(i + 1) % 3];
+    const int64_t side = cross(from, to, s);
+    const int64_t dx = to.x - from.x, dy = to.y - from.y;
+    const bool top_left = dy < 0 || (dy == 0 && dx < 0);
+    if (side < 0 || (side == 0 && !top_left)) return false;
+  }
+  return true;
+}
+
+std::vector<Pixel> reference_pixels(const Triangle& t, PixelRect clip) {
+  std::vector<Pixel> out;
+  const std::array<Fixed, 3> p = snapped(t);
+  if (cross(p[0], p[1], p[2]) == 0) return out;
+  for (int y = clip.y0; y < clip.y1; ++y)
+    for (int x = clip.x0; x < clip.x1; ++x)
+      if (reference_covers(p, x, y)) out.push_back({x, y});
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// The four ways of running traversal, each returning pixels sorted by (x, y).
+enum class Mode { kPixels, kSpans, kBlocks, kTilePixels };
+
+std::vector<Pixel> rasterized(const Triangle& t, PixelRect clip, Mode mode = Mode::kPixels) {
+  std::vector<Pixel> out;
+  const std::optional<TriangleSetup> setup = setup_triangle(t[0], t[1], t[2], clip);
+  if (!setup) return out;
+  auto add = [&](int x, int y) { out.push_back({x, y}); };
+  switch (mode) {
+    case Mode::kPixels:
+      rasterize_triangle_pixels(*setup, add);
+      break;
+    case Mode::kSpans:
+      rasterize_triangle_spans(*setup, [&](int y, int x0, int x1) {
+        EXPECT_LT(x0, x1);
+        EXPECT_EQ(x0 >> kTileSizeLog2, (x1 - 1) >> kTileSizeLog2) << "span crosses a tile";
+        for (int x = x0; x < x1; ++x) add(x, y);
+      });
+      break;
+    case Mode::kBlocks:
+      rasterize_triangle_blocks(*setup, [&](const CoverageBlock& block) {
+        EXPECT_NE(block.mask, 0u);
+        for (int bit = 0; bit < 64; ++bit)
+          if ((block.mask >> bit) & 1) add(block.x + bit % 8, block.y + bit / 8);
+      });
+      break;
+    case Mode::kTilePixels: {
+      // Explicit binning: enumerate tiles, rasterize each one on its own.
+      const TileRange range = tiles_overlapped(*setup);
+      for (int ty = range.y0; ty < range.y1; ++ty)
+        for (int tx = range.x0; tx < range.x1; ++tx)
+          rasterize_tile_pixels(*setup, TileCoord{tx, ty}, [&](int x, int y) {
+            EXPECT_TRUE(tile_pixels({tx, ty}).contains(x, y));
+            add(x, y);
+          });
+      break;
+    }
+  }
+  for (const Pixel& p : out) EXPECT_TRUE(setup->bounds.contains(p.first, p.second));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// Random triangulations of [x0, x1] × [y0, y1]: two triangles, then random
+// points each splitting the triangle that strictly contains it (in snapped
+// fixed point, so the snapped triangles tile the rectangle exactly). Points
+// are uniform, on pixel centres, on pixel edges or on half-pixel lattices;
+// many insertions make slivers and tiny triangles.
+std::vector<Triangle> random_triangulation(Vec2 low, Vec2 high, int points, std::mt19937& rng) {
+  std::vector<Triangle> tris = {Triangle{low, Vec2{high.x, low.y}, high},
+                                Triangle{low, high, Vec2{low.x, high.y}}};
+  std::uniform_real_distribution<float> ux(low.x, high.x), uy(low.y, high.y);
+  std::uniform_int_distribution<int> kind(0, 3);
+  for (int n = 0; n < points; ++n) {
+    Vec2 p{ux(rng), uy(rng)};
+    switch (kind(rng)) {
+      case 1:
+        p = {std::floor(p.x) + 0.5f, std::floor(p.y) + 0.5f};
+        break;  // pixel centre
+      case 2:
+        p = {std::floor(p.x), std::floor(p.y)};
+        break;  // pixel corner
+      case 3:
+        p = {std::round(p.x * 2) / 2, p.y};
+        break;  // on a column line
+      default:
+        break;
+    }
+    const Fixed s{*snap_to_fixed(p.x), *snap_to_fixed(p.y)};
+    for (size_t i = 0; i < tris.size(); ++i) {
+      std::array<Fixed, 3> f = snapped(tris[i]);
+      if (cross(f[0], f[1], s) > 0 && cross(f[1], f[2], s) > 0 && cross(f[2], f[0], s) > 0) {
+        const Triangle t = tris[i];
+        tris[i] = {t[0], t[1], p};
+        tris.push_back({t[1], t[2], p});
+        tris.push_back({t[2], t[0], p});
+        break;
+      }
+    }
+  }
+  return tris;
+}
+
+// Random rotation and winding of the vertex order.
+Triangle shuffled(const Triangle& t, std::mt19937& rng) {
+  const int rotation = static_cast<int>(rng() % 3);
+  Triangle r{t[rotation], t[(rotation + 1) % 3], t[(rotation + 2) % 3]};
+  if (rng() & 1) std::swap(r[1], r[2]);
+  return r;
+}
+
+// Rasterizes all triangles into a counter image over `clip` and checks each
+// pixel of `filled` is covered once and every other pixel never.
+void expect_exactly_once(const std::vector<Triangle>& tris, PixelRect clip, PixelRect filled,
+                         std::mt19937& rng, Mode mode = Mode::kPixels) {
+  const int width = clip.x1 - clip.x0, height = clip.y1 - clip.y0;
+  std::vector<int> count(static_cast<size_t>(width) * height, 0);
+  for (const Triangle& t : tris)
+    for (const Pixel& p : rasterized(shuffled(t, rng), clip, mode))
+      ++count[static_cast<size_t>(p.second - clip.y0) * width + (p.first - clip.x0)];
+  int errors = 0;
+  for (int y = clip.y0; y < clip.y1; ++y)
+    for (int x = clip.x0; x < clip.x1; ++x) {
+      const int expected = filled.contains(x, y) ? 1 : 0;
+      const int got = count[static_cast<size_t>(y - clip.y0) * width + (x - clip.x0)];
+      if (got != expected && ++errors <= 5)
+        ADD_FAILURE() << "pixel (" << x << ", " << y << ") covered " << got << " times";
+    }
+  EXPECT_EQ(errors, 0);
+}
+
+TEST(TriangleWatertight, RandomTriangulationsCoverEachPixelOnce) {
+  std::mt19937 rng(1234);
+  for (int trial = 0; trial < 6; ++trial) {
+    const float w = 70.0f + 40.0f * trial, h = 150.0f - 15.0f * trial;
+    const std::vector<Triangle> tris = random_triangulation({0, 0}, {w, h}, 150, rng);
+    expect_exactly_once(tris, {-8, -8, static_cast<int>(w) + 8, static_cast<int>(h) + 8},
+                        {0, 0, static_cast<int>(w), static_cast<int>(h)}, rng,
+                        static_cast<Mode>(trial % 4));
+  }
+}
+
+TEST(TriangleWatertight, TinyTrianglesCoverEachPixelOnce) {
+  std::mt19937 rng(99);
+  const std::vector<Triangle> tris = random_triangulation({3, 5}, {9, 8}, 400, rng);
+  expect_exactly_once(tris, {0, 0, 16, 16}, {3, 5, 9, 8}, rng);
+}
+
+TEST(TriangleWatertight, RectangleThroughPixelCentresFollowsTopLeftRule) {
+  // Corners on pixel centres: the left column (x = 2.5) and the top row
+  // (y = 20.5) are owned, the right column (x = 30.5) and bottom row
+  // (y = 4.5) are not.
+  std::mt19937 rng(7);
+  const std::vector<Triangle> tris = random_triangulation({2.5f, 4.5f}, {30.5f, 20.5f}, 80, rng);
+  expect_exactly_once(tris, {0, 0, 40, 30}, {2, 5, 30, 21}, rng);
+}
+
+TEST(TriangleWatertight, FanAroundAVertexCoversEachPixelOnce) {
+  // Centre on a pixel centre, boundary points all around the rectangle
+  // [0, 96] × [0, 80] (corners included), some on pixel centres' lines.
+  std::mt19937 rng(5);
+  for (const Vec2 centre : {Vec2{40.5f, 33.5f}, Vec2{48.0f, 40.0f}, Vec2{10.25f, 70.75f}}) {
+    std::vector<Vec2> ring;
+    for (float x = 0; x < 96; x += 7.5f) ring.push_back({x, 0});
+    for (float y = 0; y < 80; y += 5.5f) ring.push_back({96, y});
+    for (float x = 96; x > 0; x -= 9.25f) ring.push_back({x, 80});
+    for (float y = 80; y > 0; y -= 3.5f) ring.push_back({0, y});
+    std::vector<Triangle> tris;
+    for (size_t i = 0; i < ring.size(); ++i)
+      tris.push_back({centre, ring[i], ring[(i + 1) % ring.size()]});
+    expect_exactly_once(tris, {-4, -4, 100, 84}, {0, 0, 96, 80}, rng);
+  }
+}
+
+TEST(TriangleWatertight, HugeTrianglesClippedToTheRectangle) {
+  // A guard-band-sized square in two triangles and a fan, clipped to a small
+  // rectangle that crosses tile boundaries at negative coordinates.
+  std::mt19937 rng(11);
+  const float big = kGuardBandPixels;
+  const std::vector<Triangle> square = {
+      Triangle{Vec2{-big, -big}, Vec2{big, -big}, Vec2{big, big}},
+      Triangle{Vec2{-big, -big}, Vec2{big, big}, Vec2{-big, big}}};
+  const PixelRect clip{-70, -40, 130, 90};
+  expect_exactly_once(square, clip, clip, rng);
+  const std::vector<Triangle> fan = {Triangle{Vec2{3.5f, 7.5f}, Vec2{-big, -big}, Vec2{big, -big}},
+                                     Triangle{Vec2{3.5f, 7.5f}, Vec2{big, -big}, Vec2{big, big}},
+                                     Triangle{Vec2{3.5f, 7.5f}, Vec2{big, big}, Vec2{-big, big}},
+                                     Triangle{Vec2{3.5f, 7.5f}, Vec2{-big, big}, Vec2{-big, -big}}};
+  expect_exactly_once(fan, clip, clip, rng, Mode::kBlocks);
+}
+
+// ---------------------------------------------------------------------------
+// Exactness against the reference, order independence, traversal agreement.
+
+Triangle random_triangle(std::mt19937& rng, float extent) {
+  std::uniform_real_distribution<float> u(-extent * 0.1f, extent * 1.1f);
+  std::uniform_int_distribution<int> kind(0, 2);
+  Triangle t;
+  for (Vec2& v : t) {
+    v = {u(rng), u(rng)};
+    if (kind(rng) == 1) v = {std::floor(v.x) + 0.5f, std::floor(v.y) + 0.5f};
+    if (kind(rng) == 2) v = {std::round(v.x), v.y};
+  }
+  return t;
+}
+
+TEST(TriangleCoverage, MatchesIntegerReferenceInEveryMode) {
+  std::mt19937 rng(42);
+  const PixelRect clip{0, 0, 150, 140};
+  for (int n = 0; n < 300; ++n) {
+    const Triangle t = random_triangle(rng, n % 3 == 0 ? 12.0f : 150.0f);
+    const std::vector<Pixel> expected = reference_pixels(t, clip);
+    for (Mode mode : {Mode::kPixels, Mode::kSpans, Mode::kBlocks, Mode::kTilePixels})
+      ASSERT_EQ(rasterized(t, clip, mode), expected) << "triangle " << n << " mode " << int(mode);
+  }
+}
+
+TEST(TriangleCoverage, IndependentOfVertexOrderAndWinding) {
+  std::mt19937 rng(3);
+  const PixelRect clip{-20, -20, 120, 120};
+  for (int n = 0; n < 150; ++n) {
+    const Triangle t = random_triangle(rng, 100.0f);
+    const std::vector<Pixel> expected = rasterized(t, clip);
+    const std::array<std::array<int, 3>, 6> orders = {
+        {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}}};
+    for (const auto& o : orders) {
+      const Triangle permuted{t[o[0]], t[o[1]], t[o[2]]};
+      ASSERT_EQ(rasterized(permuted, clip), expected) << "triangle " << n;
+    }
+  }
+}
+
+TEST(TriangleCoverage, EdgesThroughPixelCentres) {
+  // Axis-aligned and diagonal edges through rows of centres: right triangle
+  // with legs on x = 2.5 (left: owned) and y = 2.5 (bottom: not owned).
+  const std::vector<Pixel> pixels =
+      rasterized({Vec2{2.5f, 2.5f}, Vec2{6.5f, 2.5f}, Vec2{2.5f, 6.5f}}, {0, 0, 10, 10});
+  const std::vector<Pixel> expected = {{2, 3}, {2, 4}, {2, 5}, {3, 3}, {3, 4}, {4, 3}};
+  EXPECT_EQ(pixels, expected);  // hypotenuse x + y = 9 is a right edge: (2,6),(3,5),(4,4),(5,3) out
+  // The mirrored triangle owns the hypotenuse and its top edge y = 6.5.
+  const std::vector<Pixel> other =
+      rasterized({Vec2{6.5f, 6.5f}, Vec2{2.5f, 6.5f}, Vec2{6.5f, 2.5f}}, {0, 0, 10, 10});
+  EXPECT_NE(std::find(other.begin(), other.end(), Pixel{4, 4}), other.end());
+  EXPECT_NE(std::find(other.begin(), other.end(), Pixel{4, 6}), other.end());
+  EXPECT_EQ(std::find(other.begin(), other.end(), Pixel{6, 4}), other.end());  // right edge x = 6.5
+}
+
+TEST(TriangleSetup, ReportsOrientationAndArea) {
+  const PixelRect clip{0, 0, 64, 64};
+  const auto ccw = setup_triangle({1, 1}, {11, 1}, {1, 21}, clip);
+  const auto cw = setup_triangle({1, 1}, {1, 21}, {11, 1}, clip);
+  ASSERT_TRUE(ccw && cw);
+  EXPECT_TRUE(ccw->counter_clockwise());
+  EXPECT_FALSE(cw->counter_clockwise());
+  EXPECT_DOUBLE_EQ(ccw->signed_area_pixels(), 100.0);
+  EXPECT_DOUBLE_EQ(cw->signed_area_pixels(), -100.0);
+  EXPECT_EQ(ccw->bounds, (PixelRect{1, 1, 11, 21}));
+}
+
+TEST(TriangleTiles, EnumeratesTilesOfTheClippedBox) {
+  const auto setup = setup_triangle({-100, 10}, {200.5f, 10}, {70, 150}, {0, 0, 1024, 1024});
+  ASSERT_TRUE(setup);
+  const TileRange range = tiles_overlapped(*setup);
+  EXPECT_EQ(range.x0, 0);
+  EXPECT_EQ(range.x1, 4);  // pixels 0..200 → tiles 0..3
+  EXPECT_EQ(range.y0, 0);
+  EXPECT_EQ(range.y1, 3);  // rows 10..149 → tiles 0..2
+  int visited = 0;
+  for_each_tile(*setup, [&](TileCoord) { ++visited; });
+  EXPECT_EQ(visited, range.count());
+  // A tile outside the box reports nothing.
+  int outside = 0;
+  rasterize_tile_pixels(*setup, TileCoord{7, 7}, [&](int, int) { ++outside; });
+  rasterize_tile_pixels(*setup, TileCoord{-1, 0}, [&](int, int) { ++outside; });
+  EXPECT_EQ(outside, 0);
+}
+
+}  // namespace
+}  // namespace candela::raster
