@@ -323,5 +323,161 @@ TEST(TriangleTiles, EnumeratesTilesOfTheClippedBox) {
   EXPECT_EQ(outside, 0);
 }
 
+// ---------------------------------------------------------------------------
+// Barycentrics.
+
+TEST(TriangleBarycentrics, SumToOneAndReproducePositions) {
+  std::mt19937 rng(21);
+  const PixelRect clip{-50, -50, 300, 300};
+  for (int n = 0; n < 100; ++n) {
+    const Triangle t = random_triangle(rng, 250.0f);
+    const auto setup = setup_triangle(t[0], t[1], t[2], clip);
+    if (!setup) continue;
+    // The snapped vertices, which the barycentrics refer to.
+    std::array<Vec2, 3> v;
+    for (int i = 0; i < 3; ++i)
+      v[i] = {setup->vertices[i].x / 256.0f, setup->vertices[i].y / 256.0f};
+    rasterize_triangle_pixels(*setup, [&](int x, int y) {
+      const Vec3 l = screen_barycentrics(*setup, x, y);
+      ASSERT_NEAR(l.x + l.y + l.z, 1.0f, 1e-6f);
+      ASSERT_GE(std::min({l.x, l.y, l.z}), -1e-6f);
+      ASSERT_NEAR(interpolate(l, {v[0].x, v[1].x, v[2].x}), x + 0.5f, 2e-3f);
+      ASSERT_NEAR(interpolate(l, {v[0].y, v[1].y, v[2].y}), y + 0.5f, 2e-3f);
+    });
+  }
+}
+
+TEST(TriangleBarycentrics, DepthIsLinearInScreenSpace) {
+  const auto setup = setup_triangle({3, 2}, {120, 17}, {40, 99}, {0, 0, 128, 128});
+  ASSERT_TRUE(setup);
+  auto plane = [](float x, float y) { return 0.25f + 0.003f * x - 0.002f * y; };
+  const Vec3 z{plane(3, 2), plane(120, 17), plane(40, 99)};
+  int pixels = 0;
+  rasterize_triangle_pixels(*setup, [&](int x, int y) {
+    ++pixels;
+    EXPECT_NEAR(interpolate_depth(screen_barycentrics(*setup, x, y), z), plane(x + 0.5f, y + 0.5f),
+                1e-6f);
+  });
+  EXPECT_GT(pixels, 4000);
+}
+
+// Solves Σ β_i (X_i − s_x W_i) = 0, Σ β_i (Y_i − s_y W_i) = 0, Σ β_i = 1 in
+// double: the exact weights of the clip-space point that projects onto s.
+Vec3d exact_perspective_weights(const std::array<Vec4d, 3>& clip, double sx, double sy) {
+  std::array<Vec3d, 3> col;
+  for (int i = 0; i < 3; ++i)
+    col[i] = {clip[i].x - sx * clip[i].w, clip[i].y - sy * clip[i].w, 1.0};
+  auto det = [](Vec3d a, Vec3d b, Vec3d c) {
+    return a.x * (b.y * c.z - b.z * c.y) - b.x * (a.y * c.z - a.z * c.y) +
+           c.x * (a.y * b.z - a.z * b.y);
+  };
+  const Vec3d rhs{0, 0, 1};
+  const double d = det(col[0], col[1], col[2]);
+  return {det(rhs, col[1], col[2]) / d, det(col[0], rhs, col[2]) / d, det(col[0], col[1], rhs) / d};
+}
+
+TEST(TriangleBarycentrics, PerspectiveCorrectRecoversLinearFunctionOfClipPosition) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> pos(-1.0, 1.0), depth(0.5, 6.0);
+  const double size = 256.0;
+  int checked = 0;
+  for (int n = 0; n < 40; ++n) {
+    std::array<Vec4d, 3> clip;
+    Triangle window;
+    for (int i = 0; i < 3; ++i) {
+      const double w = depth(rng);
+      clip[i] = {pos(rng) * w, pos(rng) * w, pos(rng) * w, w};
+      // Viewport transform of the projected point (spec §2.11.1).
+      window[i] = {static_cast<float>((clip[i].x / w + 1) * size / 2),
+                   static_cast<float>((clip[i].y / w + 1) * size / 2)};
+    }
+    const auto setup = setup_triangle(window[0], window[1], window[2], {0, 0, 256, 256});
+    if (!setup || std::abs(setup->signed_area_pixels()) < 500) continue;
+    auto f = [](Vec4d p) { return 0.7 * p.w + 0.3 * p.x - 1.2 * p.y + 2.0 * p.z; };  // linear
+    const Vec3 values{static_cast<float>(f(clip[0])), static_cast<float>(f(clip[1])),
+                      static_cast<float>(f(clip[2]))};
+    const Vec3 inverse_w{static_cast<float>(1 / clip[0].w), static_cast<float>(1 / clip[1].w),
+                         static_cast<float>(1 / clip[2].w)};
+    rasterize_triangle_pixels(*setup, [&](int x, int y) {
+      const Vec3 b = perspective_barycentrics(screen_barycentrics(*setup, x, y), inverse_w);
+      ASSERT_NEAR(b.x + b.y + b.z, 1.0f, 1e-5f);
+      // Window centre back to NDC, then the exact weights of the point seen there.
+      const Vec3d beta =
+          exact_perspective_weights(clip, (x + 0.5) / (size / 2) - 1, (y + 0.5) / (size / 2) - 1);
+      Vec4d point{0, 0, 0, 0};
+      for (int i = 0; i < 3; ++i) point = point + clip[i] * beta[i];
+      // Tolerance covers the 1/512-pixel snapping of the window vertices.
+      ASSERT_NEAR(interpolate(b, values), f(point), 2e-3 * (1 + std::abs(f(point))));
+      ++checked;
+    });
+  }
+  EXPECT_GT(checked, 10000);
+}
+
+TEST(TriangleBarycentrics, PerspectiveFallsBackWhenWeightsVanish) {
+  const Vec3 screen{0.2f, 0.3f, 0.5f};
+  EXPECT_EQ(perspective_barycentrics(screen, {0, 0, 0}), screen);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(perspective_barycentrics(screen, {nan, 1, 1}), screen);
+  EXPECT_EQ(perspective_barycentrics(screen, {1, 1, 1}), screen);
+}
+
+// ---------------------------------------------------------------------------
+// Robustness: nothing crashes, hangs or strays outside the rectangle.
+
+TEST(TriangleRobustness, RejectsNonFiniteAndOutOfRangeCoordinates) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const PixelRect clip{0, 0, 64, 64};
+  for (float bad : {nan, inf, -inf, 1e30f, -1e30f, kGuardBandPixels + 1.0f,
+                    -kGuardBandPixels - 1.0f, std::numeric_limits<float>::max()}) {
+    EXPECT_FALSE(setup_triangle({bad, 1}, {10, 1}, {1, 10}, clip)) << bad;
+    EXPECT_FALSE(setup_triangle({1, 1}, {10, bad}, {1, 10}, clip)) << bad;
+    EXPECT_FALSE(setup_triangle({1, 1}, {10, 1}, {bad, bad}, clip)) << bad;
+    EXPECT_FALSE(snap_to_fixed(bad));
+  }
+  EXPECT_EQ(snap_to_fixed(kGuardBandPixels), kGuardBandLimit * 256);
+  EXPECT_EQ(snap_to_fixed(-kGuardBandPixels), -kGuardBandLimit * 256);
+  EXPECT_EQ(snap_to_fixed(1.5f / 256), 2);    // half rounds up
+  EXPECT_EQ(snap_to_fixed(-1.5f / 256), -1);  // floor(x + 0.5)
+  // The guard band itself is accepted.
+  EXPECT_TRUE(setup_triangle({-kGuardBandPixels, -kGuardBandPixels},
+                             {kGuardBandPixels, -kGuardBandPixels}, {0, kGuardBandPixels}, clip));
+}
+
+TEST(TriangleRobustness, RejectsDegenerateAndEmpty) {
+  const PixelRect clip{0, 0, 64, 64};
+  EXPECT_FALSE(setup_triangle({1, 1}, {1, 1}, {1, 1}, clip));            // a point
+  EXPECT_FALSE(setup_triangle({1, 1}, {5, 5}, {9, 9}, clip));            // collinear
+  EXPECT_FALSE(setup_triangle({1, 1}, {5, 1.001f}, {9, 1}, clip));       // collinear once snapped
+  EXPECT_FALSE(setup_triangle({1, 1}, {20, 1}, {1, 20}, {5, 5, 5, 9}));  // empty rectangle
+  EXPECT_FALSE(setup_triangle({1, 1}, {20, 1}, {1, 20}, {30, 30, 64, 64}));  // outside it
+  EXPECT_FALSE(
+      setup_triangle({1.1f, 1.1f}, {1.4f, 1.1f}, {1.1f, 1.4f}, clip));  // misses all centres
+}
+
+TEST(TriangleRobustness, ExtremeRectanglesAndTrianglesStayInside) {
+  // An unbounded rectangle is clamped to the guard band; a huge triangle
+  // with a small rectangle only visits that rectangle's tiles.
+  const PixelRect everything{std::numeric_limits<int>::min(), std::numeric_limits<int>::min(),
+                             std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+  const auto clamped = setup_triangle({-5, -5}, {40000, -5}, {-5, 40000}, everything);
+  EXPECT_FALSE(clamped);  // 40000 is beyond the guard band
+  const auto big = setup_triangle({-32000, -32000}, {32000, -31000}, {-31000, 32000}, everything);
+  ASSERT_TRUE(big);
+  EXPECT_GE(big->bounds.x0, -kGuardBandLimit);
+  EXPECT_LE(big->bounds.x1, kGuardBandLimit);
+  const PixelRect small{32700, -32768, 32768, -32700};  // a corner of the band
+  const auto corner = setup_triangle({-32768, -32768}, {32768, -32768}, {32768, 32768}, small);
+  ASSERT_TRUE(corner);
+  EXPECT_EQ(tiles_overlapped(*corner).count(), 4);
+  int covered = 0;
+  rasterize_triangle_pixels(*corner, [&](int x, int y) {
+    ++covered;
+    EXPECT_TRUE(small.contains(x, y));
+  });
+  EXPECT_EQ(covered, 68 * 68);  // the rectangle lies wholly below the diagonal y = x
+}
+
 }  // namespace
 }  // namespace candela::raster
