@@ -1,16 +1,8 @@
 #include "raster/triangle_setup.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace candela::raster {
-
-std::optional<int32_t> snap_to_fixed(float value) {
-  // The comparison is false for NaN, so NaN is rejected along with ±Inf.
-  if (!(std::fabs(value) <= kGuardBandPixels)) return std::nullopt;
-  // Exact in double: |value| · 256 <= 2^23 and float has 24 mantissa bits.
-  return static_cast<int32_t>(std::floor(static_cast<double>(value) * kSubpixelScale + 0.5));
-}
 
 namespace {
 
@@ -67,6 +59,8 @@ std::optional<TriangleSetup> setup_triangle(Vec2 v0, Vec2 v1, Vec2 v2, PixelRect
   setup.bounds = intersect(box, clamp_to_guard_band(clip));
   if (setup.bounds.empty()) return std::nullopt;
   setup.inverse_twice_area = 1.0 / static_cast<double>(setup.twice_area());
+  constexpr int32_t kNarrowFixed = kNarrowTriangleExtent * kSubpixelScale;
+  setup.narrow = max_x - min_x <= kNarrowFixed && max_y - min_y <= kNarrowFixed;
   return setup;
 }
 

@@ -53,6 +53,10 @@ inline constexpr int kBlockSizeLog2 = 3;
 inline constexpr int kBlockSize = 1 << kBlockSizeLog2;  // 8 × 8 pixels: one uint64_t coverage mask
 inline constexpr float kGuardBandPixels = 32768.0f;     // 2^15: |x|, |y| accepted
 inline constexpr int kGuardBandLimit = 32768;
+// Triangles whose bounding box is at most this many pixels wide and high have
+// |edge value| < 2^30 anywhere within 9 pixels of the box: |a|, |b| <= 64·256
+// and the distance to a vertex <= (64 + 9)·256, so 2·2^14·18688 < 2^30.
+inline constexpr int kNarrowTriangleExtent = 64;
 
 // Half-open pixel rectangle [x0, x1) × [y0, y1) in window coordinates.
 struct PixelRect {
@@ -75,8 +79,17 @@ struct FixedPoint {
 };
 
 // Snaps a coordinate to fixed point, rounding half up (floor(v·256 + 0.5)),
-// or std::nullopt for NaN, ±Inf and |v| > kGuardBandPixels.
-std::optional<int32_t> snap_to_fixed(float value);
+// or std::nullopt for NaN, ±Inf and |v| > kGuardBandPixels. Inline: setup
+// calls it six times per triangle.
+inline std::optional<int32_t> snap_to_fixed(float value) {
+  // Written so that NaN fails the comparison and is rejected with ±Inf.
+  if (!(value <= kGuardBandPixels && value >= -kGuardBandPixels)) return std::nullopt;
+  // Exact in double (|value|·256 <= 2^23); truncation then a correction for
+  // negatives is floor() without a libm call.
+  const double scaled = static_cast<double>(value) * kSubpixelScale + 0.5;
+  const auto truncated = static_cast<int32_t>(scaled);
+  return truncated - (static_cast<double>(truncated) > scaled ? 1 : 0);
+}
 
 // E(x, y) = a·x + b·y + c over fixed-point coordinates (x, y); positive inside.
 // `bias` is 0 for top-left edges and -1 otherwise, so that "covered" is the
@@ -111,6 +124,9 @@ struct TriangleSetup {
   PixelRect bounds;
   // 1 / twice_area(), for barycentrics (triangle_interpolate.hpp).
   double inverse_twice_area = 0.0;
+  // Vertex extents within kNarrowTriangleExtent pixels: traversal may step the
+  // edge functions inside a block in int32_t (see triangle_traverse.hpp).
+  bool narrow = false;
 
   constexpr bool counter_clockwise() const { return signed_twice_area > 0; }
   constexpr int64_t twice_area() const {

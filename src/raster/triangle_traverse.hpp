@@ -28,6 +28,10 @@
 #include <bit>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "raster/triangle_setup.hpp"
 
 namespace candela::raster {
@@ -149,6 +153,38 @@ inline uint64_t partial_block_mask(const EdgeValues& edges, const std::array<int
   return mask & allowed;
 }
 
+// The same for narrow triangles (TriangleSetup::narrow): every value met in
+// the block fits int32_t, so four columns step at once in an SSE2 register
+// (part of x86-64's baseline) and the sign bits come out with one movemask.
+inline uint64_t partial_block_mask_narrow(const EdgeValues& edges,
+                                          const std::array<int64_t, 3>& corner, uint64_t allowed) {
+#if defined(__SSE2__)
+  __m128i left[3], right[3], step_y[3];
+  for (int i = 0; i < 3; ++i) {
+    const auto sx = static_cast<int32_t>(edges.step_x[i]);
+    const auto base = static_cast<int32_t>(corner[i]);
+    left[i] = _mm_add_epi32(_mm_set1_epi32(base), _mm_setr_epi32(0, sx, 2 * sx, 3 * sx));
+    right[i] = _mm_add_epi32(left[i], _mm_set1_epi32(4 * sx));
+    step_y[i] = _mm_set1_epi32(static_cast<int32_t>(edges.step_y[i]));
+  }
+  uint64_t outside = 0;  // bit set: some edge value negative
+  for (int r = 0; r < kBlockSize; ++r) {
+    const __m128i l = _mm_or_si128(_mm_or_si128(left[0], left[1]), left[2]);
+    const __m128i h = _mm_or_si128(_mm_or_si128(right[0], right[1]), right[2]);
+    const int bits =
+        _mm_movemask_ps(_mm_castsi128_ps(l)) | (_mm_movemask_ps(_mm_castsi128_ps(h)) << 4);
+    outside |= static_cast<uint64_t>(bits) << (8 * r);
+    for (int i = 0; i < 3; ++i) {
+      left[i] = _mm_add_epi32(left[i], step_y[i]);
+      right[i] = _mm_add_epi32(right[i], step_y[i]);
+    }
+  }
+  return ~outside & allowed;
+#else
+  return partial_block_mask(edges, corner, allowed);
+#endif
+}
+
 }  // namespace detail
 
 // Reports the covered 8×8 blocks of the triangle inside `tile`, bottom block
@@ -180,7 +216,9 @@ void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisi
       if (test == detail::RegionTest::kInside) {
         visitor(CoverageBlock{bx, by, allowed, true});
       } else if (test == detail::RegionTest::kPartial) {
-        const uint64_t mask = detail::partial_block_mask(edges, block, allowed);
+        const uint64_t mask = setup.narrow
+                                  ? detail::partial_block_mask_narrow(edges, block, allowed)
+                                  : detail::partial_block_mask(edges, block, allowed);
         if (mask != 0) visitor(CoverageBlock{bx, by, mask, false});
       }
       for (int i = 0; i < 3; ++i) block[i] += block_step * edges.step_x[i];
