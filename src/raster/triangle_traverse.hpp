@@ -167,8 +167,15 @@ inline uint64_t partial_block_mask_narrow(const EdgeValues& edges,
     right[i] = _mm_add_epi32(left[i], _mm_set1_epi32(4 * sx));
     step_y[i] = _mm_set1_epi32(static_cast<int32_t>(edges.step_y[i]));
   }
+  // Only the rows `allowed` spans (small triangles use few of the 8).
+  const int row_begin = std::countr_zero(allowed) / 8, row_end = 8 - std::countl_zero(allowed) / 8;
+  for (int i = 0; i < 3; ++i) {
+    const __m128i skip = _mm_set1_epi32(static_cast<int32_t>(edges.step_y[i]) * row_begin);
+    left[i] = _mm_add_epi32(left[i], skip);
+    right[i] = _mm_add_epi32(right[i], skip);
+  }
   uint64_t outside = 0;  // bit set: some edge value negative
-  for (int r = 0; r < kBlockSize; ++r) {
+  for (int r = row_begin; r < row_end; ++r) {
     const __m128i l = _mm_or_si128(_mm_or_si128(left[0], left[1]), left[2]);
     const __m128i h = _mm_or_si128(_mm_or_si128(right[0], right[1]), right[2]);
     const int bits =
@@ -184,6 +191,43 @@ inline uint64_t partial_block_mask_narrow(const EdgeValues& edges,
   return partial_block_mask(edges, corner, allowed);
 #endif
 }
+
+#if defined(__SSE2__)
+// Spans of a narrow triangle within `region` (a part of its bounding box at
+// most 64 pixels wide), row by row, with no block hierarchy: a small
+// triangle's box is only a few blocks, so testing each row's pixels four at
+// a time in int32_t beats classifying blocks. Each row is one run because the
+// covered set is an intersection of half-planes, hence convex.
+template <class SpanVisitor>
+void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisitor& visitor) {
+  const EdgeValues edges = EdgeValues::at(setup, region.x0, region.y0);
+  const int width = region.x1 - region.x0;  // 1..64
+  const uint64_t in_region = width == 64 ? ~uint64_t{0} : (uint64_t{1} << width) - 1;
+  __m128i row_start[3], chunk_step[3], row_step[3];
+  for (int i = 0; i < 3; ++i) {
+    const auto sx = static_cast<int32_t>(edges.step_x[i]);
+    row_start[i] = _mm_add_epi32(_mm_set1_epi32(static_cast<int32_t>(edges.value[i])),
+                                 _mm_setr_epi32(0, sx, 2 * sx, 3 * sx));
+    chunk_step[i] = _mm_set1_epi32(4 * sx);
+    row_step[i] = _mm_set1_epi32(static_cast<int32_t>(edges.step_y[i]));
+  }
+  for (int y = region.y0; y < region.y1; ++y) {
+    uint64_t outside = 0;
+    __m128i e0 = row_start[0], e1 = row_start[1], e2 = row_start[2];
+    for (int x = 0; x < width; x += 4) {
+      const __m128i any = _mm_or_si128(_mm_or_si128(e0, e1), e2);
+      outside |= static_cast<uint64_t>(_mm_movemask_ps(_mm_castsi128_ps(any))) << x;
+      e0 = _mm_add_epi32(e0, chunk_step[0]);
+      e1 = _mm_add_epi32(e1, chunk_step[1]);
+      e2 = _mm_add_epi32(e2, chunk_step[2]);
+    }
+    const uint64_t inside = ~outside & in_region;
+    if (inside != 0)
+      visitor(y, region.x0 + std::countr_zero(inside), region.x0 + 64 - std::countl_zero(inside));
+    for (int i = 0; i < 3; ++i) row_start[i] = _mm_add_epi32(row_start[i], row_step[i]);
+  }
+}
+#endif
 
 }  // namespace detail
 
@@ -230,6 +274,13 @@ void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisi
 // Reports covered runs of pixels row by row within `tile`.
 template <class SpanVisitor>  // void(int y, int x_begin, int x_end)
 void rasterize_tile_spans(const TriangleSetup& setup, TileCoord tile, SpanVisitor&& visitor) {
+#if defined(__SSE2__)
+  if (setup.narrow) {
+    const PixelRect region = intersect(setup.bounds, tile_pixels(tile));
+    if (!region.empty()) detail::narrow_region_spans(setup, region, visitor);
+    return;
+  }
+#endif
   // Gather one block row (up to 8 blocks = 64 pixels per pixel row) into
   // 64-bit row masks, then emit each row's runs. A triangle is convex, so a
   // row holds one run; the loop stays correct for any mask anyway.
