@@ -61,6 +61,14 @@ constexpr TileRange tiles_overlapped(const TriangleSetup& setup) {
           ((setup.bounds.y1 - 1) >> kTileSizeLog2) + 1};
 }
 
+// The part of setup.bounds inside `tile`; empty for any tile outside
+// tiles_overlapped(setup), including absurd coordinates (no overflow).
+constexpr PixelRect tile_region(const TriangleSetup& setup, TileCoord tile) {
+  const TileRange range = tiles_overlapped(setup);
+  if (tile.x < range.x0 || tile.x >= range.x1 || tile.y < range.y0 || tile.y >= range.y1) return {};
+  return intersect(setup.bounds, tile_pixels(tile));
+}
+
 template <class TileVisitor>  // void(TileCoord)
 void for_each_tile(const TriangleSetup& setup, TileVisitor&& visitor) {
   const TileRange range = tiles_overlapped(setup);
@@ -235,7 +243,7 @@ void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisit
 // row first, left to right. Nothing is reported for a tile outside the box.
 template <class BlockVisitor>  // void(const CoverageBlock&)
 void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisitor&& visitor) {
-  const PixelRect region = intersect(setup.bounds, tile_pixels(tile));
+  const PixelRect region = tile_region(setup, tile);
   if (region.empty()) return;
   const int bx0 = region.x0 & ~(kBlockSize - 1), by0 = region.y0 & ~(kBlockSize - 1);
   const detail::EdgeValues edges = detail::EdgeValues::at(setup, bx0, by0);
@@ -276,7 +284,7 @@ template <class SpanVisitor>  // void(int y, int x_begin, int x_end)
 void rasterize_tile_spans(const TriangleSetup& setup, TileCoord tile, SpanVisitor&& visitor) {
 #if defined(__SSE2__)
   if (setup.narrow) {
-    const PixelRect region = intersect(setup.bounds, tile_pixels(tile));
+    const PixelRect region = tile_region(setup, tile);
     if (!region.empty()) detail::narrow_region_spans(setup, region, visitor);
     return;
   }

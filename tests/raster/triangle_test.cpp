@@ -479,5 +479,41 @@ TEST(TriangleRobustness, ExtremeRectanglesAndTrianglesStayInside) {
   EXPECT_EQ(covered, 68 * 68);  // the rectangle lies wholly below the diagonal y = x
 }
 
+TEST(TriangleRobustness, TilesFarOutsideReportNothing) {
+  const auto setup = setup_triangle({1, 1}, {300, 1}, {1, 300}, {0, 0, 512, 512});
+  ASSERT_TRUE(setup);
+  int visits = 0;
+  for (TileCoord tile : {TileCoord{std::numeric_limits<int>::max(), 0},
+                         TileCoord{0, std::numeric_limits<int>::min()}, TileCoord{-40000000, 3}}) {
+    rasterize_tile_pixels(*setup, tile, [&](int, int) { ++visits; });
+    rasterize_tile_blocks(*setup, tile, [&](const CoverageBlock&) { ++visits; });
+  }
+  EXPECT_EQ(visits, 0);
+}
+
+TEST(TriangleCoverage, NarrowAndWideTrianglesAtTheGuardBandMatchReference) {
+  // Extents just inside and outside the int32 narrow path, at the far
+  // corners of the guard band where absolute edge values are largest.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<float> jitter(0.0f, 1.0f);
+  const float edge = kGuardBandPixels;
+  for (const Vec2 corner :
+       {Vec2{edge - 70, edge - 70}, Vec2{-edge, -edge}, Vec2{-edge, edge - 70}}) {
+    for (int n = 0; n < 12; ++n) {
+      const float extent = (n % 2 == 0) ? 64.0f : 64.0f + 3.0f * jitter(rng);
+      const Triangle t = {Vec2{corner.x + jitter(rng), corner.y + extent * jitter(rng)},
+                          Vec2{corner.x + extent, corner.y + jitter(rng)},
+                          Vec2{corner.x + extent * jitter(rng), corner.y + extent}};
+      const PixelRect clip{static_cast<int>(corner.x) - 2, static_cast<int>(corner.y) - 2,
+                           static_cast<int>(corner.x) + 70, static_cast<int>(corner.y) + 70};
+      const std::vector<Pixel> expected =
+          reference_pixels(t, intersect(clip, {-32768, -32768, 32768, 32768}));
+      EXPECT_GT(expected.size(), 100u);
+      for (Mode mode : {Mode::kPixels, Mode::kSpans, Mode::kBlocks, Mode::kTilePixels})
+        ASSERT_EQ(rasterized(t, clip, mode), expected) << "corner " << corner.x << " n " << n;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace candela::raster
