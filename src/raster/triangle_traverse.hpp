@@ -85,6 +85,19 @@ struct CoverageBlock {
   bool trivially_accepted = false;
 };
 
+// How a region (a tile's part of the bounding box, or an 8×8 block) lies
+// against the triangle by the corner test: outside some edge, inside all
+// three, or crossed by an edge (its pixels are then tested one by one).
+enum class RegionTest : uint8_t { kOutside, kPartial, kInside };
+
+// Observer of traversal decisions, for `candela explain` (see
+// triangle_trace.hpp): region_tested(rect, result) is called for the tile's
+// region, then for each block of it that is tested. The default does
+// nothing and compiles away.
+struct NoTraversalObserver {
+  constexpr void region_tested(PixelRect, RegionTest) const {}
+};
+
 namespace detail {
 
 // Mask of the pixels of the block at (bx, by) that lie inside `rect`.
@@ -119,8 +132,6 @@ struct EdgeValues {
     return value[i] + dx * step_x[i] + dy * step_y[i];
   }
 };
-
-enum class RegionTest { kOutside, kPartial, kInside };
 
 // Tests the width × height pixel centres whose lowest corner has the edge
 // values `corner` against the three edges by their extreme corners.
@@ -241,8 +252,9 @@ void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisit
 
 // Reports the covered 8×8 blocks of the triangle inside `tile`, bottom block
 // row first, left to right. Nothing is reported for a tile outside the box.
-template <class BlockVisitor>  // void(const CoverageBlock&)
-void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisitor&& visitor) {
+template <class BlockVisitor, class Observer = NoTraversalObserver>  // void(const CoverageBlock&)
+void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisitor&& visitor,
+                           Observer&& observer = {}) {
   const PixelRect region = tile_region(setup, tile);
   if (region.empty()) return;
   const int bx0 = region.x0 & ~(kBlockSize - 1), by0 = region.y0 & ~(kBlockSize - 1);
@@ -251,9 +263,10 @@ void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisi
       edges.value_at_offset(0, region.x0 - bx0, region.y0 - by0),
       edges.value_at_offset(1, region.x0 - bx0, region.y0 - by0),
       edges.value_at_offset(2, region.x0 - bx0, region.y0 - by0)};
-  const detail::RegionTest tile_test =
+  const RegionTest tile_test =
       detail::test_region(edges, region_corner, region.x1 - region.x0, region.y1 - region.y0);
-  if (tile_test == detail::RegionTest::kOutside) return;
+  observer.region_tested(region, tile_test);
+  if (tile_test == RegionTest::kOutside) return;
 
   std::array<int64_t, 3> block_row = edges.value;
   const int64_t block_step = kBlockSize;
@@ -261,13 +274,13 @@ void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisi
     std::array<int64_t, 3> block = block_row;
     for (int bx = bx0; bx < region.x1; bx += kBlockSize) {
       const uint64_t allowed = detail::block_rect_mask(region, bx, by);
-      const detail::RegionTest test =
-          tile_test == detail::RegionTest::kInside
-              ? detail::RegionTest::kInside
-              : detail::test_region(edges, block, kBlockSize, kBlockSize);
-      if (test == detail::RegionTest::kInside) {
+      const RegionTest test = tile_test == RegionTest::kInside
+                                  ? RegionTest::kInside
+                                  : detail::test_region(edges, block, kBlockSize, kBlockSize);
+      observer.region_tested(intersect(region, {bx, by, bx + kBlockSize, by + kBlockSize}), test);
+      if (test == RegionTest::kInside) {
         visitor(CoverageBlock{bx, by, allowed, true});
-      } else if (test == detail::RegionTest::kPartial) {
+      } else if (test == RegionTest::kPartial) {
         const uint64_t mask = setup.narrow
                                   ? detail::partial_block_mask_narrow(edges, block, allowed)
                                   : detail::partial_block_mask(edges, block, allowed);
