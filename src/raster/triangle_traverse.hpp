@@ -295,10 +295,11 @@ void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisi
 // Reports covered runs of pixels row by row within `tile`.
 template <class SpanVisitor>  // void(int y, int x_begin, int x_end)
 void rasterize_tile_spans(const TriangleSetup& setup, TileCoord tile, SpanVisitor&& visitor) {
+  const PixelRect region = tile_region(setup, tile);
+  if (region.empty()) return;  // also keeps tile.x · 64 below from overflowing
 #if defined(__SSE2__)
   if (setup.narrow) {
-    const PixelRect region = tile_region(setup, tile);
-    if (!region.empty()) detail::narrow_region_spans(setup, region, visitor);
+    detail::narrow_region_spans(setup, region, visitor);
     return;
   }
 #endif
