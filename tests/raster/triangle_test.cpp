@@ -57,6 +57,12 @@ std::vector<Pixel> reference_pixels(const Triangle& t, PixelRect clip) {
   std::vector<Pixel> out;
   const std::array<Fixed, 3> p = snapped(t);
   if (cross(p[0], p[1], p[2]) == 0) return out;
+  // Only the pixels within a pixel of the vertices can be inside.
+  const auto floor_pixel = [](int64_t f) { return static_cast<int>(f >> 8); };
+  clip = intersect(clip, {floor_pixel(std::min({p[0].x, p[1].x, p[2].x})) - 1,
+                          floor_pixel(std::min({p[0].y, p[1].y, p[2].y})) - 1,
+                          floor_pixel(std::max({p[0].x, p[1].x, p[2].x})) + 2,
+                          floor_pixel(std::max({p[0].y, p[1].y, p[2].y})) + 2});
   for (int y = clip.y0; y < clip.y1; ++y)
     for (int x = clip.x0; x < clip.x1; ++x)
       if (reference_covers(p, x, y)) out.push_back({x, y});
@@ -163,9 +169,12 @@ void expect_exactly_once(const std::vector<Triangle>& tris, PixelRect clip, Pixe
                          std::mt19937& rng, Mode mode = Mode::kPixels) {
   const int width = clip.x1 - clip.x0, height = clip.y1 - clip.y0;
   std::vector<int> count(static_cast<size_t>(width) * height, 0);
-  for (const Triangle& t : tris)
-    for (const Pixel& p : rasterized(shuffled(t, rng), clip, mode))
+  for (const Triangle& t : tris) {
+    const std::vector<Pixel> pixels = rasterized(shuffled(t, rng), clip, mode);
+    ASSERT_EQ(pixels, reference_pixels(t, clip));
+    for (const Pixel& p : pixels)
       ++count[static_cast<size_t>(p.second - clip.y0) * width + (p.first - clip.x0)];
+  }
   int errors = 0;
   for (int y = clip.y0; y < clip.y1; ++y)
     for (int x = clip.x0; x < clip.x1; ++x) {
@@ -182,6 +191,7 @@ TEST(TriangleWatertight, RandomTriangulationsCoverEachPixelOnce) {
   for (int trial = 0; trial < 6; ++trial) {
     const float w = 70.0f + 40.0f * trial, h = 150.0f - 15.0f * trial;
     const std::vector<Triangle> tris = random_triangulation({0, 0}, {w, h}, 150, rng);
+    EXPECT_GT(tris.size(), 250u);  // most insertions succeed, each adds two triangles
     expect_exactly_once(tris, {-8, -8, static_cast<int>(w) + 8, static_cast<int>(h) + 8},
                         {0, 0, static_cast<int>(w), static_cast<int>(h)}, rng,
                         static_cast<Mode>(trial % 4));
