@@ -29,6 +29,9 @@
 //   centres. Two triangles sharing an edge see it with opposite inward
 //   normals, so exactly one of them owns a centre on it: shared edges are
 //   filled exactly once, for either winding of either triangle.
+//   The whole rule is the predicate is_top_left_edge() below. Agreement with
+//   llvmpipe's choice for GL window coordinates (its top-left vs bottom-left
+//   setting) is still to be checked by a differential test against Mesa.
 //
 // Supported range (guard band): |x|, |y| <= kGuardBandPixels (2^15) for
 // vertices, and the rectangle is clamped to the same band. The pipeline clips

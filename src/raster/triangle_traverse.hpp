@@ -250,6 +250,17 @@ void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisit
 
 }  // namespace detail
 
+// The corner test of the triangle against its part of `tile`, for binning:
+// kOutside tiles can be dropped (long thin triangles cross many of their
+// box's tiles without covering them); kInside tiles are covered wholly
+// within setup.bounds, so a pipeline can shade them without coverage tests.
+inline RegionTest test_tile(const TriangleSetup& setup, TileCoord tile) {
+  const PixelRect region = tile_region(setup, tile);
+  if (region.empty()) return RegionTest::kOutside;
+  const detail::EdgeValues edges = detail::EdgeValues::at(setup, region.x0, region.y0);
+  return detail::test_region(edges, edges.value, region.x1 - region.x0, region.y1 - region.y0);
+}
+
 // Reports the covered 8×8 blocks of the triangle inside `tile`, bottom block
 // row first, left to right. Nothing is reported for a tile outside the box.
 template <class BlockVisitor, class Observer = NoTraversalObserver>  // void(const CoverageBlock&)

@@ -525,5 +525,37 @@ TEST(TriangleCoverage, NarrowAndWideTrianglesAtTheGuardBandMatchReference) {
   }
 }
 
+TEST(TriangleTiles, TileTestAgreesWithCoverage) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<float> u(-50.0f, 600.0f);
+  const PixelRect clip{0, 0, 512, 512};
+  int outside = 0, inside = 0;
+  for (int n = 0; n < 60; ++n) {
+    const auto setup = setup_triangle({u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}, clip);
+    if (!setup) continue;
+    for_each_tile(*setup, [&](TileCoord tile) {
+      int64_t covered = 0;
+      rasterize_tile_pixels(*setup, tile, [&](int, int) { ++covered; });
+      const PixelRect region = intersect(setup->bounds, tile_pixels(tile));
+      const int64_t area = int64_t{region.x1 - region.x0} * (region.y1 - region.y0);
+      switch (test_tile(*setup, tile)) {
+        case RegionTest::kOutside:
+          ++outside;
+          EXPECT_EQ(covered, 0);
+          break;
+        case RegionTest::kInside:
+          ++inside;
+          EXPECT_EQ(covered, area);
+          break;
+        case RegionTest::kPartial:
+          EXPECT_LE(covered, area);
+          break;
+      }
+    });
+  }
+  EXPECT_GT(outside, 10);
+  EXPECT_GT(inside, 10);
+}
+
 }  // namespace
 }  // namespace candela::raster
