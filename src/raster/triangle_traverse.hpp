@@ -13,6 +13,9 @@
 // each edge at its extreme corners, then each 8×8 block is; blocks entirely
 // inside all three edges are accepted without testing pixels, blocks outside
 // any edge are skipped, and only blocks an edge crosses test their pixels.
+// Narrow triangles (box <= kNarrowTriangleExtent pixels) step in int32_t,
+// four pixels per SSE2 operation, and their spans skip the block level: their
+// box is only a few blocks wide, so testing rows directly is cheaper.
 //
 // Three visitor shapes, from the most to the least specialisable:
 //   block:  visitor(const CoverageBlock&)        8×8 block + 64-bit mask
