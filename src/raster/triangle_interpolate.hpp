@@ -3,12 +3,12 @@
 // Consumes a TriangleSetup and a pixel (x, y) reported by traversal.
 // Produces the screen-space barycentrics (l0, l1, l2) of the pixel centre,
 // exact edge values divided by the exact area (OpenGL 1.5 spec §3.5.1,
-// eq. 3.9: l_i = A(p, p_{i+1}, p_{i+2}) / A(p0, p1, p2)); perspective-correct
-// barycentrics from 1/w at the vertices (spec §3.5.1 eq. 3.10, Heckbert &
+// l_i = A(p, p_{i+1}, p_{i+2}) / A(p0, p1, p2)); perspective-correct
+// barycentrics from 1/w at the vertices (spec §3.5.1, Heckbert &
 // Moreton, "Interpolation for Polygon Texture Mapping and Shading", 1991):
 //   b_i = l_i·(1/w_i) / Σ_j l_j·(1/w_j);
 // and window depth, which the spec interpolates linearly in screen space
-// (eq. 3.11: z = Σ l_i·z_i). Barycentrics refer to the snapped (fixed-point)
+// (z = Σ l_i·z_i). Barycentrics refer to the snapped (fixed-point)
 // vertices, i.e. the triangle traversal actually rasterized.
 #pragma once
 
@@ -46,7 +46,7 @@ inline float interpolate(Vec3 barycentrics, Vec3 values) {
   return barycentrics.x * values.x + barycentrics.y * values.y + barycentrics.z * values.z;
 }
 
-// Window depth at a pixel centre, linear in screen space (spec eq. 3.11).
+// Window depth at a pixel centre, linear in screen space (spec §3.5.1).
 inline float interpolate_depth(Vec3 screen_barycentrics, Vec3 vertex_depths) {
   return interpolate(screen_barycentrics, vertex_depths);
 }

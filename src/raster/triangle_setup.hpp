@@ -12,7 +12,7 @@
 //
 // Sources: OpenGL 1.5 spec §3.5.1 (polygon rasterization: a fragment is
 // produced for each pixel centre inside the polygon; depth is interpolated
-// linearly in window space; §3.5.1 eq. 3.9 barycentrics), Pineda, "A Parallel
+// linearly in window space; §3.5.1 barycentrics), Pineda, "A Parallel
 // Algorithm for Polygon Rasterization" (SIGGRAPH 1988) for edge functions,
 // and the D3D10 / llvmpipe practice of fixed-point vertices with a top-left
 // rule for pixel centres lying exactly on an edge.
@@ -114,7 +114,7 @@ struct EdgeFunction {
 
 // Everything traversal and interpolation need, computed once per triangle.
 // Edge i is the edge opposite vertex i (from vertex i+1 to vertex i+2), so
-// E_i / twice_area is the barycentric coordinate of vertex i (spec eq. 3.9).
+// E_i / twice_area is the barycentric coordinate of vertex i (spec §3.5.1).
 // Vertex indices always refer to the caller's order.
 struct TriangleSetup {
   std::array<FixedPoint, 3> vertices;
