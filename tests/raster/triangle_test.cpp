@@ -270,6 +270,14 @@ TEST(TriangleCoverage, MatchesIntegerReferenceInEveryMode) {
     const std::vector<Pixel> expected = reference_pixels(t, clip);
     for (Mode mode : {Mode::kPixels, Mode::kSpans, Mode::kBlocks, Mode::kTilePixels})
       ASSERT_EQ(rasterized(t, clip, mode), expected) << "triangle " << n << " mode " << int(mode);
+    // Untiled: every pixel of the whole box tested with the setup's edges.
+    if (const auto setup = setup_triangle(t[0], t[1], t[2], clip)) {
+      std::vector<Pixel> untiled;
+      for (int x = setup->bounds.x0; x < setup->bounds.x1; ++x)
+        for (int y = setup->bounds.y0; y < setup->bounds.y1; ++y)
+          if (setup->covers_pixel(x, y)) untiled.push_back({x, y});
+      ASSERT_EQ(untiled, expected) << "triangle " << n;
+    }
   }
 }
 
@@ -355,6 +363,14 @@ TEST(TriangleBarycentrics, SumToOneAndReproducePositions) {
       ASSERT_NEAR(interpolate(l, {v[0].y, v[1].y, v[2].y}), y + 0.5f, 2e-3f);
     });
   }
+}
+
+TEST(TriangleBarycentrics, AreExactAtVerticesOnPixelCentres) {
+  const auto setup = setup_triangle({2.5f, 3.5f}, {40.5f, 9.5f}, {11.5f, 30.5f}, {0, 0, 64, 64});
+  ASSERT_TRUE(setup);
+  EXPECT_EQ(screen_barycentrics(*setup, 2, 3), Vec3(1, 0, 0));
+  EXPECT_EQ(screen_barycentrics(*setup, 40, 9), Vec3(0, 1, 0));
+  EXPECT_EQ(screen_barycentrics(*setup, 11, 30), Vec3(0, 0, 1));
 }
 
 TEST(TriangleBarycentrics, DepthIsLinearInScreenSpace) {
