@@ -184,6 +184,28 @@ void BM_LargeTrianglePerspective(benchmark::State& state) {
 }
 BENCHMARK(BM_LargeTrianglePerspective);
 
+void BM_LargeTriangleSpanBarycentrics(benchmark::State& state) {
+  // The same with barycentrics stepped along spans instead of evaluated.
+  const Vec3 inverse_w{1.0f, 0.5f, 0.25f}, depth{0.1f, 0.5f, 0.9f};
+  run_large(state, [&](const TriangleSetup& setup, TileCoord tile, uint32_t* buffer) {
+    int64_t n = 0;
+    rasterize_tile_spans(setup, tile, [&](int y, int x0, int x1) {
+      const BarycentricRow row = screen_barycentrics_along_row(setup, x0, y);
+      Vec3 l = row.at;
+      uint32_t* out = buffer + static_cast<size_t>(y) * kTarget;
+      for (int x = x0; x < x1; ++x) {
+        const Vec3 b = perspective_barycentrics(l, inverse_w);
+        const float z = interpolate_depth(l, depth);
+        out[x] = static_cast<uint32_t>(b.x * 255.0f) | static_cast<uint32_t>(z * 255.0f) << 8;
+        l = l + row.per_pixel_x;
+      }
+      n += x1 - x0;
+    });
+    return n;
+  });
+}
+BENCHMARK(BM_LargeTriangleSpanBarycentrics);
+
 }  // namespace
 
 BENCHMARK_MAIN();

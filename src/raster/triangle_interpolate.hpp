@@ -29,6 +29,22 @@ inline Vec3 screen_barycentrics(const TriangleSetup& setup, int px, int py) {
   return {static_cast<float>(l0), static_cast<float>(l1), static_cast<float>(1.0 - l0 - l1)};
 }
 
+// Screen-space barycentrics at the centre of pixel (px, py) and their change
+// per pixel step in x: a span visitor computes them once per span and adds
+// `per_pixel_x` per pixel (spans are at most 64 pixels, so the float sum
+// stays within ~1e-5 of the exact value).
+struct BarycentricRow {
+  Vec3 at;
+  Vec3 per_pixel_x;
+};
+
+inline BarycentricRow screen_barycentrics_along_row(const TriangleSetup& setup, int px, int py) {
+  const double d0 = static_cast<double>(setup.edges[0].step_x()) * setup.inverse_twice_area;
+  const double d1 = static_cast<double>(setup.edges[1].step_x()) * setup.inverse_twice_area;
+  return {screen_barycentrics(setup, px, py),
+          {static_cast<float>(d0), static_cast<float>(d1), static_cast<float>(-d0 - d1)}};
+}
+
 // Perspective-correct barycentrics from screen-space ones and 1/w per vertex.
 // Falls back to the screen-space ones when the weights vanish (all 1/w zero
 // or not finite), so callers never see NaN from valid screen barycentrics.

@@ -373,6 +373,27 @@ TEST(TriangleBarycentrics, AreExactAtVerticesOnPixelCentres) {
   EXPECT_EQ(screen_barycentrics(*setup, 11, 30), Vec3(0, 0, 1));
 }
 
+TEST(TriangleBarycentrics, SteppingAlongSpansMatchesDirectEvaluation) {
+  std::mt19937 rng(17);
+  const PixelRect clip{0, 0, 256, 256};
+  for (int n = 0; n < 30; ++n) {
+    const Triangle t = random_triangle(rng, 230.0f);
+    const auto setup = setup_triangle(t[0], t[1], t[2], clip);
+    if (!setup || setup->twice_area() < 256 * 256 * 200) continue;  // >= 100 px²
+    rasterize_triangle_spans(*setup, [&](int y, int x0, int x1) {
+      const BarycentricRow row = screen_barycentrics_along_row(*setup, x0, y);
+      Vec3 l = row.at;
+      for (int x = x0; x < x1; ++x) {
+        const Vec3 direct = screen_barycentrics(*setup, x, y);
+        ASSERT_NEAR(l.x, direct.x, 2e-5f);
+        ASSERT_NEAR(l.y, direct.y, 2e-5f);
+        ASSERT_NEAR(l.z, direct.z, 2e-5f);
+        l = l + row.per_pixel_x;
+      }
+    });
+  }
+}
+
 TEST(TriangleBarycentrics, DepthIsLinearInScreenSpace) {
   const auto setup = setup_triangle({3, 2}, {120, 17}, {40, 99}, {0, 0, 128, 128});
   ASSERT_TRUE(setup);
