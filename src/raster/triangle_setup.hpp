@@ -17,21 +17,27 @@
 // and the D3D10 / llvmpipe practice of fixed-point vertices with a top-left
 // rule for pixel centres lying exactly on an edge.
 //
-// Fill convention (y up, as GL window coordinates):
+// Fill convention: the top-left rule of D3D and llvmpipe, with "top" taken
+// in the y-down memory view of the framebuffer (Image row 0 first), as
+// llvmpipe applies it to GL. In GL window coordinates (y up) that means:
 //   Each edge function E_i is oriented so that E_i > 0 strictly inside the
 //   triangle whatever the input winding; its gradient (a, b) is the inward
 //   normal. A pixel centre with E_i == 0 belongs to the triangle when edge i
-//   is a "top" or a "left" edge:
-//     left edge: the interior lies to its right        (a > 0),
-//     top edge:  horizontal, the interior lies below it (a == 0 and b < 0),
-//               i.e. the edge with the larger y in window coordinates.
-//   Right edges (a < 0) and bottom edges (a == 0, b > 0) exclude their
-//   centres. Two triangles sharing an edge see it with opposite inward
-//   normals, so exactly one of them owns a centre on it: shared edges are
-//   filled exactly once, for either winding of either triangle.
-//   The whole rule is the predicate is_top_left_edge() below. Agreement with
-//   llvmpipe's choice for GL window coordinates (its top-left vs bottom-left
-//   setting) is still to be checked by a differential test against Mesa.
+//   is a "left" or a "top" edge:
+//     left edge: the interior lies to its right (a > 0), in either view;
+//     top edge:  horizontal with the interior at larger window y, i.e. the
+//                edge with the SMALLER y in window coordinates (a == 0,
+//                b > 0): the lower edge in GL's y-up picture, the upper one
+//                in memory / a PNG written without flipping.
+//   Right edges (a < 0) and the other horizontal edges (a == 0, b < 0)
+//   exclude their centres. Two triangles sharing an edge see it with
+//   opposite inward normals, so exactly one of them owns a centre on it:
+//   shared edges are filled exactly once, for either winding of either
+//   triangle. The whole rule is the predicate is_top_left_edge() below.
+//   Checked against Mesa 22.3 OSMesa: llvmpipe fills exactly these pixels
+//   (tests/raster/triangle_test.cpp, EdgesThroughPixelCentresMatchLlvmpipe);
+//   softpipe owns the opposite edges (right and the larger-y horizontal),
+//   which DESIGN.md says not to follow.
 //
 // Supported range (guard band): |x|, |y| <= kGuardBandPixels (2^15) for
 // vertices, and the rectangle is clamped to the same band. The pipeline clips
@@ -147,9 +153,11 @@ struct TriangleSetup {
 };
 
 // True for an edge whose centres belong to the triangle under the top-left
-// rule, from the edge's inward normal (a, b) (see the header comment).
+// rule, from the edge's inward normal (a, b) in window coordinates: a left
+// edge (a > 0) or the horizontal edge with the interior at larger y (b > 0),
+// "top" in the y-down memory view (see the header comment).
 constexpr bool is_top_left_edge(int64_t a, int64_t b) {
-  return a > 0 || (a == 0 && b < 0);
+  return a > 0 || (a == 0 && b > 0);
 }
 
 // Sets up the triangle (v0, v1, v2) clipped to `clip`. Both windings are

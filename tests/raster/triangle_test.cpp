@@ -24,8 +24,9 @@ using Triangle = std::array<Vec2, 3>;
 // Reference: written from the definitions, sharing nothing with setup but the
 // snapping function. Orders the snapped vertices counter-clockwise, then a
 // centre is inside when it is strictly left of every directed edge, or on an
-// edge that is a left edge (going down, dy < 0) or a top edge (horizontal,
-// going left: dy == 0, dx < 0) — the y-up top-left rule.
+// edge that is a left edge (going down, dy < 0) or the horizontal edge below
+// the interior (going right, dy == 0, dx > 0) — the top-left rule in the
+// y-down memory view, which is what llvmpipe does for GL.
 struct Fixed {
   int64_t x, y;
 };
@@ -47,7 +48,7 @@ bool reference_covers(std::array<Fixed, 3> p, int px, int py) {
     const Fixed from = p[i], to = p[(i + 1) % 3];
     const int64_t side = cross(from, to, s);
     const int64_t dx = to.x - from.x, dy = to.y - from.y;
-    const bool top_left = dy < 0 || (dy == 0 && dx < 0);
+    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
     if (side < 0 || (side == 0 && !top_left)) return false;
   }
   return true;
@@ -205,12 +206,12 @@ TEST(TriangleWatertight, TinyTrianglesCoverEachPixelOnce) {
 }
 
 TEST(TriangleWatertight, RectangleThroughPixelCentresFollowsTopLeftRule) {
-  // Corners on pixel centres: the left column (x = 2.5) and the top row
-  // (y = 20.5) are owned, the right column (x = 30.5) and bottom row
-  // (y = 4.5) are not.
+  // Corners on pixel centres: the left column (x = 2.5) and the lower row
+  // (y = 4.5, "top" in memory order) are owned, the right column (x = 30.5)
+  // and the upper row (y = 20.5) are not.
   std::mt19937 rng(7);
   const std::vector<Triangle> tris = random_triangulation({2.5f, 4.5f}, {30.5f, 20.5f}, 80, rng);
-  expect_exactly_once(tris, {0, 0, 40, 30}, {2, 5, 30, 21}, rng);
+  expect_exactly_once(tris, {0, 0, 40, 30}, {2, 4, 30, 20}, rng);
 }
 
 TEST(TriangleWatertight, FanAroundAVertexCoversEachPixelOnce) {
@@ -296,19 +297,23 @@ TEST(TriangleCoverage, IndependentOfVertexOrderAndWinding) {
   }
 }
 
-TEST(TriangleCoverage, EdgesThroughPixelCentres) {
-  // Axis-aligned and diagonal edges through rows of centres: right triangle
-  // with legs on x = 2.5 (left: owned) and y = 2.5 (bottom: not owned).
-  const std::vector<Pixel> pixels =
-      rasterized({Vec2{2.5f, 2.5f}, Vec2{6.5f, 2.5f}, Vec2{2.5f, 6.5f}}, {0, 0, 10, 10});
-  const std::vector<Pixel> expected = {{2, 3}, {2, 4}, {2, 5}, {3, 3}, {3, 4}, {4, 3}};
-  EXPECT_EQ(pixels, expected);  // hypotenuse x + y = 9 is a right edge: (2,6),(3,5),(4,4),(5,3) out
-  // The mirrored triangle owns the hypotenuse and its top edge y = 6.5.
-  const std::vector<Pixel> other =
-      rasterized({Vec2{6.5f, 6.5f}, Vec2{2.5f, 6.5f}, Vec2{6.5f, 2.5f}}, {0, 0, 10, 10});
-  EXPECT_NE(std::find(other.begin(), other.end(), Pixel{4, 4}), other.end());
-  EXPECT_NE(std::find(other.begin(), other.end(), Pixel{4, 6}), other.end());
-  EXPECT_EQ(std::find(other.begin(), other.end(), Pixel{6, 4}), other.end());  // right edge x = 6.5
+TEST(TriangleCoverage, EdgesThroughPixelCentresMatchLlvmpipe) {
+  // Two right triangles sharing a diagonal, all edges through rows and
+  // columns of pixel centres. Expected pixels read back from Mesa 22.3
+  // OSMesa with GALLIUM_DRIVER=llvmpipe (glOrtho(0, 12, 0, 12), same
+  // vertices, glReadPixels): A owns its left leg x = 2.5 and its lower leg
+  // y = 2.5; B owns the shared diagonal but neither its upper leg y = 6.5
+  // nor its right leg x = 6.5.
+  const PixelRect clip{0, 0, 12, 12};
+  const std::vector<Pixel> a =
+      rasterized({Vec2{2.5f, 2.5f}, Vec2{6.5f, 2.5f}, Vec2{2.5f, 6.5f}}, clip);
+  const std::vector<Pixel> expected_a = {{2, 2}, {2, 3}, {2, 4}, {2, 5}, {3, 2},
+                                         {3, 3}, {3, 4}, {4, 2}, {4, 3}, {5, 2}};
+  EXPECT_EQ(a, expected_a);
+  const std::vector<Pixel> b =
+      rasterized({Vec2{6.5f, 6.5f}, Vec2{2.5f, 6.5f}, Vec2{6.5f, 2.5f}}, clip);
+  const std::vector<Pixel> expected_b = {{3, 5}, {4, 4}, {4, 5}, {5, 3}, {5, 4}, {5, 5}};
+  EXPECT_EQ(b, expected_b);
 }
 
 TEST(TriangleSetup, ReportsOrientationAndArea) {
