@@ -53,6 +53,7 @@
 #include <optional>
 
 #include "core/vec.hpp"
+#include "raster/pixel_rect.hpp"
 
 namespace candela::raster {
 
@@ -68,20 +69,6 @@ inline constexpr int kGuardBandLimit = 32768;
 // |edge value| < 2^30 anywhere within 9 pixels of the box: |a|, |b| <= 64·256
 // and the distance to a vertex <= (64 + 9)·256, so 2·2^14·18688 < 2^30.
 inline constexpr int kNarrowTriangleExtent = 64;
-
-// Half-open pixel rectangle [x0, x1) × [y0, y1) in window coordinates.
-struct PixelRect {
-  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-
-  constexpr bool empty() const { return x0 >= x1 || y0 >= y1; }
-  constexpr bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
-  friend constexpr bool operator==(PixelRect, PixelRect) = default;
-};
-
-constexpr PixelRect intersect(PixelRect a, PixelRect b) {
-  return {a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1,
-          a.y1 < b.y1 ? a.y1 : b.y1};
-}
 
 // A window-space point in 24.8 fixed point.
 struct FixedPoint {

@@ -59,9 +59,9 @@ constexpr PixelRect tile_pixels(TileCoord tile) {
 
 // The tiles setup.bounds overlaps (arithmetic shifts floor negative pixels).
 constexpr TileRange tiles_overlapped(const TriangleSetup& setup) {
-  return {setup.bounds.x0 >> kTileSizeLog2, setup.bounds.y0 >> kTileSizeLog2,
-          ((setup.bounds.x1 - 1) >> kTileSizeLog2) + 1,
-          ((setup.bounds.y1 - 1) >> kTileSizeLog2) + 1};
+  return {setup.bounds.x_begin >> kTileSizeLog2, setup.bounds.y_begin >> kTileSizeLog2,
+          ((setup.bounds.x_end - 1) >> kTileSizeLog2) + 1,
+          ((setup.bounds.y_end - 1) >> kTileSizeLog2) + 1};
 }
 
 // The part of setup.bounds inside `tile`; empty for any tile outside
@@ -105,10 +105,10 @@ namespace detail {
 
 // Mask of the pixels of the block at (bx, by) that lie inside `rect`.
 constexpr uint64_t block_rect_mask(PixelRect rect, int bx, int by) {
-  const int c0 = std::clamp(rect.x0 - bx, 0, kBlockSize),
-            c1 = std::clamp(rect.x1 - bx, 0, kBlockSize);
-  const int r0 = std::clamp(rect.y0 - by, 0, kBlockSize),
-            r1 = std::clamp(rect.y1 - by, 0, kBlockSize);
+  const int c0 = std::clamp(rect.x_begin - bx, 0, kBlockSize),
+            c1 = std::clamp(rect.x_end - bx, 0, kBlockSize);
+  const int r0 = std::clamp(rect.y_begin - by, 0, kBlockSize),
+            r1 = std::clamp(rect.y_end - by, 0, kBlockSize);
   const uint64_t row_bits = ((1u << c1) - 1u) & ~((1u << c0) - 1u);
   const uint64_t rows = (r1 == kBlockSize ? ~uint64_t{0} : (uint64_t{1} << (8 * r1)) - 1) &
                         ~((uint64_t{1} << (8 * r0)) - 1);
@@ -222,8 +222,8 @@ inline uint64_t partial_block_mask_narrow(const EdgeValues& edges,
 // covered set is an intersection of half-planes, hence convex.
 template <class SpanVisitor>
 void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisitor& visitor) {
-  const EdgeValues edges = EdgeValues::at(setup, region.x0, region.y0);
-  const int width = region.x1 - region.x0;  // 1..64
+  const EdgeValues edges = EdgeValues::at(setup, region.x_begin, region.y_begin);
+  const int width = region.x_end - region.x_begin;  // 1..64
   const uint64_t in_region = width == 64 ? ~uint64_t{0} : (uint64_t{1} << width) - 1;
   __m128i row_start[3], chunk_step[3], row_step[3];
   for (int i = 0; i < 3; ++i) {
@@ -233,7 +233,7 @@ void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisit
     chunk_step[i] = _mm_set1_epi32(4 * sx);
     row_step[i] = _mm_set1_epi32(static_cast<int32_t>(edges.step_y[i]));
   }
-  for (int y = region.y0; y < region.y1; ++y) {
+  for (int y = region.y_begin; y < region.y_end; ++y) {
     uint64_t outside = 0;
     __m128i e0 = row_start[0], e1 = row_start[1], e2 = row_start[2];
     for (int x = 0; x < width; x += 4) {
@@ -245,7 +245,8 @@ void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisit
     }
     const uint64_t inside = ~outside & in_region;
     if (inside != 0)
-      visitor(y, region.x0 + std::countr_zero(inside), region.x0 + 64 - std::countl_zero(inside));
+      visitor(y, region.x_begin + std::countr_zero(inside),
+              region.x_begin + 64 - std::countl_zero(inside));
     for (int i = 0; i < 3; ++i) row_start[i] = _mm_add_epi32(row_start[i], row_step[i]);
   }
 }
@@ -260,8 +261,9 @@ void narrow_region_spans(const TriangleSetup& setup, PixelRect region, SpanVisit
 inline RegionTest test_tile(const TriangleSetup& setup, TileCoord tile) {
   const PixelRect region = tile_region(setup, tile);
   if (region.empty()) return RegionTest::kOutside;
-  const detail::EdgeValues edges = detail::EdgeValues::at(setup, region.x0, region.y0);
-  return detail::test_region(edges, edges.value, region.x1 - region.x0, region.y1 - region.y0);
+  const detail::EdgeValues edges = detail::EdgeValues::at(setup, region.x_begin, region.y_begin);
+  return detail::test_region(edges, edges.value, region.x_end - region.x_begin,
+                             region.y_end - region.y_begin);
 }
 
 // Reports the covered 8×8 blocks of the triangle inside `tile`, bottom block
@@ -271,22 +273,22 @@ void rasterize_tile_blocks(const TriangleSetup& setup, TileCoord tile, BlockVisi
                            Observer&& observer = {}) {
   const PixelRect region = tile_region(setup, tile);
   if (region.empty()) return;
-  const int bx0 = region.x0 & ~(kBlockSize - 1), by0 = region.y0 & ~(kBlockSize - 1);
+  const int bx0 = region.x_begin & ~(kBlockSize - 1), by0 = region.y_begin & ~(kBlockSize - 1);
   const detail::EdgeValues edges = detail::EdgeValues::at(setup, bx0, by0);
   const std::array<int64_t, 3> region_corner = {
-      edges.value_at_offset(0, region.x0 - bx0, region.y0 - by0),
-      edges.value_at_offset(1, region.x0 - bx0, region.y0 - by0),
-      edges.value_at_offset(2, region.x0 - bx0, region.y0 - by0)};
-  const RegionTest tile_test =
-      detail::test_region(edges, region_corner, region.x1 - region.x0, region.y1 - region.y0);
+      edges.value_at_offset(0, region.x_begin - bx0, region.y_begin - by0),
+      edges.value_at_offset(1, region.x_begin - bx0, region.y_begin - by0),
+      edges.value_at_offset(2, region.x_begin - bx0, region.y_begin - by0)};
+  const RegionTest tile_test = detail::test_region(
+      edges, region_corner, region.x_end - region.x_begin, region.y_end - region.y_begin);
   observer.region_tested(region, tile_test);
   if (tile_test == RegionTest::kOutside) return;
 
   std::array<int64_t, 3> block_row = edges.value;
   const int64_t block_step = kBlockSize;
-  for (int by = by0; by < region.y1; by += kBlockSize) {
+  for (int by = by0; by < region.y_end; by += kBlockSize) {
     std::array<int64_t, 3> block = block_row;
-    for (int bx = bx0; bx < region.x1; bx += kBlockSize) {
+    for (int bx = bx0; bx < region.x_end; bx += kBlockSize) {
       const uint64_t allowed = detail::block_rect_mask(region, bx, by);
       const RegionTest test = tile_test == RegionTest::kInside
                                   ? RegionTest::kInside

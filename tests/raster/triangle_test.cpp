@@ -64,8 +64,8 @@ std::vector<Pixel> reference_pixels(const Triangle& t, PixelRect clip) {
                           floor_pixel(std::min({p[0].y, p[1].y, p[2].y})) - 1,
                           floor_pixel(std::max({p[0].x, p[1].x, p[2].x})) + 2,
                           floor_pixel(std::max({p[0].y, p[1].y, p[2].y})) + 2});
-  for (int y = clip.y0; y < clip.y1; ++y)
-    for (int x = clip.x0; x < clip.x1; ++x)
+  for (int y = clip.y_begin; y < clip.y_end; ++y)
+    for (int x = clip.x_begin; x < clip.x_end; ++x)
       if (reference_covers(p, x, y)) out.push_back({x, y});
   std::sort(out.begin(), out.end());
   return out;
@@ -168,19 +168,19 @@ Triangle shuffled(const Triangle& t, std::mt19937& rng) {
 // pixel of `filled` is covered once and every other pixel never.
 void expect_exactly_once(const std::vector<Triangle>& tris, PixelRect clip, PixelRect filled,
                          std::mt19937& rng, Mode mode = Mode::kPixels) {
-  const int width = clip.x1 - clip.x0, height = clip.y1 - clip.y0;
+  const int width = clip.x_end - clip.x_begin, height = clip.y_end - clip.y_begin;
   std::vector<int> count(static_cast<size_t>(width) * height, 0);
   for (const Triangle& t : tris) {
     const std::vector<Pixel> pixels = rasterized(shuffled(t, rng), clip, mode);
     ASSERT_EQ(pixels, reference_pixels(t, clip));
     for (const Pixel& p : pixels)
-      ++count[static_cast<size_t>(p.second - clip.y0) * width + (p.first - clip.x0)];
+      ++count[static_cast<size_t>(p.second - clip.y_begin) * width + (p.first - clip.x_begin)];
   }
   int errors = 0;
-  for (int y = clip.y0; y < clip.y1; ++y)
-    for (int x = clip.x0; x < clip.x1; ++x) {
+  for (int y = clip.y_begin; y < clip.y_end; ++y)
+    for (int x = clip.x_begin; x < clip.x_end; ++x) {
       const int expected = filled.contains(x, y) ? 1 : 0;
-      const int got = count[static_cast<size_t>(y - clip.y0) * width + (x - clip.x0)];
+      const int got = count[static_cast<size_t>(y - clip.y_begin) * width + (x - clip.x_begin)];
       if (got != expected && ++errors <= 5)
         ADD_FAILURE() << "pixel (" << x << ", " << y << ") covered " << got << " times";
     }
@@ -274,8 +274,8 @@ TEST(TriangleCoverage, MatchesIntegerReferenceInEveryMode) {
     // Untiled: every pixel of the whole box tested with the setup's edges.
     if (const auto setup = setup_triangle(t[0], t[1], t[2], clip)) {
       std::vector<Pixel> untiled;
-      for (int x = setup->bounds.x0; x < setup->bounds.x1; ++x)
-        for (int y = setup->bounds.y0; y < setup->bounds.y1; ++y)
+      for (int x = setup->bounds.x_begin; x < setup->bounds.x_end; ++x)
+        for (int y = setup->bounds.y_begin; y < setup->bounds.y_end; ++y)
           if (setup->covers_pixel(x, y)) untiled.push_back({x, y});
       ASSERT_EQ(untiled, expected) << "triangle " << n;
     }
@@ -517,8 +517,8 @@ TEST(TriangleRobustness, ExtremeRectanglesAndTrianglesStayInside) {
   EXPECT_FALSE(clamped);  // 40000 is beyond the guard band
   const auto big = setup_triangle({-32000, -32000}, {32000, -31000}, {-31000, 32000}, everything);
   ASSERT_TRUE(big);
-  EXPECT_GE(big->bounds.x0, -kGuardBandLimit);
-  EXPECT_LE(big->bounds.x1, kGuardBandLimit);
+  EXPECT_GE(big->bounds.x_begin, -kGuardBandLimit);
+  EXPECT_LE(big->bounds.x_end, kGuardBandLimit);
   const PixelRect small{32700, -32768, 32768, -32700};  // a corner of the band
   const auto corner = setup_triangle({-32768, -32768}, {32768, -32768}, {32768, 32768}, small);
   ASSERT_TRUE(corner);
@@ -579,7 +579,7 @@ TEST(TriangleTiles, TileTestAgreesWithCoverage) {
       int64_t covered = 0;
       rasterize_tile_pixels(*setup, tile, [&](int, int) { ++covered; });
       const PixelRect region = intersect(setup->bounds, tile_pixels(tile));
-      const int64_t area = int64_t{region.x1 - region.x0} * (region.y1 - region.y0);
+      const int64_t area = int64_t{region.x_end - region.x_begin} * (region.y_end - region.y_begin);
       switch (test_tile(*setup, tile)) {
         case RegionTest::kOutside:
           ++outside;
