@@ -3,7 +3,7 @@
 # `find_package(Candela)` work (DESIGN.md, "Build and install").
 include(CMakePackageConfigHelpers)
 
-install(TARGETS candela EXPORT CandelaTargets
+install(TARGETS candela candela-gl EXPORT CandelaTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -11,7 +11,7 @@ install(TARGETS candela EXPORT CandelaTargets
 # consumers but must be part of the export set.
 install(TARGETS candela_build_flags candela_warnings candela_sanitize EXPORT CandelaTargets)
 
-foreach(folder core raster)
+foreach(folder core raster pipeline)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${folder}
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candela
     FILES_MATCHING PATTERN "*.hpp")
@@ -29,3 +29,5 @@ install(FILES ${PROJECT_BINARY_DIR}/CandelaConfig.cmake ${PROJECT_BINARY_DIR}/Ca
 
 configure_file(${PROJECT_SOURCE_DIR}/cmake/candela.pc.in ${PROJECT_BINARY_DIR}/candela.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/candela.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/candela-gl.pc.in ${PROJECT_BINARY_DIR}/candela-gl.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/candela-gl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

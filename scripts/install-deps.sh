@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libbenchmark-dev           # tests and microbenchmarks
   libpng-dev                              # PNG read/write
   libcli11-dev                            # the candela command line
+  libgl-dev                               # Khronos GL/gl.h, the API libcandela-gl implements
+  libosmesa6-dev                          # GL/osmesa.h; Mesa is the test oracle, never linked into Candela
 )
 
 missing=()

@@ -1,12 +1,14 @@
-# libcandela: the C++ core (core/ and raster/ so far; geom/, shade/ and
-# pipeline/ join it as they land). Sources are globbed per folder so that a new
+# libcandela: the C++ core (core/, raster/, pipeline/; geom/ and shade/
+# join it as they land). Sources are globbed per folder so that a new
 # file in a stage folder is picked up without touching this list.
 file(GLOB CANDELA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 file(GLOB CANDELA_RASTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/raster/*.cpp)
+file(GLOB CANDELA_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp)
 
 # Shared, so that an installed libcandela serves programs linked with
 # `pkg-config --libs candela` without listing its private dependencies.
-add_library(candela SHARED ${CANDELA_CORE_SOURCES} ${CANDELA_RASTER_SOURCES})
+add_library(candela SHARED ${CANDELA_CORE_SOURCES} ${CANDELA_RASTER_SOURCES}
+  ${CANDELA_PIPELINE_SOURCES})
 add_library(Candela::candela ALIAS candela)
 target_include_directories(candela PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -17,3 +19,14 @@ target_link_libraries(candela PUBLIC Threads::Threads PRIVATE PNG::PNG candela_b
 # Calls inside the library need not go through the PLT.
 target_compile_options(candela PRIVATE -fno-semantic-interposition)
 set_target_properties(candela PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# libcandela-gl: the OpenGL 1.x entry points, OSMesa and GLU. Only the
+# gl*/OSMesa*/glu* functions are exported (the Khronos headers mark them
+# visibility("default")); everything else stays hidden.
+file(GLOB CANDELA_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
+add_library(candela-gl SHARED ${CANDELA_GL_SOURCES})
+add_library(Candela::candela-gl ALIAS candela-gl)
+target_link_libraries(candela-gl PUBLIC candela PRIVATE candela_build_flags)
+target_compile_options(candela-gl PRIVATE -fno-semantic-interposition)
+set_target_properties(candela-gl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -15,6 +15,11 @@ endfunction()
 
 candela_add_test_binary(core_tests core)
 candela_add_test_binary(raster_tests raster)
+candela_add_test_binary(pipeline_tests pipeline)
+candela_add_test_binary(gl_tests gl)
+if(TARGET gl_tests)
+  target_link_libraries(gl_tests PRIVATE candela-gl)
+endif()
 add_subdirectory(apps)
 
 # The installed package works for an outside program. Not in the sanitizer

@@ -1,0 +1,54 @@
+// The GL client state (spec §6.1.14, "client" attributes): vertex arrays and
+// pixel storage modes, saved by glPushClientAttrib.
+#pragma once
+
+#include <cstdint>
+
+#include "gl/gl_headers.hpp"
+#include "pipeline/vertex.hpp"
+
+namespace candela::gl {
+
+// One client-side array (glVertexPointer and friends, spec §2.8).
+struct ArrayPointer {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  GLsizei stride = 0;
+  const void* pointer = nullptr;
+};
+
+// GL_CLIENT_VERTEX_ARRAY_BIT.
+struct VertexArrayState {
+  ArrayPointer vertex;
+  ArrayPointer normal{false, 3, GL_FLOAT, 0, nullptr};
+  ArrayPointer color;
+  std::array<ArrayPointer, pipeline::kMaxTextureUnits> texcoord;
+  ArrayPointer edge_flag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
+  GLenum client_active_texture = GL_TEXTURE0;
+};
+
+// glPixelStore parameters for one direction (spec §3.6.1, table 3.1).
+struct PixelStoreModes {
+  bool swap_bytes = false;
+  bool lsb_first = false;
+  GLint row_length = 0;
+  GLint skip_rows = 0;
+  GLint skip_pixels = 0;
+  GLint alignment = 4;
+  GLint image_height = 0;
+  GLint skip_images = 0;
+};
+
+// GL_CLIENT_PIXEL_STORE_BIT.
+struct PixelStoreState {
+  PixelStoreModes pack;
+  PixelStoreModes unpack;
+};
+
+struct ClientState {
+  VertexArrayState arrays;
+  PixelStoreState pixel_store;
+};
+
+}  // namespace candela::gl

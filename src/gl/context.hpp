@@ -1,0 +1,71 @@
+// A GL context: all of its state, the framebuffer it draws into and the
+// pipeline that draws. One per OSMesaCreateContext*; reached by the entry
+// points through gl/dispatch.hpp, and by nothing else.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gl/client_state.hpp"
+#include "gl/display_list.hpp"
+#include "gl/gl_headers.hpp"
+#include "gl/server_state.hpp"
+#include "pipeline/framebuffer.hpp"
+#include "pipeline/pipeline.hpp"
+#include "pipeline/vertex.hpp"
+
+namespace candela::gl {
+
+// What the context was created with (OSMesaCreateContextAttribs).
+struct ContextConfig {
+  GLenum format = OSMESA_RGBA;
+  int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
+};
+
+// Vertices between glBegin and glEnd (spec §2.6).
+struct BeginEndState {
+  bool active = false;  // inside glBegin … glEnd
+  pipeline::Primitive primitive = pipeline::Primitive::kPoints;
+  std::vector<pipeline::VertexInput> vertices;
+};
+
+// The attribute stacks (glPushAttrib / glPushClientAttrib).
+struct AttribStackEntry {
+  GLbitfield mask = 0;
+  ServerState saved;
+};
+struct ClientAttribStackEntry {
+  GLbitfield mask = 0;
+  ClientState saved;
+};
+
+struct Context {
+  explicit Context(const ContextConfig& context_config);
+
+  ContextConfig config;
+  GLenum error = GL_NO_ERROR;
+
+  // The framebuffer: OSMesaMakeCurrent binds the caller's colour memory;
+  // the depth buffer is ours and follows its size.
+  pipeline::Framebuffer framebuffer;
+  bool made_current_before = false;  // the first MakeCurrent sets the viewport
+  pipeline::Pipeline pipeline;
+
+  ServerState state;
+  ClientState client;
+  MatrixStack modelview;
+  MatrixStack projection{{Mat4::identity()}, kMaxProjectionStackDepth};
+  std::array<MatrixStack, pipeline::kMaxTextureUnits> texture_matrices{
+      {{{Mat4::identity()}, kMaxTextureStackDepth},
+       {{Mat4::identity()}, kMaxTextureStackDepth},
+       {{Mat4::identity()}, kMaxTextureStackDepth},
+       {{Mat4::identity()}, kMaxTextureStackDepth}}};
+  GLenum active_texture = GL_TEXTURE0;
+  std::vector<AttribStackEntry> attrib_stack;
+  std::vector<ClientAttribStackEntry> client_attrib_stack;
+
+  BeginEndState begin_end;
+  DisplayListState lists;
+};
+
+}  // namespace candela::gl

@@ -1,0 +1,146 @@
+// The GL server state, grouped as glPushAttrib groups it (spec §6.1.14,
+// table 6.x "attribute" column), so glPushAttrib / glPopAttrib copy whole
+// structs. Initial values are the spec's (tables 6.5–6.32).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/mat.hpp"
+#include "core/vec.hpp"
+#include "gl/gl_headers.hpp"
+#include "pipeline/draw_state.hpp"
+#include "pipeline/vertex.hpp"
+
+namespace candela::gl {
+
+inline constexpr int kMaxModelviewStackDepth = 32;   // Mesa's MAX_MODELVIEW_STACK_DEPTH
+inline constexpr int kMaxProjectionStackDepth = 32;  // Mesa's MAX_PROJECTION_STACK_DEPTH
+inline constexpr int kMaxTextureStackDepth = 10;     // Mesa's MAX_TEXTURE_STACK_DEPTH
+inline constexpr int kMaxAttribStackDepth = 16;      // Mesa's MAX_ATTRIB_STACK_DEPTH
+inline constexpr int kMaxClientAttribStackDepth = 16;
+inline constexpr int kMaxListNesting = 64;      // Mesa's MAX_LIST_NESTING
+inline constexpr int kMaxViewportSize = 16384;  // Mesa's MAX_VIEWPORT_WIDTH/HEIGHT
+
+// GL_CURRENT_BIT: the current vertex attributes (spec §2.7).
+struct CurrentState {
+  Vec4 color{1, 1, 1, 1};
+  Vec3 normal{0, 0, 1};
+  std::array<Vec4, pipeline::kMaxTextureUnits> texcoords{
+      {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
+  bool edge_flag = true;
+  // Raster position (spec §2.13), for glRasterPos / glBitmap / glDrawPixels.
+  Vec4 raster_position{0, 0, 0, 1};
+  bool raster_position_valid = true;
+  Vec4 raster_color{1, 1, 1, 1};
+};
+
+struct MatrixStack {
+  std::vector<Mat4> matrices{Mat4::identity()};  // back() is the top; never empty
+  int max_depth = kMaxModelviewStackDepth;
+  Mat4& top() { return matrices.back(); }
+  const Mat4& top() const { return matrices.back(); }
+};
+
+// GL_TRANSFORM_BIT (matrix mode, clip planes, normalize) — the stacks
+// themselves are not pushed by glPushAttrib.
+struct TransformState {
+  GLenum matrix_mode = GL_MODELVIEW;
+  std::array<Vec4, pipeline::kMaxClipPlanes> clip_planes{};  // eye space
+  uint32_t clip_plane_enabled = 0;
+  bool normalize = false;
+  bool rescale_normal = false;
+};
+
+// GL_VIEWPORT_BIT.
+struct ViewportState {
+  int x = 0, y = 0, width = 0, height = 0;
+  double depth_near = 0.0, depth_far = 1.0;
+};
+
+// GL_POLYGON_BIT.
+struct PolygonState {
+  GLenum cull_face_mode = GL_BACK;
+  GLenum front_face = GL_CCW;
+  bool cull_face = false;
+  GLenum mode_front = GL_FILL, mode_back = GL_FILL;
+  bool smooth = false;  // GL_POLYGON_SMOOTH
+  bool stipple = false;
+  pipeline::PolygonOffset offset;
+};
+
+// GL_LINE_BIT and GL_POINT_BIT.
+struct LineState {
+  float width = 1.0f;
+  bool smooth = false;
+  bool stipple = false;
+  int stipple_factor = 1;
+  uint16_t stipple_pattern = 0xFFFF;
+};
+struct PointState {
+  float size = 1.0f;
+  bool smooth = false;
+};
+
+// GL_LIGHTING_BIT holds the shade model (lighting proper joins with the
+// lighting issue).
+struct LightingState {
+  GLenum shade_model = GL_SMOOTH;
+};
+
+// GL_DEPTH_BUFFER_BIT.
+struct DepthState {
+  bool test = false;
+  GLenum func = GL_LESS;
+  bool mask = true;
+  double clear_value = 1.0;
+};
+
+// GL_COLOR_BUFFER_BIT (blending, alpha test, logic op join with the
+// per-fragment issue).
+struct ColorBufferState {
+  std::array<bool, 4> mask{true, true, true, true};
+  Vec4 clear_value{0, 0, 0, 0};
+  GLenum draw_buffer = GL_FRONT;
+  bool dither = true;
+};
+
+// GL_SCISSOR_BIT.
+struct ScissorState {
+  bool test = false;
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+// GL_HINT_BIT.
+struct HintState {
+  GLenum perspective_correction = GL_DONT_CARE;
+  GLenum point_smooth = GL_DONT_CARE;
+  GLenum line_smooth = GL_DONT_CARE;
+  GLenum polygon_smooth = GL_DONT_CARE;
+  GLenum fog = GL_DONT_CARE;
+};
+
+// GL_PIXEL_MODE_BIT (read buffer) and the client pixel-store state.
+struct PixelState {
+  GLenum read_buffer = GL_FRONT;
+};
+
+// Everything glPushAttrib can save, in one value.
+struct ServerState {
+  CurrentState current;
+  TransformState transform;
+  ViewportState viewport;
+  PolygonState polygon;
+  std::array<uint32_t, 32> polygon_stipple_pattern{};  // GL_POLYGON_STIPPLE_BIT
+  LineState line;
+  PointState point;
+  LightingState lighting;
+  DepthState depth;
+  ColorBufferState color_buffer;
+  ScissorState scissor;
+  HintState hints;
+  PixelState pixel;
+};
+
+}  // namespace candela::gl

@@ -1,0 +1,85 @@
+// The state one draw consumes: a plain snapshot the GL front end builds
+// from its context (gl/ knows GL; pipeline/ knows only this struct). Every
+// field is a value the spec defines; the comments name the GL call that sets it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "core/mat.hpp"
+#include "core/vec.hpp"
+#include "raster/cull.hpp"
+#include "raster/depth.hpp"
+#include "raster/pixel_rect.hpp"
+
+namespace candela::pipeline {
+
+inline constexpr int kMaxClipPlanes = 6;
+
+enum class ShadeModel : uint8_t { kFlat, kSmooth };         // glShadeModel
+enum class PolygonMode : uint8_t { kPoint, kLine, kFill };  // glPolygonMode
+
+// The ten glBegin modes, with GL's enum values (GL_POINTS = 0 … GL_POLYGON = 9).
+enum class Primitive : uint8_t {
+  kPoints = 0,
+  kLines = 1,
+  kLineLoop = 2,
+  kLineStrip = 3,
+  kTriangles = 4,
+  kTriangleStrip = 5,
+  kTriangleFan = 6,
+  kQuads = 7,
+  kQuadStrip = 8,
+  kPolygon = 9,
+};
+
+struct Viewport {  // glViewport, glDepthRange
+  int x = 0, y = 0, width = 0, height = 0;
+  double depth_near = 0.0, depth_far = 1.0;
+};
+
+struct PolygonOffset {  // glPolygonOffset and the three GL_POLYGON_OFFSET_* enables
+  float factor = 0.0f, units = 0.0f;
+  bool point = false, line = false, fill = false;
+};
+
+struct LineStipple {  // glLineStipple, GL_LINE_STIPPLE
+  bool enabled = false;
+  int factor = 1;
+  uint16_t pattern = 0xFFFF;
+};
+
+struct PolygonStipple {  // glPolygonStipple, GL_POLYGON_STIPPLE
+  bool enabled = false;
+  std::array<uint32_t, 32> rows{};  // row r bit c (MSB first, as unpacked) = pixel (c, r) mod 32
+};
+
+struct DrawState {
+  // Vertex stage.
+  Mat4 modelview = Mat4::identity();
+  Mat4 projection = Mat4::identity();
+  std::array<Vec4, kMaxClipPlanes> clip_planes{};  // eye-space planes (glClipPlane)
+  uint32_t clip_plane_enabled = 0;                 // bit i: GL_CLIP_PLANEi
+
+  // Primitive assembly and rasterization.
+  Viewport viewport;
+  ShadeModel shade_model = ShadeModel::kSmooth;
+  PolygonMode polygon_mode_front = PolygonMode::kFill;
+  PolygonMode polygon_mode_back = PolygonMode::kFill;
+  raster::CullState cull;  // GL_CULL_FACE, glCullFace, glFrontFace
+  PolygonOffset polygon_offset;
+  float point_size = 1.0f;  // glPointSize
+  float line_width = 1.0f;  // glLineWidth
+  LineStipple line_stipple;
+  PolygonStipple polygon_stipple;
+
+  // Per-fragment operations (spec §4.1), in order.
+  bool scissor_enabled = false;
+  raster::PixelRect scissor;  // window coordinates
+  bool depth_test_enabled = false;
+  raster::DepthFunc depth_func = raster::DepthFunc::kLess;
+  bool depth_mask = true;
+  std::array<bool, 4> color_mask{true, true, true, true};
+};
+
+}  // namespace candela::pipeline

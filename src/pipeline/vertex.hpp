@@ -1,0 +1,42 @@
+// What the GL front end hands the pipeline per vertex, and what the vertex
+// stage hands the rest of the pipeline.
+//
+// Consumes: nothing (plain data).
+// Produces: VertexInput (object-space attributes as the GL "current" values
+// were when glVertex / glArrayElement was called) and ClipSpaceVertex (after
+// the vertex stage: clip coordinates, eye coordinates for user clip planes,
+// and the attributes to interpolate).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "core/vec.hpp"
+
+namespace candela::pipeline {
+
+inline constexpr int kMaxTextureUnits = 4;
+
+struct VertexInput {
+  Vec4 position{0, 0, 0, 1};  // object coordinates
+  Vec4 color{1, 1, 1, 1};     // primary colour, RGBA in [0,1] after GL's normalisation
+  Vec3 normal{0, 0, 1};
+  std::array<Vec4, kMaxTextureUnits> texcoords{};  // (s, t, r, q); q defaults to 1 in GL
+  bool edge_flag = true;                           // glEdgeFlag: edges starting here are boundary
+};
+
+// Interpolated attributes, flat for the rasterizer: colour (4), then texture
+// coordinates of each unit (4 each). Later stages (fog, secondary colour,
+// per-fragment lighting) extend the list.
+inline constexpr int kVaryingColor = 0;
+inline constexpr int kVaryingTexcoord0 = 4;
+inline constexpr int kVaryingCount = kVaryingTexcoord0 + 4 * kMaxTextureUnits;
+
+struct ClipSpaceVertex {
+  Vec4 position;  // clip coordinates
+  Vec4 eye;       // eye coordinates (user clip planes are tested here, spec §2.12)
+  std::array<float, kVaryingCount> varyings{};
+  bool edge_flag = true;
+};
+
+}  // namespace candela::pipeline
