@@ -1,0 +1,52 @@
+#include "gl/draw_state_builder.hpp"
+
+namespace candela::gl {
+namespace {
+
+pipeline::PolygonMode to_polygon_mode(GLenum mode) {
+  switch (mode) {
+    case GL_POINT:
+      return pipeline::PolygonMode::kPoint;
+    case GL_LINE:
+      return pipeline::PolygonMode::kLine;
+    default:
+      return pipeline::PolygonMode::kFill;
+  }
+}
+
+}  // namespace
+
+pipeline::DrawState make_draw_state(const Context& context) {
+  const ServerState& s = context.state;
+  pipeline::DrawState d;
+  d.modelview = context.modelview.top();
+  d.projection = context.projection.top();
+  d.clip_planes = s.transform.clip_planes;
+  d.clip_plane_enabled = s.transform.clip_plane_enabled;
+
+  d.viewport = {s.viewport.x,      s.viewport.y,          s.viewport.width,
+                s.viewport.height, s.viewport.depth_near, s.viewport.depth_far};
+  d.shade_model = s.lighting.shade_model == GL_FLAT ? pipeline::ShadeModel::kFlat
+                                                    : pipeline::ShadeModel::kSmooth;
+  d.polygon_mode_front = to_polygon_mode(s.polygon.mode_front);
+  d.polygon_mode_back = to_polygon_mode(s.polygon.mode_back);
+  d.cull.enabled = s.polygon.cull_face;
+  d.cull.mode = static_cast<raster::CullFace>(s.polygon.cull_face_mode);
+  d.cull.front_face = static_cast<raster::FrontFace>(s.polygon.front_face);
+  d.polygon_offset = s.polygon.offset;
+  d.point_size = s.point.size;
+  d.line_width = s.line.width;
+  d.line_stipple = {s.line.stipple, s.line.stipple_factor, s.line.stipple_pattern};
+  d.polygon_stipple = {s.polygon.stipple, s.polygon_stipple_pattern};
+
+  d.scissor_enabled = s.scissor.test;
+  d.scissor = {s.scissor.x, s.scissor.y, s.scissor.x + s.scissor.width,
+               s.scissor.y + s.scissor.height};
+  d.depth_test_enabled = s.depth.test && context.framebuffer.depth.bits > 0;
+  d.depth_func = raster::depth_func_from_gl(s.depth.func).value_or(raster::DepthFunc::kLess);
+  d.depth_mask = s.depth.mask;
+  d.color_mask = s.color_buffer.mask;
+  return d;
+}
+
+}  // namespace candela::gl
