@@ -21,6 +21,7 @@ if(TARGET gl_tests)
   target_link_libraries(gl_tests PRIVATE candela-gl)
 endif()
 add_subdirectory(apps)
+add_subdirectory(conformance)
 
 # The installed package works for an outside program. Not in the sanitizer
 # build: the consumer is an ordinary, uninstrumented program.
