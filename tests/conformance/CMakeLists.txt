@@ -45,7 +45,8 @@ add_library(conformance_harness_mesa STATIC ${harness_sources})
 add_library(conformance_harness_candela STATIC ${harness_sources})
 foreach(side mesa candela)
   target_include_directories(conformance_harness_${side} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/programs)
-  target_link_libraries(conformance_harness_${side} PUBLIC PNG::PNG PRIVATE conformance_c_warnings)
+  target_link_libraries(conformance_harness_${side} PUBLIC PNG::PNG Threads::Threads
+                        PRIVATE conformance_c_warnings)
 endforeach()
 # Mesa's side is never instrumented (llvmpipe under ASan only reports Mesa's
 # own leaks); Candela's side carries the sanitizer flags of the build.
@@ -82,6 +83,9 @@ foreach(source ${conformance_programs})
 
   add_executable(${name}_mesa ${source})
   target_link_libraries(${name}_mesa PRIVATE conformance_harness_mesa conformance_c_warnings m)
+  # Lets a program work around a known Mesa bug on the oracle side only
+  # (each use says which bug and why the workaround keeps the test honest).
+  target_compile_definitions(${name}_mesa PRIVATE CONFORMANCE_ORACLE_IS_MESA=1)
   add_executable(${name}_candela ${source})
   target_link_libraries(${name}_candela PRIVATE conformance_harness_candela conformance_c_warnings
                         candela_sanitize m)
