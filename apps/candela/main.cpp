@@ -1,16 +1,46 @@
-// The candela command line (DESIGN.md, "Command line").
+// The candela command line (DESIGN.md, "Command line"): parses with CLI11,
+// runs the chosen subcommand, and maps every failure onto the exit codes
+// 0 success, 2 bad usage or bad input, 1 internal error.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 
-int main(int argc, char** argv) {
+#include "cli_output.hpp"
+#include "commands.hpp"
+
+namespace {
+
+int run(int argc, char** argv) {
+  using namespace candela::cli;
   CLI::App app{"Candela: a software renderer for the classic graphics pipeline", "candela"};
   app.require_subcommand(1);
-  app.add_subcommand("render", "render the built-in default scene");
+  RunCommand render = add_render_command(app);
+  RunCommand explain = add_explain_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help) == 0 ? kExitSuccess : kExitUsage;
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help) == 0 ? kExitSuccess : kExitUsage;
   } catch (const CLI::ParseError& error) {
-    int code = app.exit(error);
-    return code == 0 ? 0 : 2;
+    // help() of the main app delegates to the subcommand the user reached,
+    // so the usage shown fits the mistake.
+    std::fprintf(stderr, "candela: error: %s\n%s", error.what(), app.help().c_str());
+    return kExitUsage;
   }
-  return 0;
+  if (app.got_subcommand("render")) return render();
+  return explain();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "candela: internal error: %s\n", error.what());
+  } catch (...) {
+    std::fprintf(stderr, "candela: internal error\n");
+  }
+  return candela::cli::kExitInternalError;
 }
