@@ -25,7 +25,11 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     // help() of the main app delegates to the subcommand the user reached,
     // so the usage shown fits the mistake.
-    std::fprintf(stderr, "candela: error: %s\n%s", error.what(), app.help().c_str());
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-')
+      std::fprintf(stderr, "candela: error: unknown command '%s'\n", argv[1]);
+    else
+      std::fprintf(stderr, "candela: error: %s\n", error.what());
+    std::fprintf(stderr, "%s", app.help().c_str());
     return kExitUsage;
   }
   if (app.got_subcommand("render")) return render();
