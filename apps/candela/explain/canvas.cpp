@@ -5,22 +5,23 @@
 #include <string>
 
 #include "explain/font.hpp"
+#include "raster/bresenham.hpp"
+#include "raster/wu_line.hpp"
 
 namespace candela::explain {
 namespace {
 
-// PLACEHOLDER until raster/bresenham and raster/wu_line land on main: a
-// plain stepper, replaced by Candela's own line algorithms.
-template <class Plot>
-void step_line(Vec2 from, Vec2 to, Plot&& plot) {
-  float dx = to.x - from.x, dy = to.y - from.y;
-  int steps = static_cast<int>(std::ceil(std::max(std::fabs(dx), std::fabs(dy))));
-  if (!(steps >= 0) || steps > 1 << 16) return;
-  for (int i = 0; i <= steps; ++i) {
-    float t = steps == 0 ? 0.0f : static_cast<float>(i) / static_cast<float>(steps);
-    plot(static_cast<int>(std::floor(from.x + t * dx)),
-         static_cast<int>(std::floor(from.y + t * dy)), 1.0f);
-  }
+// Lines may reach a little outside the image (thick brushes); the walk is
+// bounded to this margin so off-canvas lines cost nothing.
+constexpr int kBrushMargin = 16;
+
+// Float diagram coordinates to the pixel containing them, clamped far
+// outside any canvas so the int conversion is defined for every finite input.
+Vec2i pixel_of(Vec2 p) {
+  auto to_int = [](float v) {
+    return static_cast<int32_t>(std::clamp(std::floor(v), -1e8f, 1e8f));
+  };
+  return {to_int(p.x), to_int(p.y)};
 }
 
 bool finite(Vec2 p) {
@@ -68,12 +69,16 @@ void Canvas::brush(int x, int y, Rgba8 color, int thickness) {
 
 void Canvas::line(Vec2 from, Vec2 to, Rgba8 color, int thickness) {
   if (!finite(from) || !finite(to)) return;
-  step_line(from, to, [&](int x, int y, float) { brush(x, y, color, std::max(thickness, 1)); });
+  thickness = std::clamp(thickness, 1, kBrushMargin);
+  raster::PixelBounds bounds{-kBrushMargin, -kBrushMargin, width() + kBrushMargin,
+                             height() + kBrushMargin};
+  raster::draw_line_bresenham(pixel_of(from), pixel_of(to), bounds,
+                              [&](int32_t x, int32_t y) { brush(x, y, color, thickness); });
 }
 
 void Canvas::smooth_line(Vec2 from, Vec2 to, Rgba8 color) {
-  if (!finite(from) || !finite(to)) return;
-  step_line(from, to, [&](int x, int y, float coverage) { blend(x, y, color, coverage); });
+  raster::draw_line_wu(from, to, raster::pixel_bounds_of_size(width(), height()),
+                       [&](int32_t x, int32_t y, float coverage) { blend(x, y, color, coverage); });
 }
 
 void Canvas::dashed_line(Vec2 from, Vec2 to, Rgba8 color, int thickness, float dash, float gap) {
@@ -216,14 +221,14 @@ void draw_grid(Canvas& canvas, const GridView& grid, int label_every) {
   if (label_every <= 0) return;
   for (int i = 0; i < grid.columns; i += label_every)
     canvas.text(grid.left + i * grid.cell + grid.cell / 2, grid.top + grid.height() + 4,
-                std::to_string(i), colors::kMuted, 1, Align::kCenter);
+                std::to_string(grid.first_x + i), colors::kMuted, 1, Align::kCenter);
   for (int j = 0; j < grid.rows; j += label_every)
     canvas.text(grid.left - 4, grid.top + (grid.rows - 1 - j) * grid.cell + grid.cell / 2 - 3,
-                std::to_string(j), colors::kMuted, 1, Align::kRight);
+                std::to_string(grid.first_y + j), colors::kMuted, 1, Align::kRight);
 }
 
 void fill_cell(Canvas& canvas, const GridView& grid, int x, int y, Rgba8 color, int inset) {
-  if (x < 0 || y < 0 || x >= grid.columns || y >= grid.rows) return;
+  if (!grid.contains(x, y)) return;
   Vec2i corner = grid.cell_corner(x, y);
   canvas.fill_rect(corner.x + inset, corner.y + inset, grid.cell - 2 * inset + 1,
                    grid.cell - 2 * inset + 1, color);

@@ -50,9 +50,10 @@ class Canvas {
   void fill_rect(int x, int y, int width, int height, Rgba8 color);
   void stroke_rect(int x, int y, int width, int height, Rgba8 color, int thickness = 1);
 
-  // Aliased line stepped by Bresenham, `thickness` pixels wide (a square brush).
+  // Aliased line between the pixels containing `from` and `to`, stepped by
+  // raster/bresenham, `thickness` pixels wide (a square brush).
   void line(Vec2 from, Vec2 to, Rgba8 color, int thickness = 1);
-  // Antialiased one-pixel line stepped by Wu's algorithm.
+  // Antialiased one-pixel line stepped by raster/wu_line (pixel centres at +0.5).
   void smooth_line(Vec2 from, Vec2 to, Rgba8 color);
   void dashed_line(Vec2 from, Vec2 to, Rgba8 color, int thickness = 1, float dash = 6,
                    float gap = 4);
@@ -86,19 +87,31 @@ class Canvas {
 
 // Maps a window-coordinate pixel grid (x right, y up, cells of `cell`
 // diagram pixels) onto a canvas area whose top-left corner is (left, top).
+// Column 0 shows window pixel x = first_x, row 0 (the bottom) y = first_y.
 struct GridView {
   int left = 0, top = 0;
   int columns = 1, rows = 1;
   int cell = 16;
+  int first_x = 0, first_y = 0;
 
   // Diagram position of window point (x, y).
   Vec2 to_canvas(Vec2 window) const {
-    return {
-        static_cast<float>(left) + window.x * static_cast<float>(cell),
-        static_cast<float>(top) + (static_cast<float>(rows) - window.y) * static_cast<float>(cell)};
+    return {static_cast<float>(left) +
+                (window.x - static_cast<float>(first_x)) * static_cast<float>(cell),
+            static_cast<float>(top) +
+                (static_cast<float>(rows + first_y) - window.y) * static_cast<float>(cell)};
   }
-  // Top-left diagram corner of the cell of pixel (x, y).
-  Vec2i cell_corner(int x, int y) const { return {left + x * cell, top + (rows - 1 - y) * cell}; }
+  // Diagram position of the centre of window pixel (x, y).
+  Vec2 centre(int x, int y) const {
+    return to_canvas({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
+  }
+  // Top-left diagram corner of the cell of window pixel (x, y).
+  Vec2i cell_corner(int x, int y) const {
+    return {left + (x - first_x) * cell, top + (rows - 1 - (y - first_y)) * cell};
+  }
+  bool contains(int x, int y) const {
+    return x >= first_x && y >= first_y && x < first_x + columns && y < first_y + rows;
+  }
   int width() const { return columns * cell; }
   int height() const { return rows * cell; }
 };

@@ -30,6 +30,7 @@ struct ExplainPage {
 std::span<const ExplainPage> explain_pages();
 
 // The pages, one file each (explain/explain_<name>.cpp).
+DrawPage declare_bresenham(CLI::App& command);
 DrawPage declare_font(CLI::App& command);
 
 }  // namespace candela::explain
