@@ -92,6 +92,14 @@ TableSize draw_table(Canvas& canvas, int x, int y, const Table& table, int scale
   return size;
 }
 
+void draw_label(Canvas& canvas, int x, int y, std::string_view text, Rgba8 ink, Rgba8 background,
+                Align align) {
+  int width = Canvas::text_width(text, 1), height = Canvas::text_height(text, 1);
+  int left = align == Align::kLeft ? x : align == Align::kCenter ? x - width / 2 : x - width;
+  canvas.fill_rect(left - 2, y - 2, width + 4, height + 3, background);
+  canvas.text(x, y, text, ink, 1, align);
+}
+
 int draw_legend(Canvas& canvas, int x, int y, const std::vector<LegendEntry>& entries) {
   int start = x;
   for (const LegendEntry& entry : entries) {

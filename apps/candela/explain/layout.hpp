@@ -36,6 +36,10 @@ TableSize measure_table(const Table& table, int scale = 1, int max_rows = 1 << 2
 TableSize draw_table(Canvas& canvas, int x, int y, const Table& table, int scale = 1,
                      int max_rows = 1 << 20);
 
+// Text on a filled box (for labels over busy diagrams); align as Canvas::text.
+void draw_label(Canvas& canvas, int x, int y, std::string_view text, Rgba8 ink, Rgba8 background,
+                Align align = Align::kLeft);
+
 struct LegendEntry {
   Rgba8 color;
   std::string label;

@@ -8,8 +8,15 @@ std::span<const ExplainPage> explain_pages() {
   static constexpr std::array kPages = {
       ExplainPage{"bresenham", "Bresenham's line: chosen pixels and the decision variable per step",
                   "candela explain bresenham 2 9 12 1 -o bresenham.png", declare_bresenham},
+      ExplainPage{"cohen-sutherland",
+                  "Cohen-Sutherland clipping: outcodes, regions and each subdivision step",
+                  "candela explain cohen-sutherland 0 5 16 7 --window 4,3,12,9",
+                  declare_cohen_sutherland},
       ExplainPage{"font", "the diagram font: every printable ASCII glyph at scales 1, 2 and 3",
                   "candela explain font -o font.png", declare_font},
+      ExplainPage{"liang-barsky",
+                  "Liang-Barsky clipping: p, q and t per window edge on the parameter line",
+                  "candela explain liang-barsky 0 5 16 7 --window 4,3,12,9", declare_liang_barsky},
   };
   return kPages;
 }

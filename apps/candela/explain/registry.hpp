@@ -31,6 +31,8 @@ std::span<const ExplainPage> explain_pages();
 
 // The pages, one file each (explain/explain_<name>.cpp).
 DrawPage declare_bresenham(CLI::App& command);
+DrawPage declare_cohen_sutherland(CLI::App& command);
 DrawPage declare_font(CLI::App& command);
+DrawPage declare_liang_barsky(CLI::App& command);
 
 }  // namespace candela::explain
