@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "explain/font.hpp"
 #include "raster/bresenham.hpp"
+#include "raster/polygon_fill.hpp"
 #include "raster/wu_line.hpp"
 
 namespace candela::explain {
@@ -136,8 +138,10 @@ void Canvas::ring(Vec2 centre, float radius, Rgba8 color, float thickness) {
 }
 
 void Canvas::fill_polygon(std::span<const Vec2> points, Rgba8 color, float opacity) {
-  // PLACEHOLDER until raster/polygon_fill lands: a per-pixel-centre even-odd
-  // test over the bounding box.
+  // Scan-converted by raster/polygon_fill at kSubsamples × kSubsamples per
+  // pixel, over the polygon's bounding box; the count of covered subsamples
+  // is the pixel's coverage.
+  constexpr int kSubsamples = 4;
   if (points.size() < 3) return;
   float min_x = points[0].x, max_x = points[0].x, min_y = points[0].y, max_y = points[0].y;
   for (Vec2 p : points) {
@@ -146,20 +150,31 @@ void Canvas::fill_polygon(std::span<const Vec2> points, Rgba8 color, float opaci
     min_y = std::min(min_y, p.y), max_y = std::max(max_y, p.y);
   }
   int x0 = std::max(0, static_cast<int>(std::floor(min_x)));
-  int x1 = std::min(width() - 1, static_cast<int>(std::ceil(max_x)));
   int y0 = std::max(0, static_cast<int>(std::floor(min_y)));
-  int y1 = std::min(height() - 1, static_cast<int>(std::ceil(max_y)));
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      float px = static_cast<float>(x) + 0.5f, py = static_cast<float>(y) + 0.5f;
-      bool inside = false;
-      for (size_t i = 0, j = points.size() - 1; i < points.size(); j = i++) {
-        Vec2 a = points[i], b = points[j];
-        if ((a.y > py) != (b.y > py) && px < a.x + (py - a.y) * (b.x - a.x) / (b.y - a.y))
-          inside = !inside;
-      }
-      if (inside) blend(x, y, color, opacity);
-    }
+  int x1 = std::min(width(), static_cast<int>(std::ceil(max_x)) + 1);
+  int y1 = std::min(height(), static_cast<int>(std::ceil(max_y)) + 1);
+  if (x0 >= x1 || y0 >= y1) return;
+  int box_width = x1 - x0;
+  std::vector<Vec2> scaled;
+  scaled.reserve(points.size());
+  for (Vec2 p : points)
+    scaled.push_back({(p.x - static_cast<float>(x0)) * kSubsamples,
+                      (p.y - static_cast<float>(y0)) * kSubsamples});
+  raster::PixelRect rect{0, 0, box_width * kSubsamples, (y1 - y0) * kSubsamples};
+  std::vector<int> covered(static_cast<size_t>(box_width) * static_cast<size_t>(y1 - y0), 0);
+  auto cell = [&](int x, int y) -> int& {
+    return covered[static_cast<size_t>(y) * static_cast<size_t>(box_width) +
+                   static_cast<size_t>(x)];
+  };
+  raster::fill_polygon(std::span<const Vec2>(scaled), raster::FillRule::kEvenOdd, rect,
+                       [&](int y, int x_begin, int x_end) {
+                         for (int x = x_begin; x < x_end; ++x)
+                           ++cell(x / kSubsamples, y / kSubsamples);
+                       });
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (int count = cell(x - x0, y - y0); count > 0)
+        blend(x, y, color, opacity * static_cast<float>(count) / (kSubsamples * kSubsamples));
 }
 
 void Canvas::stroke_polygon(std::span<const Vec2> points, Rgba8 color, int thickness) {

@@ -64,7 +64,8 @@ class Canvas {
   void disc(Vec2 centre, float radius, Rgba8 color);
   void ring(Vec2 centre, float radius, Rgba8 color, float thickness = 1);
 
-  // Filled polygon (even-odd), with `opacity` in [0, 1] for overlays.
+  // Filled polygon (even-odd, antialiased by 4×4 subsamples through
+  // raster/polygon_fill), with `opacity` in [0, 1] for overlays.
   void fill_polygon(std::span<const Vec2> points, Rgba8 color, float opacity = 1);
   void stroke_polygon(std::span<const Vec2> points, Rgba8 color, int thickness = 1);
 

@@ -17,6 +17,10 @@ std::span<const ExplainPage> explain_pages() {
       ExplainPage{"liang-barsky",
                   "Liang-Barsky clipping: p, q and t per window edge on the parameter line",
                   "candela explain liang-barsky 0 5 16 7 --window 4,3,12,9", declare_liang_barsky},
+      ExplainPage{"sutherland-hodgman",
+                  "Sutherland-Hodgman polygon clipping: the polygon after each window edge",
+                  "candela explain sutherland-hodgman --polygon 1,1,15,2,8,12 --window 4,3,12,9",
+                  declare_sutherland_hodgman},
   };
   return kPages;
 }
