@@ -25,6 +25,9 @@ std::span<const ExplainPage> explain_pages() {
                   "Sutherland-Hodgman polygon clipping: the polygon after each window edge",
                   "candela explain sutherland-hodgman --polygon 1,1,15,2,8,12 --window 4,3,12,9",
                   declare_sutherland_hodgman},
+      ExplainPage{"zbuffer-vs-painter",
+                  "z-buffer vs painter's algorithm on cyclic and interpenetrating polygons",
+                  "candela explain zbuffer-vs-painter -o hidden.png", declare_zbuffer_vs_painter},
   };
   return kPages;
 }

@@ -36,5 +36,6 @@ DrawPage declare_font(CLI::App& command);
 DrawPage declare_liang_barsky(CLI::App& command);
 DrawPage declare_scan_conversion(CLI::App& command);
 DrawPage declare_sutherland_hodgman(CLI::App& command);
+DrawPage declare_zbuffer_vs_painter(CLI::App& command);
 
 }  // namespace candela::explain
