@@ -64,7 +64,7 @@ void lines_panel(Canvas& canvas, int x, int y) {
                                 "Bresenham (aliased) vs Wu (antialiased), pixels enlarged 4x");
   constexpr int kSize = 64, kZoom = 4;
   ImageRgba8 aliased(kSize, kSize, colors::kWhite), smooth(kSize, kSize, colors::kWhite);
-  raster::PixelBounds bounds = raster::pixel_bounds_of_size(kSize, kSize);
+  raster::PixelRect bounds = raster::pixel_rect_of_size(kSize, kSize);
   for (int i = 0; i < 9; ++i) {
     double angle = 0.18 * i;
     Vec2i end{2 + static_cast<int>(58 * std::cos(angle)),

@@ -72,14 +72,14 @@ void Canvas::brush(int x, int y, Rgba8 color, int thickness) {
 void Canvas::line(Vec2 from, Vec2 to, Rgba8 color, int thickness) {
   if (!finite(from) || !finite(to)) return;
   thickness = std::clamp(thickness, 1, kBrushMargin);
-  raster::PixelBounds bounds{-kBrushMargin, -kBrushMargin, width() + kBrushMargin,
-                             height() + kBrushMargin};
+  raster::PixelRect bounds{-kBrushMargin, -kBrushMargin, width() + kBrushMargin,
+                           height() + kBrushMargin};
   raster::draw_line_bresenham(pixel_of(from), pixel_of(to), bounds,
                               [&](int32_t x, int32_t y) { brush(x, y, color, thickness); });
 }
 
 void Canvas::smooth_line(Vec2 from, Vec2 to, Rgba8 color) {
-  raster::draw_line_wu(from, to, raster::pixel_bounds_of_size(width(), height()),
+  raster::draw_line_wu(from, to, raster::pixel_rect_of_size(width(), height()),
                        [&](int32_t x, int32_t y, float coverage) { blend(x, y, color, coverage); });
 }
 
