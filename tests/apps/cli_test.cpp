@@ -182,6 +182,23 @@ TEST_P(CliPageTest, BadArgumentsExitTwoAndLeaveNoFile) {
   EXPECT_FALSE(fs::exists(output));
 }
 
+TEST_F(CliTest, SegmentEndpointsComeAllFourOrNone) {
+  for (const char* page : {"bresenham", "cohen-sutherland", "liang-barsky"}) {
+    for (std::vector<std::string> partial : {std::vector<std::string>{"1", "2"}, {"1", "2", "3"}}) {
+      fs::path output = path("partial.png");
+      std::vector<std::string> args{"explain", page};
+      args.insert(args.end(), partial.begin(), partial.end());
+      args.insert(args.end(), {"-o", output.string()});
+      CliRun bad = run(args);
+      EXPECT_EQ(bad.exit_code, 2) << page << ": " << bad.err;
+      EXPECT_TRUE(contains(bad.err, "requires")) << bad.err;
+      EXPECT_FALSE(fs::exists(output));
+    }
+    CliRun good = run({"explain", page, "3", "4", "10", "6", "-o", path("whole.png").string()});
+    EXPECT_EQ(good.exit_code, 0) << page << ": " << good.err;
+  }
+}
+
 std::string page_test_name(const ::testing::TestParamInfo<std::string>& param) {
   std::string name = param.param;
   for (char& c : name)

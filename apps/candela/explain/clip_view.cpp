@@ -17,10 +17,18 @@ bool reasonable(float v) {
 }  // namespace
 
 void declare_clip_args(CLI::App& command, ClipArgs& args) {
-  command.add_option("X0", args.x0, "segment start x")->capture_default_str();
-  command.add_option("Y0", args.y0, "segment start y")->capture_default_str();
-  command.add_option("X1", args.x1, "segment end x")->capture_default_str();
-  command.add_option("Y1", args.y1, "segment end y")->capture_default_str();
+  CLI::Option* x0_option =
+      command.add_option("X0", args.x0, "segment start x")->capture_default_str();
+  CLI::Option* y0_option =
+      command.add_option("Y0", args.y0, "segment start y")->capture_default_str();
+  CLI::Option* x1_option =
+      command.add_option("X1", args.x1, "segment end x")->capture_default_str();
+  CLI::Option* y1_option =
+      command.add_option("Y1", args.y1, "segment end y")->capture_default_str();
+  // The endpoints come all four or not at all (then the defaults draw).
+  for (CLI::Option* option : {x0_option, y0_option, x1_option, y1_option})
+    for (CLI::Option* other : {x0_option, y0_option, x1_option, y1_option})
+      if (option != other) option->needs(other);
   command.add_option("--window", args.window, "clip window XMIN,YMIN,XMAX,YMAX")
       ->expected(4)
       ->delimiter(',')

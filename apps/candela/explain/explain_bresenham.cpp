@@ -134,10 +134,16 @@ Result<ImageRgba8> draw_bresenham(const BresenhamArgs& args) {
 
 DrawPage declare_bresenham(CLI::App& command) {
   auto args = std::make_shared<BresenhamArgs>();
-  command.add_option("X0", args->x0, "start pixel x")->capture_default_str();
-  command.add_option("Y0", args->y0, "start pixel y")->capture_default_str();
-  command.add_option("X1", args->x1, "end pixel x")->capture_default_str();
-  command.add_option("Y1", args->y1, "end pixel y")->capture_default_str();
+  CLI::Option* x0_option =
+      command.add_option("X0", args->x0, "start pixel x")->capture_default_str();
+  CLI::Option* y0_option =
+      command.add_option("Y0", args->y0, "start pixel y")->capture_default_str();
+  CLI::Option* x1_option = command.add_option("X1", args->x1, "end pixel x")->capture_default_str();
+  CLI::Option* y1_option = command.add_option("Y1", args->y1, "end pixel y")->capture_default_str();
+  // The endpoints come all four or not at all (then the defaults draw).
+  for (CLI::Option* option : {x0_option, y0_option, x1_option, y1_option})
+    for (CLI::Option* other : {x0_option, y0_option, x1_option, y1_option})
+      if (option != other) option->needs(other);
   return [args] { return draw_bresenham(*args); };
 }
 
