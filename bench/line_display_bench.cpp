@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "json_lines.hpp"
 #include "raster/bresenham.hpp"
 #include "raster/display.hpp"
 #include "raster/wu_line.hpp"
@@ -18,9 +19,7 @@ using candela::Vec2i;
 using Clock = std::chrono::steady_clock;
 
 void report(const char* bench, const char* metric, double value, const char* unit) {
-  std::printf(R"({"bench": "%s", "impl": "candela", "metric": "%s", "value": %.3f, "unit": "%s"})"
-              "\n",
-              bench, metric, value, unit);
+  candela::bench::print_json_line(bench, "candela", metric, value, unit);
 }
 
 double seconds_since(Clock::time_point start) {

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "json_lines.hpp"
 #include "raster/triangle.hpp"
 
 namespace {
@@ -208,4 +209,6 @@ BENCHMARK(BM_LargeTriangleSpanBarycentrics);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return candela::bench::run_benchmarks_as_json_lines(argc, argv, "candela");
+}
