@@ -35,9 +35,11 @@ int main(int argc, char** argv) {
     glDepthMask(GL_TRUE);
   }
   glBegin(GL_QUADS);
-  glColor3f(0.2f, 1, 0.2f); /* a flat surface at z = 0 */
-  glVertex3f(-0.4f, -0.6f, 0), glVertex3f(0.9f, -0.6f, 0), glVertex3f(0.9f, 0.6f, 0),
-      glVertex3f(-0.4f, 0.6f, 0);
+  /* a flat surface at z = -0.04 (depth 0.48): clear of the 0.5 clear depth,
+   * so no pixel depends on how a tie rounds */
+  glColor3f(0.2f, 1, 0.2f);
+  glVertex3f(-0.4f, -0.6f, -0.04f), glVertex3f(0.9f, -0.6f, -0.04f), glVertex3f(0.9f, 0.6f, -0.04f),
+      glVertex3f(-0.4f, 0.6f, -0.04f);
   glEnd();
   bar(0.0f, 0.8f, 0.7f, 0.3f, 0.3f, 1);
   return harness_finish(&h);

@@ -1,9 +1,11 @@
-/* glPolygonOffset with GL_POLYGON_OFFSET_FILL / _LINE / _POINT: coplanar and
- * sloped surfaces drawn twice; without offset the second loses or ties
- * depending on rounding, with offset (factor for the slope, units for the
- * depth resolution) it wins cleanly. Offset lines over a filled surface. */
+/* glPolygonOffset with GL_POLYGON_OFFSET_FILL / _LINE: a sloped surface
+ * drawn twice (the second time as a triangle on the same plane), the second
+ * pulled forward (factor and units, or the slope factor alone) or pushed
+ * back, and offset lines over the filled surface. Without an offset the
+ * coplanar draw ties, and how ties round is free (the quad and the triangle
+ * split the plane differently), so there is no "none" case. */
 // conformance-class: filled
-// conformance-case: 64x64 none
+// conformance-case: 64x64 factor
 // conformance-case: 64x64 fill
 // conformance-case: 128x96 fill
 // conformance-case: 128x96 negative
@@ -30,6 +32,9 @@ int main(int argc, char** argv) {
   if (harness_variant(&h, "fill")) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(-1, -1); /* pulls the second copy forward */
+  } else if (harness_variant(&h, "factor")) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-2, 0); /* the slope alone pulls it forward */
   } else if (harness_variant(&h, "negative")) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2, 4); /* pushes it back: hidden */

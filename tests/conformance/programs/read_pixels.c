@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   harness_parse(&h, argc, argv);
   harness_begin(&h);
   out = harness_open_text(&h);
-  glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+  glClearColor(0.1f, 0.2f, 0.3f, 0.8f); /* sums below 1: LUMINANCE does not clamp */
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glOrtho(0, h.width, 0, h.height, -1, 1);
@@ -79,11 +79,11 @@ int main(int argc, char** argv) {
   /* flat-coloured cells with exactly representable colours and depths */
   glColor4f(1, 0, 0, 1);
   glRectf(0, 0, 3, 2);
-  glColor4ub(0, 255, 51, 102);
+  glColor4ub(0, 128, 51, 102);
   glBegin(GL_QUADS);
   glVertex3f(3, 0, 0.5f), glVertex3f(6, 0, 0.5f), glVertex3f(6, 3, 0.5f), glVertex3f(3, 3, 0.5f);
   glEnd();
-  glColor4ub(17, 34, 255, 0);
+  glColor4ub(17, 34, 85, 0);
   glBegin(GL_QUADS);
   glVertex3f(0, 2, -0.5f), glVertex3f(3, 2, -0.5f), glVertex3f(3, 5, -0.5f),
       glVertex3f(0, 5, -0.5f);
