@@ -1,6 +1,7 @@
 #include "pipeline/framebuffer.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -37,17 +38,17 @@ unsigned char* pixel_address(const ColorTarget& target, int x, int y) {
   return static_cast<unsigned char*>(target.pixels) + offset;
 }
 
-// RGB565 channel quantisation, rounding to nearest (as Mesa's packers).
+// RGB565 channel quantisation, rounding to nearest even (as llvmpipe).
 uint16_t pack_565(Vec4 c) {
-  auto q = [](float v, int max) {
-    return static_cast<uint16_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * static_cast<float>(max)));
-  };
-  return static_cast<uint16_t>((q(c.x, 31) << 11) | (q(c.y, 63) << 5) | q(c.z, 31));
+  return static_cast<uint16_t>((float_to_unorm(c.x, 5) << 11) | (float_to_unorm(c.y, 6) << 5) |
+                               float_to_unorm(c.z, 5));
 }
 
 void write_color(const ColorTarget& target, int x, int y, Vec4 c, const std::array<bool, 4>& mask) {
   unsigned char* p = pixel_address(target, x, y);
-  Rgba8 v = to_rgba8(c);
+  const Rgba8 v{
+      static_cast<uint8_t>(float_to_unorm(c.x, 8)), static_cast<uint8_t>(float_to_unorm(c.y, 8)),
+      static_cast<uint8_t>(float_to_unorm(c.z, 8)), static_cast<uint8_t>(float_to_unorm(c.w, 8))};
   auto put = [&](int byte, uint8_t value, int channel) {
     if (mask[static_cast<size_t>(channel)]) p[byte] = value;
   };
@@ -90,7 +91,107 @@ uint32_t depth_max(int bits) {
   return bits >= 32 ? 0xFFFFFFFFu : (1u << bits) - 1u;
 }
 
+// Byte offsets of R, G, B, A in a pixel of an 8-bit-per-channel format
+// (-1: the channel is not stored).
+struct ByteLayout {
+  int r, g, b, a, size;
+};
+
+constexpr ByteLayout byte_layout(ColorFormat format) {
+  switch (format) {
+    case ColorFormat::kRgba8:
+      return {0, 1, 2, 3, 4};
+    case ColorFormat::kBgra8:
+      return {2, 1, 0, 3, 4};
+    case ColorFormat::kArgb8:
+      return {1, 2, 3, 0, 4};
+    case ColorFormat::kRgb8:
+      return {0, 1, 2, -1, 3};
+    case ColorFormat::kBgr8:
+      return {2, 1, 0, -1, 3};
+    default:
+      return {0, 1, 2, 3, 4};
+  }
+}
+
+template <ColorFormat kFormat, bool kAllChannels>
+void store_pixel(unsigned char* p, const SpanColors& c, int i, const std::array<bool, 4>& mask) {
+  if constexpr (kFormat == ColorFormat::kRgbaFloat) {
+    const float values[4] = {c.r[i], c.g[i], c.b[i], c.a[i]};
+    for (int k = 0; k < 4; ++k)
+      if (kAllChannels || mask[static_cast<size_t>(k)]) std::memcpy(p + 4 * k, &values[k], 4);
+  } else if constexpr (kFormat == ColorFormat::kRgb565) {
+    const auto value =
+        static_cast<uint16_t>((float_to_unorm(c.r[i], 5) << 11) | (float_to_unorm(c.g[i], 6) << 5) |
+                              float_to_unorm(c.b[i], 5));
+    if constexpr (kAllChannels) {
+      std::memcpy(p, &value, 2);
+    } else {
+      uint16_t old_value;
+      std::memcpy(&old_value, p, 2);
+      const auto keep = static_cast<uint16_t>((mask[0] ? 0 : 0xF800) | (mask[1] ? 0 : 0x07E0) |
+                                              (mask[2] ? 0 : 0x001F));
+      const auto merged = static_cast<uint16_t>((old_value & keep) | (value & ~keep));
+      std::memcpy(p, &merged, 2);
+    }
+  } else {
+    constexpr ByteLayout layout = byte_layout(kFormat);
+    const float channel[4] = {c.r[i], c.g[i], c.b[i], c.a[i]};
+    const int offset[4] = {layout.r, layout.g, layout.b, layout.a};
+    for (int k = 0; k < 4; ++k)
+      if (offset[k] >= 0 && (kAllChannels || mask[static_cast<size_t>(k)]))
+        p[offset[k]] = static_cast<unsigned char>(float_to_unorm(channel[k], 8));
+  }
+}
+
+template <ColorFormat kFormat, bool kAllChannels>
+void write_span(const ColorTarget& target, int y, int x0, int count, uint64_t coverage,
+                const SpanColors& colors, const std::array<bool, 4>& mask) {
+  if (count < kMaxSpanPixels) coverage &= (uint64_t{1} << count) - 1;
+  unsigned char* row = pixel_address(target, x0, y);
+  constexpr auto size =
+      static_cast<size_t>(kFormat == ColorFormat::kRgbaFloat
+                              ? 16
+                              : (kFormat == ColorFormat::kRgb565 ? 2 : byte_layout(kFormat).size));
+  while (coverage != 0) {
+    const int i = std::countr_zero(coverage);
+    coverage &= coverage - 1;
+    store_pixel<kFormat, kAllChannels>(row + static_cast<size_t>(i) * size, colors, i, mask);
+  }
+}
+
+void write_nothing(const ColorTarget&, int, int, int, uint64_t, const SpanColors&,
+                   const std::array<bool, 4>&) {}
+
+template <ColorFormat kFormat>
+ColorSpanWriter writer_for(const std::array<bool, 4>& mask) {
+  const bool all = mask[0] && mask[1] && mask[2] && mask[3];
+  const bool none = !mask[0] && !mask[1] && !mask[2] && !mask[3];
+  if (none) return write_nothing;
+  return all ? write_span<kFormat, true> : write_span<kFormat, false>;
+}
+
 }  // namespace
+
+ColorSpanWriter color_span_writer(ColorFormat format, const std::array<bool, 4>& mask) {
+  switch (format) {
+    case ColorFormat::kRgba8:
+      return writer_for<ColorFormat::kRgba8>(mask);
+    case ColorFormat::kBgra8:
+      return writer_for<ColorFormat::kBgra8>(mask);
+    case ColorFormat::kArgb8:
+      return writer_for<ColorFormat::kArgb8>(mask);
+    case ColorFormat::kRgb8:
+      return writer_for<ColorFormat::kRgb8>(mask);
+    case ColorFormat::kBgr8:
+      return writer_for<ColorFormat::kBgr8>(mask);
+    case ColorFormat::kRgb565:
+      return writer_for<ColorFormat::kRgb565>(mask);
+    case ColorFormat::kRgbaFloat:
+      return writer_for<ColorFormat::kRgbaFloat>(mask);
+  }
+  return write_nothing;
+}
 
 Vec4 read_color(const ColorTarget& target, int x, int y) {
   const unsigned char* p = pixel_address(target, x, y);

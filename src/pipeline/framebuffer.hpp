@@ -8,6 +8,8 @@
 #pragma once
 
 #include <array>
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -62,5 +64,46 @@ void clear_framebuffer(Framebuffer& framebuffer, const ClearRequest& request);
 Vec4 read_color(const ColorTarget& target, int x, int y);
 // Depth in [0, 1] (window coordinates; must be inside; 0 bits reads 0).
 float read_depth(const DepthTarget& target, int x, int y);
+
+// --- Fast paths for the fragment stage (one call per span of <= 64 pixels).
+
+inline constexpr int kMaxSpanPixels = 64;
+
+// Colours of a span's pixels, structure of arrays, in [0, 1].
+struct SpanColors {
+  std::array<float, kMaxSpanPixels> r, g, b, a;
+};
+
+// Writes pixels x0 + i of window row y for every bit i set in `coverage`,
+// converting to the target's format and keeping channels the colour mask
+// (glColorMask) protects. One writer per format and mask kind, chosen once
+// per draw by color_span_writer().
+using ColorSpanWriter = void (*)(const ColorTarget& target, int y, int x0, int count,
+                                 uint64_t coverage, const SpanColors& colors,
+                                 const std::array<bool, 4>& color_mask);
+ColorSpanWriter color_span_writer(ColorFormat format, const std::array<bool, 4>& color_mask);
+
+// Float [0, 1] to an unsigned normalised integer of `bits` <= 16 bits as
+// llvmpipe converts colours (lp_build_clamped_float_to_unsigned_norm: the
+// value times (2^n - 1) / 2^n, plus 2^(23 - n) so the result lands in the
+// low mantissa bits, rounded to nearest even). Clamps; NaN gives 0.
+inline uint32_t float_to_unorm(float value, int bits) {
+  const float clamped = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f;
+  const auto one = static_cast<float>(1u << bits);
+  const float scaled = clamped * ((one - 1.0f) / one) + static_cast<float>(1u << (23 - bits));
+  return std::bit_cast<uint32_t>(scaled) & ((1u << bits) - 1u);
+}
+
+// The integer a depth buffer of `bits` bits stores for window depth z: what
+// llvmpipe stores for OSMesaCreateContextExt(…, 16 or 24, …), round to
+// nearest even of z · (2^bits − 1) computed in float (checked by an OSMesa
+// probe over 4000 depths each for 16 and 24 bits: identical); 32 bits in double.
+inline uint32_t quantize_depth(float z, int bits) {
+  const float clamped = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+  if (bits >= 32)
+    return static_cast<uint32_t>(std::llrint(static_cast<double>(clamped) * 4294967295.0));
+  const auto max_value = static_cast<float>((1u << bits) - 1u);
+  return static_cast<uint32_t>(std::lrint(clamped * max_value));
+}
 
 }  // namespace candela::pipeline

@@ -1,5 +1,8 @@
 // The renderer every triangle in Candela goes through (DESIGN.md: vertex ►
 // assemble ► clip ► cull ► setup ► bin ► raster ► fragment ► framebuffer).
+// The stages, one file each, in order: vertex_stage.hpp, assemble.hpp,
+// clip.hpp, cull.hpp, setup.hpp, bin.hpp, raster.hpp, fragment.hpp,
+// framebuffer.hpp; pipeline.cpp runs them.
 //
 // Consumes: a DrawState snapshot, a primitive type with its vertices
 // (VertexInput, object space), and the framebuffer to draw into.
@@ -33,10 +36,19 @@ class Pipeline {
   void clear(const ClearRequest& request, Framebuffer& framebuffer);
 
   // Work queued by draw() is complete and in the framebuffer after this
-  // (glFinish, glReadPixels, OSMesa buffer access).
+  // (glFinish, glReadPixels, OSMesa buffer access). Until then the
+  // framebuffer passed to draw() must stay valid and keep its layout; a
+  // different framebuffer (or layout) passed to draw() or clear() first
+  // rasterizes what was queued for the old one.
   void finish();
 
   int thread_count() const;
+
+  // Batching (the default): draws are set up and binned at once but
+  // rasterized together at finish(), clear(), a framebuffer change or when
+  // the scene is full, as llvmpipe's scenes. Off: every draw is rasterized
+  // before draw() returns. CANDELA_PIPELINE_BATCH=0 turns it off too.
+  void set_batching(bool enabled);
 
  private:
   struct Impl;

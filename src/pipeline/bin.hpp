@@ -1,0 +1,50 @@
+// Stage 6: binning, llvmpipe's "scene" (lp_scene.h).
+//
+// Consumes: set-up triangles (and, per draw, the FragmentState they use), in
+//   submission order.
+// Produces: per 64×64 tile, the list of primitives whose bounding box meets
+//   it and whose corner test does not reject it, in submission order. A
+//   scene collects several draws (batching many small glBegin/glEnd draws)
+//   until the pipeline flushes it.
+//
+// Memory: the vectors keep their capacity across scenes (clear(), not
+// shrink), so steady-state drawing allocates nothing.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "pipeline/fragment.hpp"
+#include "pipeline/setup.hpp"
+#include "raster/triangle_traverse.hpp"
+
+namespace candela::pipeline {
+
+class Scene {
+ public:
+  // Sizes the tile grid for a framebuffer; the scene must be empty.
+  void reset(int width, int height);
+  uint32_t add_state(const FragmentState& state);
+  void add_triangle(const SetupTriangle& triangle);
+  void clear();
+
+  bool empty() const { return triangles_.empty(); }
+  size_t triangle_count() const { return triangles_.size(); }
+  int tiles_x() const { return tiles_x_; }
+  int tiles_y() const { return tiles_y_; }
+  const std::vector<uint32_t>& bin(int tile_index) const {
+    return bins_[static_cast<size_t>(tile_index)];
+  }
+  const std::vector<int>& occupied_tiles() const { return occupied_; }
+  const SetupTriangle& triangle(uint32_t index) const { return triangles_[index]; }
+  const FragmentState& state(uint32_t index) const { return states_[index]; }
+
+ private:
+  int tiles_x_ = 0, tiles_y_ = 0;
+  std::vector<std::vector<uint32_t>> bins_;
+  std::vector<int> occupied_;  // tiles with a non-empty bin, in first-use order
+  std::vector<SetupTriangle> triangles_;
+  std::vector<FragmentState> states_;
+};
+
+}  // namespace candela::pipeline

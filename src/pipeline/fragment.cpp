@@ -1,0 +1,174 @@
+#include "pipeline/fragment.hpp"
+
+#include <algorithm>
+
+#include "raster/triangle_interpolate.hpp"
+
+namespace candela::pipeline {
+namespace {
+
+using raster::DepthFunc;
+
+// The depth functions on stored integers (incoming on the left, §4.1.6);
+// kNoDepthTest stands for GL_DEPTH_TEST disabled (no test, no write).
+enum class DepthKey : uint8_t {
+  kNoDepthTest,
+  kNever,
+  kLess,
+  kEqual,
+  kLessEqual,
+  kGreater,
+  kNotEqual,
+  kGreaterEqual,
+  kAlways
+};
+
+template <DepthKey kKey>
+constexpr bool depth_passes(uint32_t incoming, uint32_t stored) {
+  if constexpr (kKey == DepthKey::kNever) return false;
+  if constexpr (kKey == DepthKey::kLess) return incoming < stored;
+  if constexpr (kKey == DepthKey::kEqual) return incoming == stored;
+  if constexpr (kKey == DepthKey::kLessEqual) return incoming <= stored;
+  if constexpr (kKey == DepthKey::kGreater) return incoming > stored;
+  if constexpr (kKey == DepthKey::kNotEqual) return incoming != stored;
+  if constexpr (kKey == DepthKey::kGreaterEqual) return incoming >= stored;
+  return true;
+}
+
+// Step 3: tests the pixels in `mask`, writes passing depths, returns the
+// survivors.
+template <DepthKey kKey>
+uint64_t depth_test_span(const SetupTriangle& triangle, const FragmentState& state,
+                         DepthTarget& depth, int y, int x0, int count, uint64_t mask) {
+  uint32_t* row = depth.values.data() + static_cast<size_t>(y) * static_cast<size_t>(depth.width) +
+                  static_cast<size_t>(x0);
+  double z = triangle.depth_at(x0, y);
+  const double z_step = triangle.z_dx;
+  uint64_t passed = 0;
+  for (int i = 0; i < count; ++i, z += z_step) {
+    if (!((mask >> i) & 1)) continue;
+    const float clamped = std::clamp(static_cast<float>(z), state.depth_min, state.depth_max);
+    const uint32_t incoming = quantize_depth(clamped, state.depth_bits);
+    if (depth_passes<kKey>(incoming, row[i])) {
+      passed |= uint64_t{1} << i;
+      if (state.depth_write) row[i] = incoming;
+    }
+  }
+  return passed;
+}
+
+// Step 4: colours of the span. Smooth: perspective-correct barycentrics
+// b_i = (l_i / w_i) / Σ l_j / w_j from the screen-space ones (§3.5.1).
+template <bool kSmooth>
+void shade_span(const SetupTriangle& triangle, int y, int x0, int count, SpanColors& out) {
+  const std::array<Vec4, 3>& c = triangle.color;
+  if constexpr (!kSmooth) {
+    std::fill_n(out.r.begin(), count, c[2].x);
+    std::fill_n(out.g.begin(), count, c[2].y);
+    std::fill_n(out.b.begin(), count, c[2].z);
+    std::fill_n(out.a.begin(), count, c[2].w);
+  } else {
+    const raster::BarycentricRow row = raster::screen_barycentrics_along_row(triangle.edges, x0, y);
+    const Vec3 inverse_w{triangle.inverse_w[0], triangle.inverse_w[1], triangle.inverse_w[2]};
+    Vec3 l = row.at;
+    for (int i = 0; i < count; ++i) {
+      const Vec3 b = raster::perspective_barycentrics(l, inverse_w);
+      out.r[static_cast<size_t>(i)] = b.x * c[0].x + b.y * c[1].x + b.z * c[2].x;
+      out.g[static_cast<size_t>(i)] = b.x * c[0].y + b.y * c[1].y + b.z * c[2].y;
+      out.b[static_cast<size_t>(i)] = b.x * c[0].z + b.y * c[1].z + b.z * c[2].z;
+      out.a[static_cast<size_t>(i)] = b.x * c[0].w + b.y * c[1].w + b.z * c[2].w;
+      l += row.per_pixel_x;
+    }
+  }
+}
+
+template <bool kSmooth, DepthKey kKey>
+void process_span(const SetupTriangle& triangle, const FragmentState& state,
+                  Framebuffer& framebuffer, int y, int x0, int x1) {
+  const int count = x1 - x0;
+  uint64_t mask = count >= kMaxSpanPixels ? ~uint64_t{0} : (uint64_t{1} << count) - 1;
+  // 1. Ownership and scissor: the span lies inside state.clip already.
+  // 2. Polygon stipple.
+  if (state.stipple) mask &= stipple_mask(state.stipple_rows, x0, y, count);
+  // 3. Depth test.
+  if constexpr (kKey != DepthKey::kNoDepthTest)
+    mask = depth_test_span<kKey>(triangle, state, framebuffer.depth, y, x0, count, mask);
+  if (mask == 0) return;
+  // 4. Colour.
+  SpanColors colors;
+  shade_span<kSmooth>(triangle, y, x0, count, colors);
+  // 5. Colour mask and write.
+  state.write_color(framebuffer.color, y, x0, count, mask, colors, state.color_mask);
+}
+
+template <bool kSmooth>
+SpanFunction choose_depth(DepthKey key) {
+  switch (key) {
+    case DepthKey::kNoDepthTest:
+      return process_span<kSmooth, DepthKey::kNoDepthTest>;
+    case DepthKey::kNever:
+      return process_span<kSmooth, DepthKey::kNever>;
+    case DepthKey::kLess:
+      return process_span<kSmooth, DepthKey::kLess>;
+    case DepthKey::kEqual:
+      return process_span<kSmooth, DepthKey::kEqual>;
+    case DepthKey::kLessEqual:
+      return process_span<kSmooth, DepthKey::kLessEqual>;
+    case DepthKey::kGreater:
+      return process_span<kSmooth, DepthKey::kGreater>;
+    case DepthKey::kNotEqual:
+      return process_span<kSmooth, DepthKey::kNotEqual>;
+    case DepthKey::kGreaterEqual:
+      return process_span<kSmooth, DepthKey::kGreaterEqual>;
+    case DepthKey::kAlways:
+      return process_span<kSmooth, DepthKey::kAlways>;
+  }
+  return process_span<kSmooth, DepthKey::kNoDepthTest>;
+}
+
+DepthKey depth_key(DepthFunc func) {
+  const auto index = static_cast<uint32_t>(func) - static_cast<uint32_t>(DepthFunc::kNever);
+  return index < 8 ? static_cast<DepthKey>(index + 1) : DepthKey::kNever;
+}
+
+}  // namespace
+
+uint64_t stipple_mask(const std::array<uint32_t, 32>& rows, int x0, int y, int count) {
+  const uint32_t row = rows[static_cast<size_t>(y & 31)];
+  // Bit c of `reversed` is pattern column c, so pixel x uses bit (x mod 32).
+  uint32_t reversed = 0;
+  for (int bit = 0; bit < 32; ++bit) reversed |= ((row >> (31 - bit)) & 1u) << bit;
+  const uint64_t doubled = (uint64_t{reversed} << 32) | reversed;
+  const int shift = x0 & 31;
+  // Pixels x0 … x0+63: rotate the 64-bit pattern (period 32) to start at x0.
+  const uint64_t pattern = shift == 0 ? doubled : (doubled >> shift) | (doubled << (64 - shift));
+  return count >= 64 ? pattern : pattern & ((uint64_t{1} << count) - 1);
+}
+
+FragmentState make_fragment_state(const DrawState& state, const Framebuffer& framebuffer) {
+  FragmentState f;
+  f.clip = framebuffer.bounds();
+  if (state.scissor_enabled) f.clip = raster::intersect(f.clip, state.scissor);
+  f.stipple = state.polygon_stipple.enabled;
+  f.stipple_rows = state.polygon_stipple.rows;
+  const DepthTarget& depth = framebuffer.depth;
+  const bool has_depth =
+      depth.bits > 0 && depth.width == framebuffer.width() &&
+      depth.height == framebuffer.height() &&
+      depth.values.size() >= static_cast<size_t>(depth.width) * static_cast<size_t>(depth.height);
+  f.depth_test = state.depth_test_enabled && has_depth;
+  f.depth_write = state.depth_mask;
+  f.depth_bits = depth.bits;
+  f.depth_min = static_cast<float>(
+      std::clamp(std::min(state.viewport.depth_near, state.viewport.depth_far), 0.0, 1.0));
+  f.depth_max = static_cast<float>(
+      std::clamp(std::max(state.viewport.depth_near, state.viewport.depth_far), 0.0, 1.0));
+  f.color_mask = state.color_mask;
+  f.write_color = color_span_writer(framebuffer.color.format, state.color_mask);
+  const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
+  f.triangle_span =
+      state.shade_model == ShadeModel::kSmooth ? choose_depth<true>(key) : choose_depth<false>(key);
+  return f;
+}
+
+}  // namespace candela::pipeline

@@ -1,0 +1,59 @@
+// Stage 8: per-fragment operations (spec §4.1), span by span.
+//
+// Consumes: a covered span [x0, x1) of window row y (at most 64 pixels, inside
+//   one tile) of a SetupTriangle, and the draw's FragmentState.
+// Produces: colour and depth written into the framebuffer.
+//
+// The operations, in the spec's order; each is one step of process_span()
+// in fragment.cpp, applied to a 64-bit coverage mask:
+//   1. pixel ownership and scissor (§4.1.1–2): folded into the rectangle
+//      setup clips to (FragmentState::clip), so no pixel outside arrives;
+//   2. polygon stipple (§3.5.2, a rasterization step, applied here to the
+//      mask);
+//   [alpha test §4.1.4 — later issue: must come before the depth test, so
+//    when it lands the early depth test below may only run while it is off]
+//   [stencil test §4.1.5 — later issue]
+//   3. depth test (§4.1.6) on the integer depth buffer, depth interpolated
+//      in window space and quantised as llvmpipe does, with glDepthMask;
+//   4. colour: flat (provoking vertex) or smooth (perspective-correct, as
+//      llvmpipe interpolates colours);
+//   [blending §4.1.8, dithering §4.1.9, logic op §4.1.10 — later issue]
+//   5. colour mask and the write in the target's format (framebuffer.hpp).
+// One span function is chosen per draw from {flat, smooth} × {no depth
+// test, each of the 8 depth functions}: no per-pixel state branches.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "pipeline/draw_state.hpp"
+#include "pipeline/framebuffer.hpp"
+#include "pipeline/setup.hpp"
+
+namespace candela::pipeline {
+
+struct FragmentState;
+
+using SpanFunction = void (*)(const SetupTriangle& triangle, const FragmentState& state,
+                              Framebuffer& framebuffer, int y, int x0, int x1);
+
+struct FragmentState {
+  raster::PixelRect clip;  // framebuffer ∩ scissor
+  bool stipple = false;
+  std::array<uint32_t, 32> stipple_rows{};
+  bool depth_test = false;
+  bool depth_write = false;
+  int depth_bits = 0;
+  float depth_min = 0, depth_max = 1;  // the depth range: window z is clamped to it
+  std::array<bool, 4> color_mask{true, true, true, true};
+  ColorSpanWriter write_color = nullptr;
+  SpanFunction triangle_span = nullptr;
+};
+
+FragmentState make_fragment_state(const DrawState& state, const Framebuffer& framebuffer);
+
+// The polygon stipple bits of pixels x0 … x0 + count − 1 of row y (bit i for
+// pixel x0 + i): pattern bit (x mod 32, y mod 32), MSB first in each row.
+uint64_t stipple_mask(const std::array<uint32_t, 32>& rows, int x0, int y, int count);
+
+}  // namespace candela::pipeline

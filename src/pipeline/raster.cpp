@@ -1,0 +1,28 @@
+#include "pipeline/raster.hpp"
+
+namespace candela::pipeline {
+
+void rasterize_tile(const Scene& scene, int tile_index, Framebuffer& framebuffer) {
+  const raster::TileCoord tile{tile_index % scene.tiles_x(), tile_index / scene.tiles_x()};
+  for (uint32_t index : scene.bin(tile_index)) {
+    const SetupTriangle& triangle = scene.triangle(index);
+    const FragmentState& state = scene.state(triangle.state);
+    raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
+      state.triangle_span(triangle, state, framebuffer, y, x0, x1);
+    });
+  }
+}
+
+void rasterize_scene(const Scene& scene, Framebuffer& framebuffer, ThreadPool& pool) {
+  const std::vector<int>& tiles = scene.occupied_tiles();
+  if (tiles.empty()) return;
+  if (pool.thread_count() == 1 || tiles.size() == 1) {
+    for (int tile : tiles) rasterize_tile(scene, tile, framebuffer);
+    return;
+  }
+  pool.parallel_for(static_cast<int64_t>(tiles.size()), [&](int64_t i) {
+    rasterize_tile(scene, tiles[static_cast<size_t>(i)], framebuffer);
+  });
+}
+
+}  // namespace candela::pipeline

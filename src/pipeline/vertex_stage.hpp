@@ -1,0 +1,39 @@
+// Stage 1 of the pipeline (pipeline.hpp lists them all): the vertex stage.
+//
+// Consumes: VertexInput (object coordinates and the current attributes as
+//   glVertex saw them) and the draw's matrices.
+// Produces: ClipSpaceVertex: clip coordinates (projection × modelview ×
+//   object), eye coordinates (modelview × object, kept for user clip planes
+//   and, later, lighting and fog) and the varyings the rasterizer
+//   interpolates (colour, texture coordinates).
+//
+// Source: OpenGL 2.1 spec §2.11 (coordinate transformations). Like Mesa's
+// fixed-function vertex program, clip coordinates come from the combined
+// matrix P·M computed once per draw in float, so positions match llvmpipe's
+// to the last bit where Mesa's arithmetic is the same.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/mat.hpp"
+#include "pipeline/draw_state.hpp"
+#include "pipeline/vertex.hpp"
+
+namespace candela::pipeline {
+
+struct VertexTransform {
+  Mat4 modelview = Mat4::identity();
+  Mat4 modelview_projection = Mat4::identity();  // projection × modelview
+};
+
+VertexTransform make_vertex_transform(const DrawState& state);
+
+ClipSpaceVertex transform_vertex(const VertexTransform& transform, const VertexInput& input);
+
+// Transforms every vertex of a draw into `output` (resized; its capacity is
+// reused from draw to draw).
+void run_vertex_stage(const VertexTransform& transform, std::span<const VertexInput> vertices,
+                      std::vector<ClipSpaceVertex>& output);
+
+}  // namespace candela::pipeline
