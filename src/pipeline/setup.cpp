@@ -52,20 +52,23 @@ std::optional<SetupTriangle> setup_window_triangle(const WindowVertex& a, const 
   SetupTriangle t;
   t.edges = *edges;
   const std::array<const WindowVertex*, 3> v{&a, &b, &c};
-  const double inverse_area = t.edges.inverse_twice_area;
-  constexpr double kScale = raster::kSubpixelScale, kHalf = raster::kSubpixelScale / 2;
   for (size_t i = 0; i < 3; ++i) {
-    const raster::EdgeFunction& e = t.edges.edges[i];
-    const double z = v[i]->z;
-    t.z_dx += z * static_cast<double>(e.a) * kScale * inverse_area;
-    t.z_dy += z * static_cast<double>(e.b) * kScale * inverse_area;
-    t.z_origin += z *
-                  (static_cast<double>(e.a) * kHalf + static_cast<double>(e.b) * kHalf +
-                   static_cast<double>(e.c)) *
-                  inverse_area;
     t.inverse_w[i] = v[i]->inverse_w;
     t.color[i] = v[i]->color;
   }
+  // The depth plane through the unsnapped window positions, as llvmpipe
+  // sets up its interpolants: with steep depth, snapping x and y to 1/256
+  // pixel would move z by hundreds of 24-bit units.
+  const double x0 = a.x, y0 = a.y, z0 = a.z;
+  const double x1 = b.x - x0, y1 = b.y - y0, z1 = b.z - z0;
+  const double x2 = c.x - x0, y2 = c.y - y0, z2 = c.z - z0;
+  const double determinant = x1 * y2 - x2 * y1;
+  if (determinant != 0 && std::isfinite(determinant)) {
+    t.z_dx = (z1 * y2 - z2 * y1) / determinant;
+    t.z_dy = (z2 * x1 - z1 * x2) / determinant;
+  }
+  // depth_at(px, py) is the plane at the pixel centre (px + 1/2, py + 1/2).
+  t.z_origin = z0 + t.z_dx * (0.5 - x0) + t.z_dy * (0.5 - y0);
   if (offset.enabled) {
     const double slope = std::max(std::abs(t.z_dx), std::abs(t.z_dy));
     t.z_origin += slope * offset.factor + offset.units;

@@ -10,8 +10,9 @@
 //
 // Depth: linear in window space (§3.5.1) as a plane over pixel centres,
 // z(px, py) = z_origin + z_dx·px + z_dy·py, evaluated in double (a 24-bit
-// buffer needs more than float barycentrics give), from the snapped vertices
-// the edge functions use.
+// buffer needs more than float barycentrics give), through the unsnapped
+// window positions as llvmpipe's interpolants are (the snapped ones the edge
+// functions use would move steep depth by hundreds of 24-bit units).
 // Polygon offset (§3.5.5): o = m·factor + r·units with m = max(|∂z/∂x|,
 // |∂z/∂y|). r is llvmpipe's: 2 / (2^bits − 1) for a unorm depth buffer
 // (probe: units = 1 moves a 16-bit value by 2, a 24-bit one by 1 or 2).
