@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "raster/triangle_interpolate.hpp"
-
 namespace candela::pipeline {
 namespace {
 
@@ -57,27 +55,28 @@ uint64_t depth_test_span(const SetupTriangle& triangle, const FragmentState& sta
   return passed;
 }
 
-// Step 4: colours of the span. Smooth: perspective-correct barycentrics
-// b_i = (l_i / w_i) / Σ l_j / w_j from the screen-space ones (§3.5.1).
+// Step 4: colours of the span. Smooth: the planes of colour/w and 1/w
+// divided per pixel (perspective-correct, §3.5.1, as llvmpipe); flat: the
+// constant planes of the provoking colour.
 template <bool kSmooth>
 void shade_span(const SetupTriangle& triangle, int y, int x0, int count, SpanColors& out) {
-  const std::array<Vec4, 3>& c = triangle.color;
+  const std::array<Plane, 4>& c = triangle.color_over_w;
   if constexpr (!kSmooth) {
-    std::fill_n(out.r.begin(), count, c[2].x);
-    std::fill_n(out.g.begin(), count, c[2].y);
-    std::fill_n(out.b.begin(), count, c[2].z);
-    std::fill_n(out.a.begin(), count, c[2].w);
+    std::fill_n(out.r.begin(), count, c[0].origin);
+    std::fill_n(out.g.begin(), count, c[1].origin);
+    std::fill_n(out.b.begin(), count, c[2].origin);
+    std::fill_n(out.a.begin(), count, c[3].origin);
   } else {
-    const raster::BarycentricRow row = raster::screen_barycentrics_along_row(triangle.edges, x0, y);
-    const Vec3 inverse_w{triangle.inverse_w[0], triangle.inverse_w[1], triangle.inverse_w[2]};
-    Vec3 l = row.at;
+    const float w0 = triangle.inverse_w.at(x0, y), w_dx = triangle.inverse_w.dx;
+    const float r0 = c[0].at(x0, y), g0 = c[1].at(x0, y), b0 = c[2].at(x0, y), a0 = c[3].at(x0, y);
     for (int i = 0; i < count; ++i) {
-      const Vec3 b = raster::perspective_barycentrics(l, inverse_w);
-      out.r[static_cast<size_t>(i)] = b.x * c[0].x + b.y * c[1].x + b.z * c[2].x;
-      out.g[static_cast<size_t>(i)] = b.x * c[0].y + b.y * c[1].y + b.z * c[2].y;
-      out.b[static_cast<size_t>(i)] = b.x * c[0].z + b.y * c[1].z + b.z * c[2].z;
-      out.a[static_cast<size_t>(i)] = b.x * c[0].w + b.y * c[1].w + b.z * c[2].w;
-      l += row.per_pixel_x;
+      const auto fi = static_cast<float>(i);
+      const float w = 1.0f / (w0 + w_dx * fi);
+      const auto k = static_cast<size_t>(i);
+      out.r[k] = (r0 + c[0].dx * fi) * w;
+      out.g[k] = (g0 + c[1].dx * fi) * w;
+      out.b[k] = (b0 + c[2].dx * fi) * w;
+      out.a[k] = (a0 + c[3].dx * fi) * w;
     }
   }
 }

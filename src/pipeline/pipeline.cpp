@@ -93,7 +93,8 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   for (size_t k = 1; k + 1 < polygon.size(); ++k) {
     std::optional<SetupTriangle> setup =
-        setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset);
+        setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset,
+                              draw.state.shade_model == ShadeModel::kFlat);
     if (!setup) continue;
     setup->state = draw.state_index;
     scene.add_triangle(*setup);

@@ -43,32 +43,50 @@ DepthOffset make_depth_offset(const PolygonOffset& offset, PolygonMode mode, int
   return d;
 }
 
+PlaneGradient plane_through(const std::array<Vec2d, 3>& p, const std::array<double, 3>& a) {
+  const double x1 = p[1].x - p[0].x, y1 = p[1].y - p[0].y, a1 = a[1] - a[0];
+  const double x2 = p[2].x - p[0].x, y2 = p[2].y - p[0].y, a2 = a[2] - a[0];
+  const double determinant = x1 * y2 - x2 * y1;
+  PlaneGradient g;
+  if (determinant != 0 && std::isfinite(determinant)) {
+    g.dx = (a1 * y2 - a2 * y1) / determinant;
+    g.dy = (a2 * x1 - a1 * x2) / determinant;
+  }
+  g.origin = a[0] + g.dx * (0.5 - p[0].x) + g.dy * (0.5 - p[0].y);
+  return g;
+}
+
+Plane to_float_plane(const PlaneGradient& g) {
+  return {static_cast<float>(g.origin), static_cast<float>(g.dx), static_cast<float>(g.dy)};
+}
+
 std::optional<SetupTriangle> setup_window_triangle(const WindowVertex& a, const WindowVertex& b,
                                                    const WindowVertex& c, raster::PixelRect clip,
-                                                   const DepthOffset& offset) {
+                                                   const DepthOffset& offset, bool flat) {
   std::optional<raster::TriangleSetup> edges =
       raster::setup_triangle({a.x, a.y}, {b.x, b.y}, {c.x, c.y}, clip);
   if (!edges) return std::nullopt;
   SetupTriangle t;
   t.edges = *edges;
-  const std::array<const WindowVertex*, 3> v{&a, &b, &c};
-  for (size_t i = 0; i < 3; ++i) {
-    t.inverse_w[i] = v[i]->inverse_w;
-    t.color[i] = v[i]->color;
+  // The planes go through the unsnapped window positions, as llvmpipe sets
+  // up its interpolants: with steep depth, snapping x and y to 1/256 pixel
+  // would move z by hundreds of 24-bit units.
+  const std::array<Vec2d, 3> p{Vec2d{a.x, a.y}, Vec2d{b.x, b.y}, Vec2d{c.x, c.y}};
+  const PlaneGradient z = plane_through(p, {a.z, b.z, c.z});
+  t.z_origin = z.origin;
+  t.z_dx = z.dx;
+  t.z_dy = z.dy;
+  if (flat) {
+    t.inverse_w = constant_plane(1.0f);
+    for (int k = 0; k < 4; ++k) t.color_over_w[static_cast<size_t>(k)] = constant_plane(c.color[k]);
+  } else {
+    t.inverse_w = to_float_plane(plane_through(p, {a.inverse_w, b.inverse_w, c.inverse_w}));
+    for (int k = 0; k < 4; ++k)
+      t.color_over_w[static_cast<size_t>(k)] =
+          to_float_plane(plane_through(p, {static_cast<double>(a.color[k]) * a.inverse_w,
+                                           static_cast<double>(b.color[k]) * b.inverse_w,
+                                           static_cast<double>(c.color[k]) * c.inverse_w}));
   }
-  // The depth plane through the unsnapped window positions, as llvmpipe
-  // sets up its interpolants: with steep depth, snapping x and y to 1/256
-  // pixel would move z by hundreds of 24-bit units.
-  const double x0 = a.x, y0 = a.y, z0 = a.z;
-  const double x1 = b.x - x0, y1 = b.y - y0, z1 = b.z - z0;
-  const double x2 = c.x - x0, y2 = c.y - y0, z2 = c.z - z0;
-  const double determinant = x1 * y2 - x2 * y1;
-  if (determinant != 0 && std::isfinite(determinant)) {
-    t.z_dx = (z1 * y2 - z2 * y1) / determinant;
-    t.z_dy = (z2 * x1 - z1 * x2) / determinant;
-  }
-  // depth_at(px, py) is the plane at the pixel centre (px + 1/2, py + 1/2).
-  t.z_origin = z0 + t.z_dx * (0.5 - x0) + t.z_dy * (0.5 - y0);
   if (offset.enabled) {
     const double slope = std::max(std::abs(t.z_dx), std::abs(t.z_dy));
     t.z_origin += slope * offset.factor + offset.units;

@@ -51,19 +51,47 @@ struct DepthOffset {
 
 DepthOffset make_depth_offset(const PolygonOffset& offset, PolygonMode mode, int depth_bits);
 
+// An attribute as a plane over pixel centres: value(px, py) = origin +
+// dx·px + dy·py, the centre of pixel (px, py) being (px + 1/2, py + 1/2).
+struct Plane {
+  float origin = 0, dx = 0, dy = 0;
+  float at(int px, int py) const {
+    return origin + dx * static_cast<float>(px) + dy * static_cast<float>(py);
+  }
+};
+
+// What the rasterizer and the fragment stage need of one triangle: coverage
+// (edges) and the interpolants. Lines and points are set up as triangles too
+// (setup_line.hpp, setup_point.hpp), with their own interpolants, as in
+// llvmpipe.
 struct SetupTriangle {
   raster::TriangleSetup edges;
-  double z_origin = 0, z_dx = 0, z_dy = 0;
-  std::array<float, 3> inverse_w{};
-  std::array<Vec4, 3> color{};
+  double z_origin = 0, z_dx = 0, z_dy = 0;  // window depth, before clamping
+  // Perspective-correct interpolation as llvmpipe does it: the planes of
+  // 1/w and of colour/w, divided per fragment (§3.5.1 with Heckbert &
+  // Moreton 1991). Flat shading uses constant colour planes (w ignored).
+  Plane inverse_w;
+  std::array<Plane, 4> color_over_w;
   uint32_t state = 0;  // the draw's FragmentState in the scene
 
   double depth_at(int px, int py) const { return z_origin + z_dx * px + z_dy * py; }
 };
 
+// Plane through three (x, y) window positions with values a (pixel centres
+// offset as in Plane). False, and flat planes, when the points are collinear.
+struct PlaneGradient {
+  double origin = 0, dx = 0, dy = 0;
+};
+PlaneGradient plane_through(const std::array<Vec2d, 3>& points, const std::array<double, 3>& a);
+Plane to_float_plane(const PlaneGradient& gradient);
+inline Plane constant_plane(float value) {
+  return {value, 0, 0};
+}
+
 // Sets up (a, b, c) restricted to `clip`, or nullopt if no pixel can be hit.
+// `flat`: colours are constant (all three vertices carry the provoking one).
 std::optional<SetupTriangle> setup_window_triangle(const WindowVertex& a, const WindowVertex& b,
                                                    const WindowVertex& c, raster::PixelRect clip,
-                                                   const DepthOffset& offset);
+                                                   const DepthOffset& offset, bool flat);
 
 }  // namespace candela::pipeline

@@ -59,8 +59,8 @@ TEST(LlvmpipeReferenceTest, SmoothTriangleRowMatchesExactly) {
 
 // A perspective triangle (glFrustum(-1,1,-1,1,1,10)) with a 24-bit depth
 // buffer: {x, y, r, g, b, depth} at sampled pixels, as llvmpipe wrote them.
-// Colours are perspective-correct: within 1/255 of llvmpipe; depth within
-// 2 units of 2^-24.
+// Colours (perspective-correct planes of c/w and 1/w) and depth match
+// exactly.
 TEST(LlvmpipeReferenceTest, PerspectiveTriangleColoursAndDepth) {
   TestTarget target(32, 32, 24);
   DrawState state = identity_state(32, 32);
@@ -85,11 +85,10 @@ TEST(LlvmpipeReferenceTest, PerspectiveTriangleColoursAndDepth) {
   for (const auto& e : expected) {
     const int x = static_cast<int>(e[0]), y = static_cast<int>(e[1]);
     const Vec4 c = target.color(x, y);
-    EXPECT_LE(std::abs(byte(c.x) - static_cast<int>(e[2])), 1) << x << "," << y;
-    EXPECT_LE(std::abs(byte(c.y) - static_cast<int>(e[3])), 1) << x << "," << y;
-    EXPECT_LE(std::abs(byte(c.z) - static_cast<int>(e[4])), 1) << x << "," << y;
-    EXPECT_LE(std::abs(static_cast<int64_t>(target.depth(x, y)) - static_cast<int64_t>(e[5])), 2)
-        << x << "," << y;
+    EXPECT_EQ(byte(c.x), static_cast<int>(e[2])) << x << "," << y;
+    EXPECT_EQ(byte(c.y), static_cast<int>(e[3])) << x << "," << y;
+    EXPECT_EQ(byte(c.z), static_cast<int>(e[4])) << x << "," << y;
+    EXPECT_EQ(target.depth(x, y), e[5]) << x << "," << y;
   }
 }
 

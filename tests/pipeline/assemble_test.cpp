@@ -1,0 +1,135 @@
+#include "pipeline/assemble.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace candela::pipeline {
+namespace {
+
+std::vector<ClipSpaceVertex> vertices(int count, std::vector<bool> edge_flags = {}) {
+  std::vector<ClipSpaceVertex> v(static_cast<size_t>(count));
+  for (size_t i = 0; i < edge_flags.size() && i < v.size(); ++i) v[i].edge_flag = edge_flags[i];
+  return v;
+}
+
+std::vector<AssembledTriangle> triangles(Primitive primitive, int count,
+                                         std::vector<bool> edge_flags = {}) {
+  std::vector<AssembledTriangle> out;
+  const std::vector<ClipSpaceVertex> v = vertices(count, edge_flags);
+  assemble_triangles(primitive, v, out);
+  return out;
+}
+
+using Indices = std::array<uint32_t, 3>;
+
+TEST(AssembleTest, IndependentTrianglesDropIncompleteAndUseLastVertex) {
+  const auto t = triangles(Primitive::kTriangles, 8);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].vertices, (Indices{0, 1, 2}));
+  EXPECT_EQ(t[1].vertices, (Indices{3, 4, 5}));
+  EXPECT_EQ(t[0].provoking, 2u);
+  EXPECT_EQ(t[1].provoking, 5u);
+  EXPECT_TRUE(triangles(Primitive::kTriangles, 2).empty());
+}
+
+TEST(AssembleTest, StripKeepsWindingAndProvokesWithThirdVertex) {
+  const auto t = triangles(Primitive::kTriangleStrip, 5);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].vertices, (Indices{0, 1, 2}));
+  EXPECT_EQ(t[1].vertices, (Indices{2, 1, 3}));
+  EXPECT_EQ(t[2].vertices, (Indices{2, 3, 4}));
+  for (size_t i = 0; i < t.size(); ++i) EXPECT_EQ(t[i].provoking, i + 2);
+  for (const auto& tri : t) EXPECT_EQ(tri.boundary_edges, 0b111);
+}
+
+TEST(AssembleTest, FanSharesVertexZero) {
+  const auto t = triangles(Primitive::kTriangleFan, 5);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[2].vertices, (Indices{0, 3, 4}));
+  EXPECT_EQ(t[2].provoking, 4u);
+}
+
+TEST(AssembleTest, QuadsSplitAlongFirstToThirdDiagonal) {
+  const auto t = triangles(Primitive::kQuads, 9);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0].vertices, (Indices{0, 1, 2}));
+  EXPECT_EQ(t[1].vertices, (Indices{0, 2, 3}));
+  EXPECT_EQ(t[2].vertices, (Indices{4, 5, 6}));
+  EXPECT_EQ(t[3].vertices, (Indices{4, 6, 7}));
+  EXPECT_EQ(t[0].provoking, 3u);
+  EXPECT_EQ(t[1].provoking, 3u);
+  EXPECT_EQ(t[3].provoking, 7u);
+  // The diagonal 0–2 is no boundary edge: bit 2 of the first, bit 0 of the second.
+  EXPECT_EQ(t[0].boundary_edges, 0b011);
+  EXPECT_EQ(t[1].boundary_edges, 0b110);
+}
+
+TEST(AssembleTest, QuadStripQuadsAndProvokingVertex) {
+  const auto t = triangles(Primitive::kQuadStrip, 7);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0].vertices, (Indices{0, 1, 3}));
+  EXPECT_EQ(t[1].vertices, (Indices{0, 3, 2}));
+  EXPECT_EQ(t[2].vertices, (Indices{2, 3, 5}));
+  EXPECT_EQ(t[3].vertices, (Indices{2, 5, 4}));
+  EXPECT_EQ(t[0].provoking, 3u);
+  EXPECT_EQ(t[3].provoking, 5u);
+  EXPECT_TRUE(triangles(Primitive::kQuadStrip, 3).empty());
+}
+
+TEST(AssembleTest, PolygonIsAFanProvokedByTheFirstVertex) {
+  const auto t = triangles(Primitive::kPolygon, 5);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].vertices, (Indices{0, 1, 2}));
+  EXPECT_EQ(t[2].vertices, (Indices{0, 3, 4}));
+  for (const auto& tri : t) EXPECT_EQ(tri.provoking, 0u);
+  EXPECT_EQ(t[0].boundary_edges, 0b011);  // 0→1, 1→2
+  EXPECT_EQ(t[1].boundary_edges, 0b010);  // 2→3 only
+  EXPECT_EQ(t[2].boundary_edges, 0b110);  // 3→4, 4→0
+  EXPECT_TRUE(triangles(Primitive::kPolygon, 2).empty());
+}
+
+TEST(AssembleTest, EdgeFlagsMarkBoundaryEdges) {
+  // Vertex 1 starts a non-boundary edge (1→2).
+  const auto t = triangles(Primitive::kTriangles, 3, {true, false, true});
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].boundary_edges, 0b101);
+  const auto q = triangles(Primitive::kQuads, 4, {true, true, false, true});
+  EXPECT_EQ(q[0].boundary_edges, 0b011);
+  EXPECT_EQ(q[1].boundary_edges, 0b100);  // 2→3 flagged off, 3→0 on
+  // Strips ignore edge flags.
+  const auto s = triangles(Primitive::kTriangleStrip, 3, {false, false, false});
+  EXPECT_EQ(s[0].boundary_edges, 0b111);
+}
+
+TEST(AssembleTest, NonTrianglePrimitivesGiveNoTriangles) {
+  for (Primitive p :
+       {Primitive::kPoints, Primitive::kLines, Primitive::kLineLoop, Primitive::kLineStrip})
+    EXPECT_TRUE(triangles(p, 6).empty());
+}
+
+TEST(AssembleTest, Lines) {
+  std::vector<AssembledLine> out;
+  assemble_lines(Primitive::kLines, 5, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].vertices, (std::array<uint32_t, 2>{2, 3}));
+  EXPECT_EQ(out[1].provoking, 3u);
+  EXPECT_TRUE(out[1].restart_stipple);
+  out.clear();
+  assemble_lines(Primitive::kLineStrip, 4, out);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[2].provoking, 3u);
+  EXPECT_TRUE(out[0].restart_stipple);
+  EXPECT_FALSE(out[1].restart_stipple);
+  out.clear();
+  assemble_lines(Primitive::kLineLoop, 3, out);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[2].vertices, (std::array<uint32_t, 2>{2, 0}));
+  EXPECT_EQ(out[2].provoking, 0u);
+  out.clear();
+  assemble_lines(Primitive::kLineLoop, 1, out);
+  EXPECT_TRUE(out.empty());
+}
+
+}  // namespace
+}  // namespace candela::pipeline
