@@ -60,7 +60,7 @@ TEST(LlvmpipeReferenceTest, SmoothTriangleRowMatchesExactly) {
 // A perspective triangle (glFrustum(-1,1,-1,1,1,10)) with a 24-bit depth
 // buffer: {x, y, r, g, b, depth} at sampled pixels, as llvmpipe wrote them.
 // Colours (perspective-correct planes of c/w and 1/w) match exactly; depth
-// within one unit of 2^-24 (llvmpipe evaluates the plane in float, we in
+// within two units of 2^-24 (llvmpipe evaluates the plane in float, we in
 // double).
 TEST(LlvmpipeReferenceTest, PerspectiveTriangleColoursAndDepth) {
   TestTarget target(32, 32, 24);
