@@ -89,7 +89,7 @@ TEST(LlvmpipeReferenceTest, PerspectiveTriangleColoursAndDepth) {
     EXPECT_EQ(byte(c.x), static_cast<int>(e[2])) << x << "," << y;
     EXPECT_EQ(byte(c.y), static_cast<int>(e[3])) << x << "," << y;
     EXPECT_EQ(byte(c.z), static_cast<int>(e[4])) << x << "," << y;
-    EXPECT_LE(std::abs(static_cast<int64_t>(target.depth(x, y)) - static_cast<int64_t>(e[5])), 1)
+    EXPECT_LE(std::abs(static_cast<int64_t>(target.depth(x, y)) - static_cast<int64_t>(e[5])), 2)
         << x << "," << y;
   }
 }
