@@ -1,6 +1,8 @@
 #include "pipeline/pipeline.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "pipeline/fragment.hpp"
 #include "pipeline/raster.hpp"
 #include "pipeline/setup.hpp"
+#include "pipeline/setup_line.hpp"
 #include "pipeline/vertex_stage.hpp"
 
 namespace candela::pipeline {
@@ -38,6 +41,16 @@ FramebufferLayout layout_of(const Framebuffer& f) {
 // rasterized, like llvmpipe's scene size limit.
 constexpr size_t kSceneTriangleLimit = size_t{1} << 16;
 
+// The space llvmpipe's line set-up sees (setup_line.hpp): GL window
+// coordinates (false) or rows from the top (true). Chosen by OSMesa probe.
+constexpr bool kLineSpaceYDown = true;
+
+// The line stipple position (§3.4.2): fragments counted along the major
+// axis since the last reset, in float as Mesa's draw module counts them.
+struct LineStippleCounter {
+  float counter = 0;
+};
+
 // Per-draw constants the per-primitive loop needs.
 struct DrawContext {
   const DrawState& state;
@@ -46,7 +59,46 @@ struct DrawContext {
   std::array<DepthOffset, 3> offset;  // indexed by PolygonMode
   uint32_t state_index = 0;
   raster::PixelRect clip;
+  LineSetupOptions line;
 };
+
+WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) {
+  WindowVertex r;
+  r.x = a.x + (b.x - a.x) * t;
+  r.y = a.y + (b.y - a.y) * t;
+  r.z = a.z + (b.z - a.z) * t;
+  r.inverse_w = a.inverse_w + (b.inverse_w - a.inverse_w) * t;
+  r.color = lerp(a.color, b.color, t);
+  return r;
+}
+
+// The "on" runs of the stipple pattern along a segment, as window-space
+// sub-segments (Mesa's draw module splits stippled lines the same way), in
+// order; `emit(a, b)` draws one.
+template <class Emit>
+void stipple_segment(const LineStipple& stipple, LineStippleCounter& counter, const WindowVertex& a,
+                     const WindowVertex& b, Emit&& emit) {
+  const float length = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+  if (!(length < 65536.0f)) return;  // NaN or beyond the guard band
+  const int factor = std::clamp(stipple.factor, 1, 256);
+  auto on = [&](int i) {
+    const int bit = (static_cast<int>(counter.counter) + i) / factor & 15;
+    return ((stipple.pattern >> bit) & 1u) != 0;
+  };
+  bool state = false;
+  float start = 0;
+  for (int i = 0; static_cast<float>(i) < length; ++i) {
+    const bool bit = on(i);
+    if (bit == state) continue;
+    if (state && start != static_cast<float>(i))
+      emit(lerp_window(a, b, start / length), lerp_window(a, b, static_cast<float>(i) / length));
+    else if (!state)
+      start = static_cast<float>(i);
+    state = bit;
+  }
+  if (state && start < length) emit(lerp_window(a, b, start / length), b);
+  counter.counter += length;
+}
 
 }  // namespace
 
@@ -77,9 +129,28 @@ struct Pipeline::Impl {
   void draw_triangle(const DrawContext& draw, const AssembledTriangle& triangle);
   void fill_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
                     PolygonMode mode);
+  void outline_polygon(const DrawContext& draw, const AssembledTriangle& triangle,
+                       std::span<const WindowVertex> polygon, PolygonMode mode, const Vec4* flat);
+  void draw_line(const DrawContext& draw, const ClipSpaceVertex& a, const ClipSpaceVertex& b,
+                 const Vec4* flat_color, float z_offset, LineStippleCounter* stipple_counter);
+  void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
+
+  // Rasterizes a full scene and starts the next with the draw's state.
+  void flush_if_full(DrawContext& draw, const FragmentState& fragment) {
+    if (scene.triangle_count() + 64 < kSceneTriangleLimit) return;
+    flush();
+    draw.state_index = scene.add_state(fragment);
+  }
+  void add(std::span<const SetupTriangle> setups, uint32_t state_index) {
+    for (SetupTriangle t : setups) {
+      t.state = state_index;
+      scene.add_triangle(t);
+    }
+  }
 
   ThreadPool pool;
   Scene scene;
+  LineStippleCounter stipple;
   Framebuffer* target = nullptr;
   FramebufferLayout target_layout;
   bool batching = true;
@@ -98,6 +169,70 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
     if (!setup) continue;
     setup->state = draw.state_index;
     scene.add_triangle(*setup);
+  }
+}
+
+void Pipeline::Impl::draw_line(const DrawContext& draw, const ClipSpaceVertex& a,
+                               const ClipSpaceVertex& b, const Vec4* flat_color, float z_offset,
+                               LineStippleCounter* stipple_counter) {
+  const std::optional<std::array<ClipSpaceVertex, 2>> clipped =
+      raster::clip_segment_homogeneous(a, b, draw.planes.span());
+  if (!clipped) return;
+  WindowVertex p = to_window(draw.window, (*clipped)[0]);
+  WindowVertex q = to_window(draw.window, (*clipped)[1]);
+  p.z += z_offset;
+  q.z += z_offset;
+  if (flat_color) p.color = q.color = *flat_color;
+  std::array<SetupTriangle, 2> quad;
+  auto emit = [&](const WindowVertex& from, const WindowVertex& to) {
+    const int count = setup_window_line(from, to, draw.line, draw.clip, {}, quad);
+    add({quad.data(), static_cast<size_t>(count)}, draw.state_index);
+  };
+  if (draw.state.line_stipple.enabled && stipple_counter)
+    stipple_segment(draw.state.line_stipple, *stipple_counter, p, q, emit);
+  else
+    emit(p, q);
+}
+
+void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset) {
+  // §2.12: a point is clipped by its position only (wide points are kept
+  // whole while their centre is inside).
+  if (!raster::clip_point_homogeneous(v.position, draw.planes.span())) return;
+  WindowVertex p = to_window(draw.window, v);
+  p.z += z_offset;
+  std::array<SetupTriangle, 2> quad;
+  const int count = setup_window_point(p, draw.state.point_size, draw.clip, {}, quad);
+  add({quad.data(), static_cast<size_t>(count)}, draw.state_index);
+}
+
+// Polygon mode LINE / POINT (§3.5.4): the boundary edges (edge flags) or
+// their start vertices, through the line and point rasterizers. Polygon
+// offset uses the polygon's slope. Edges are clipped as segments, so no edge
+// is drawn along a clip plane (Mesa draws those of user planes: a known
+// difference).
+void Pipeline::Impl::outline_polygon(const DrawContext& draw, const AssembledTriangle& triangle,
+                                     std::span<const WindowVertex> polygon, PolygonMode mode,
+                                     const Vec4* flat) {
+  float z_offset = 0;
+  const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
+  if (offset.enabled && polygon.size() >= 3) {
+    const PlaneGradient z =
+        plane_through({Vec2d{polygon[0].x, polygon[0].y}, Vec2d{polygon[1].x, polygon[1].y},
+                       Vec2d{polygon[2].x, polygon[2].y}},
+                      {polygon[0].z, polygon[1].z, polygon[2].z});
+    z_offset =
+        static_cast<float>(std::max(std::abs(z.dx), std::abs(z.dy)) * offset.factor + offset.units);
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!(triangle.boundary_edges & (1u << i))) continue;
+    const ClipSpaceVertex& from = vertices[triangle.vertices[static_cast<size_t>(i)]];
+    if (mode == PolygonMode::kPoint) {
+      draw_point(draw, from, z_offset);
+    } else {
+      const ClipSpaceVertex& to = vertices[triangle.vertices[static_cast<size_t>((i + 1) % 3)]];
+      LineStippleCounter counter;  // restarts per edge
+      draw_line(draw, from, to, flat, z_offset, &counter);
+    }
   }
 }
 
@@ -120,10 +255,12 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const std::span<const WindowVertex> polygon(window.data(), count);
   const Facing facing = classify_facing(polygon, draw.state.cull);
   if (facing.culled) return;
-  if (draw.state.shade_model == ShadeModel::kFlat) {
+  Vec4 color;
+  const bool flat = draw.state.shade_model == ShadeModel::kFlat;
+  if (flat) {
     const ClipSpaceVertex& provoking = vertices[triangle.provoking];
-    const Vec4 color{provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
-                     provoking.varyings[kVaryingColor + 2], provoking.varyings[kVaryingColor + 3]};
+    color = {provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
+             provoking.varyings[kVaryingColor + 2], provoking.varyings[kVaryingColor + 3]};
     for (size_t i = 0; i < count; ++i) window[i].color = color;
   }
   const PolygonMode mode =
@@ -134,8 +271,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       break;
     case PolygonMode::kLine:
     case PolygonMode::kPoint:
-      // Seam: polygon edges / vertices go to the line and point rasterizers
-      // (not yet in this version).
+      outline_polygon(draw, triangle, polygon, mode, flat ? &color : nullptr);
       break;
   }
 }
@@ -163,8 +299,15 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
 
   const FragmentState fragment = make_fragment_state(state, framebuffer);
   if (fragment.clip.empty()) return;
-  DrawContext draw{
-      state, make_window_transform(state.viewport), make_clip_planes(state), {}, 0, fragment.clip};
+  const LineSetupOptions line_options{state.line_width, state.shade_model == ShadeModel::kFlat,
+                                      kLineSpaceYDown, framebuffer.height()};
+  DrawContext draw{state,
+                   make_window_transform(state.viewport),
+                   make_clip_planes(state),
+                   {},
+                   0,
+                   fragment.clip,
+                   line_options};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);
@@ -177,14 +320,31 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
     draw.state_index = impl.scene.add_state(fragment);
     for (const AssembledTriangle& triangle : impl.triangles) {
       impl.draw_triangle(draw, triangle);
-      if (impl.scene.triangle_count() >= kSceneTriangleLimit) {
-        impl.flush();
-        draw.state_index = impl.scene.add_state(fragment);
+      impl.flush_if_full(draw, fragment);
+    }
+  } else {
+    draw.state_index = impl.scene.add_state(fragment);
+    if (primitive == Primitive::kPoints) {
+      for (const ClipSpaceVertex& v : impl.vertices) {
+        impl.draw_point(draw, v, 0.0f);
+        impl.flush_if_full(draw, fragment);
+      }
+    } else {
+      impl.lines.clear();
+      assemble_lines(primitive, static_cast<uint32_t>(impl.vertices.size()), impl.lines);
+      const bool flat = state.shade_model == ShadeModel::kFlat;
+      for (const AssembledLine& line : impl.lines) {
+        if (line.restart_stipple) impl.stipple = {};
+        const ClipSpaceVertex& provoking = impl.vertices[line.provoking];
+        const Vec4 color{provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
+                         provoking.varyings[kVaryingColor + 2],
+                         provoking.varyings[kVaryingColor + 3]};
+        impl.draw_line(draw, impl.vertices[line.vertices[0]], impl.vertices[line.vertices[1]],
+                       flat ? &color : nullptr, 0.0f, &impl.stipple);
+        impl.flush_if_full(draw, fragment);
       }
     }
   }
-  // Seam: GL_POINTS and the line primitives go to the point and line
-  // rasterizers (not yet in this version).
   if (!impl.batching) impl.flush();
 }
 
