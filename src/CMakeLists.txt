@@ -30,3 +30,5 @@ target_link_libraries(candela-gl PUBLIC candela PRIVATE candela_build_flags)
 target_compile_options(candela-gl PRIVATE -fno-semantic-interposition)
 set_target_properties(candela-gl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# glGetString(GL_VERSION) names the release.
+target_compile_definitions(candela-gl PRIVATE CANDELA_VERSION_STRING="${PROJECT_VERSION}")

@@ -33,6 +33,8 @@ struct BeginEndState {
 struct AttribStackEntry {
   GLbitfield mask = 0;
   ServerState saved;
+  GLuint list_base = 0;                 // GL_LIST_BIT (lives in DisplayListState)
+  GLenum active_texture = GL_TEXTURE0;  // GL_TEXTURE_BIT (lives in Context)
 };
 struct ClientAttribStackEntry {
   GLbitfield mask = 0;

@@ -1,5 +1,8 @@
 #include "gl/draw_state_builder.hpp"
 
+#include <algorithm>
+#include <cstdint>
+
 namespace candela::gl {
 namespace {
 
@@ -12,6 +15,14 @@ pipeline::PolygonMode to_polygon_mode(GLenum mode) {
     default:
       return pipeline::PolygonMode::kFill;
   }
+}
+
+// x + width in 64 bits, saturated to int (glScissor accepts any x and width ≥ 0).
+raster::PixelRect scissor_rect(const ScissorState& s) {
+  auto saturate = [](int64_t v) {
+    return static_cast<int32_t>(std::clamp<int64_t>(v, INT32_MIN, INT32_MAX));
+  };
+  return {s.x, s.y, saturate(int64_t{s.x} + s.width), saturate(int64_t{s.y} + s.height)};
 }
 
 }  // namespace
@@ -40,12 +51,13 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.polygon_stipple = {s.polygon.stipple, s.polygon_stipple_pattern};
 
   d.scissor_enabled = s.scissor.test;
-  d.scissor = {s.scissor.x, s.scissor.y, s.scissor.x + s.scissor.width,
-               s.scissor.y + s.scissor.height};
+  d.scissor = scissor_rect(s.scissor);
   d.depth_test_enabled = s.depth.test && context.framebuffer.depth.bits > 0;
   d.depth_func = raster::depth_func_from_gl(s.depth.func).value_or(raster::DepthFunc::kLess);
   d.depth_mask = s.depth.mask;
   d.color_mask = s.color_buffer.mask;
+  // glDrawBuffer(GL_NONE): fragments reach no colour buffer (spec §4.2.1).
+  if (s.color_buffer.draw_buffer == GL_NONE) d.color_mask = {false, false, false, false};
   return d;
 }
 

@@ -23,6 +23,12 @@ inline constexpr int kMaxClientAttribStackDepth = 16;
 inline constexpr int kMaxListNesting = 64;      // Mesa's MAX_LIST_NESTING
 inline constexpr int kMaxViewportSize = 16384;  // Mesa's MAX_VIEWPORT_WIDTH/HEIGHT
 
+inline constexpr std::array<uint32_t, 32> kSolidStipple = [] {
+  std::array<uint32_t, 32> rows{};
+  rows.fill(0xFFFFFFFFu);
+  return rows;
+}();
+
 // GL_CURRENT_BIT: the current vertex attributes (spec §2.7).
 struct CurrentState {
   Vec4 color{1, 1, 1, 1};
@@ -87,6 +93,49 @@ struct PointState {
 // lighting issue).
 struct LightingState {
   GLenum shade_model = GL_SMOOTH;
+  // Enables stored for the lighting issue (glEnable accepts them now).
+  bool lighting = false;
+  uint32_t lights_enabled = 0;  // bit i: GL_LIGHTi
+  bool color_material = false;
+};
+
+// GL_FOG_BIT (the fog issue adds the parameters).
+struct FogState {
+  bool enabled = false;
+  bool color_sum = false;  // GL_COLOR_SUM (spec 1.4 §3.9: a GL_FOG_BIT attribute)
+};
+
+// GL_STENCIL_BUFFER_BIT (the stencil issue adds func, ops and masks).
+struct StencilState {
+  bool test = false;
+  int clear_value = 0;
+};
+
+// GL_ACCUM_BUFFER_BIT.
+struct AccumState {
+  Vec4 clear_value{0, 0, 0, 0};
+};
+
+// GL_TEXTURE_BIT enables per texture unit (the texture issue adds the rest).
+struct TextureUnitEnables {
+  bool texture_1d = false, texture_2d = false, texture_3d = false, texture_cube_map = false;
+  bool gen_s = false, gen_t = false, gen_r = false, gen_q = false;  // GL_TEXTURE_GEN_*
+};
+struct TextureState {
+  std::array<TextureUnitEnables, pipeline::kMaxTextureUnits> units{};
+};
+
+// GL_EVAL_BIT enables (evaluators: the map issue).
+struct EvalState {
+  bool auto_normal = false;
+  uint32_t map1_enabled = 0;  // bit i: GL_MAP1_COLOR_4 + i
+  uint32_t map2_enabled = 0;  // bit i: GL_MAP2_COLOR_4 + i
+};
+
+// GL_MULTISAMPLE_BIT (no multisample buffers: stored, not applied).
+struct MultisampleState {
+  bool multisample = true;
+  bool sample_alpha_to_coverage = false, sample_alpha_to_one = false, sample_coverage = false;
 };
 
 // GL_DEPTH_BUFFER_BIT.
@@ -104,6 +153,8 @@ struct ColorBufferState {
   Vec4 clear_value{0, 0, 0, 0};
   GLenum draw_buffer = GL_FRONT;
   bool dither = true;
+  // Enables stored for the per-fragment issue.
+  bool alpha_test = false, blend = false, color_logic_op = false, index_logic_op = false;
 };
 
 // GL_SCISSOR_BIT.
@@ -119,6 +170,8 @@ struct HintState {
   GLenum line_smooth = GL_DONT_CARE;
   GLenum polygon_smooth = GL_DONT_CARE;
   GLenum fog = GL_DONT_CARE;
+  GLenum generate_mipmap = GL_DONT_CARE;
+  GLenum texture_compression = GL_DONT_CARE;
 };
 
 // GL_PIXEL_MODE_BIT (read buffer) and the client pixel-store state.
@@ -132,7 +185,8 @@ struct ServerState {
   TransformState transform;
   ViewportState viewport;
   PolygonState polygon;
-  std::array<uint32_t, 32> polygon_stipple_pattern{};  // GL_POLYGON_STIPPLE_BIT
+  // GL_POLYGON_STIPPLE_BIT: row r holds pixel x in bit 31 - x; initially all ones.
+  std::array<uint32_t, 32> polygon_stipple_pattern = kSolidStipple;
   LineState line;
   PointState point;
   LightingState lighting;
@@ -141,6 +195,12 @@ struct ServerState {
   ScissorState scissor;
   HintState hints;
   PixelState pixel;
+  FogState fog;
+  StencilState stencil;
+  AccumState accum;
+  TextureState texture;
+  EvalState eval;
+  MultisampleState multisample;
 };
 
 }  // namespace candela::gl

@@ -1,0 +1,86 @@
+// glPushAttrib / glPopAttrib (spec §6.1.14, the "attribute" column of
+// tables 6.5–6.36). A push saves the whole server state; a pop restores the
+// groups named by the mask of its push. GL_ENABLE_BIT restores the flags
+// of gl/capabilities.hpp (for every texture unit), wherever they live.
+#include "gl/capabilities.hpp"
+#include "gl/dispatch.hpp"
+
+namespace candela::gl {
+namespace {
+
+void push_attrib(Context& c, GLbitfield mask) {
+  if (reject_inside_begin_end(c)) return;
+  if (static_cast<int>(c.attrib_stack.size()) >= kMaxAttribStackDepth)
+    return record_error(c, GL_STACK_OVERFLOW);
+  c.attrib_stack.push_back({mask, c.state, c.lists.list_base, c.active_texture});
+}
+
+void restore_enables(Context& c, const ServerState& saved) {
+  for (const Capability& capability : capabilities()) {
+    switch (capability.scope) {
+      case CapabilityScope::kServer:
+        capability.set(c.state, c.client, 0, capability.get(saved, c.client, 0));
+        break;
+      case CapabilityScope::kTextureUnit:
+        for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
+          capability.set(c.state, c.client, unit, capability.get(saved, c.client, unit));
+        break;
+      case CapabilityScope::kClient:
+        break;
+    }
+  }
+}
+
+template <class Group>
+void restore(GLbitfield mask, GLbitfield bit, Group& current, const Group& saved) {
+  if (mask & bit) current = saved;
+}
+
+void pop_attrib(Context& c) {
+  if (reject_inside_begin_end(c)) return;
+  if (c.attrib_stack.empty()) return record_error(c, GL_STACK_UNDERFLOW);
+  const AttribStackEntry entry = std::move(c.attrib_stack.back());
+  c.attrib_stack.pop_back();
+  const ServerState& saved = entry.saved;
+  ServerState& s = c.state;
+  GLbitfield m = entry.mask;
+  restore(m, GL_CURRENT_BIT, s.current, saved.current);
+  restore(m, GL_POINT_BIT, s.point, saved.point);
+  restore(m, GL_LINE_BIT, s.line, saved.line);
+  restore(m, GL_POLYGON_BIT, s.polygon, saved.polygon);
+  restore(m, GL_POLYGON_STIPPLE_BIT, s.polygon_stipple_pattern, saved.polygon_stipple_pattern);
+  restore(m, GL_PIXEL_MODE_BIT, s.pixel, saved.pixel);
+  restore(m, GL_LIGHTING_BIT, s.lighting, saved.lighting);
+  restore(m, GL_FOG_BIT, s.fog, saved.fog);
+  restore(m, GL_DEPTH_BUFFER_BIT, s.depth, saved.depth);
+  restore(m, GL_ACCUM_BUFFER_BIT, s.accum, saved.accum);
+  restore(m, GL_STENCIL_BUFFER_BIT, s.stencil, saved.stencil);
+  restore(m, GL_VIEWPORT_BIT, s.viewport, saved.viewport);
+  restore(m, GL_TRANSFORM_BIT, s.transform, saved.transform);
+  restore(m, GL_COLOR_BUFFER_BIT, s.color_buffer, saved.color_buffer);
+  restore(m, GL_HINT_BIT, s.hints, saved.hints);
+  restore(m, GL_EVAL_BIT, s.eval, saved.eval);
+  restore(m, GL_TEXTURE_BIT, s.texture, saved.texture);
+  restore(m, GL_TEXTURE_BIT, c.active_texture, entry.active_texture);
+  restore(m, GL_SCISSOR_BIT, s.scissor, saved.scissor);
+  restore(m, GL_MULTISAMPLE_BIT, s.multisample, saved.multisample);
+  restore(m, GL_LIST_BIT, c.lists.list_base, entry.list_base);
+  if (m & GL_ENABLE_BIT) restore_enables(c, saved);
+}
+
+}  // namespace
+}  // namespace candela::gl
+
+using namespace candela::gl;
+
+extern "C" {
+
+void glPushAttrib(GLbitfield mask) {
+  submit([=](Context& c) { push_attrib(c, mask); });
+}
+
+void glPopAttrib(void) {
+  submit(pop_attrib);
+}
+
+}  // extern "C"

@@ -1,0 +1,280 @@
+#include "gl/get_table.hpp"
+
+#include <array>
+
+#include "gl/limits.hpp"
+
+namespace candela::gl {
+namespace {
+
+using K = GetKind;
+
+// The colour, depth, stencil and accumulation bits of the context's buffers.
+struct ColorBits {
+  int red, green, blue, alpha;
+};
+ColorBits color_bits(const Context& c) {
+  switch (c.framebuffer.color.format) {
+    case pipeline::ColorFormat::kRgb8:
+    case pipeline::ColorFormat::kBgr8:
+      return {8, 8, 8, 0};
+    case pipeline::ColorFormat::kRgb565:
+      return {5, 6, 5, 0};
+    case pipeline::ColorFormat::kRgbaFloat:
+      return {32, 32, 32, 32};
+    default:
+      return {8, 8, 8, 8};
+  }
+}
+
+size_t active_unit(const Context& c) {
+  return static_cast<size_t>(c.active_texture - GL_TEXTURE0);
+}
+const ArrayPointer& client_texcoord(const Context& c) {
+  return c.client.arrays
+      .texcoord[static_cast<size_t>(c.client.arrays.client_active_texture - GL_TEXTURE0)];
+}
+
+void put(double* v, Vec4 a, int n = 4) {
+  for (int i = 0; i < n; ++i) v[i] = static_cast<double>(a[i]);
+}
+void put_matrix(double* v, const Mat4& m) {
+  for (size_t i = 0; i < 16; ++i) v[i] = static_cast<double>(m.elements[i]);
+}
+void put_modes(double* v, const PixelStoreModes& m, GLenum name, GLenum base) {
+  switch (name - base) {
+    case GL_PACK_SWAP_BYTES - GL_PACK_SWAP_BYTES:
+      *v = m.swap_bytes;
+      break;
+    case GL_PACK_LSB_FIRST - GL_PACK_SWAP_BYTES:
+      *v = m.lsb_first;
+      break;
+    case GL_PACK_ROW_LENGTH - GL_PACK_SWAP_BYTES:
+      *v = m.row_length;
+      break;
+    case GL_PACK_SKIP_ROWS - GL_PACK_SWAP_BYTES:
+      *v = m.skip_rows;
+      break;
+    case GL_PACK_SKIP_PIXELS - GL_PACK_SWAP_BYTES:
+      *v = m.skip_pixels;
+      break;
+    default:
+      *v = m.alignment;
+      break;
+  }
+}
+
+#define CANDELA_GET(name, kind, count, ...)                             \
+  GetEntry {                                                            \
+    name, kind, count, [](const Context& c, double* v) { __VA_ARGS__; } \
+  }
+#define CANDELA_CONSTANT(name, kind, value) \
+  CANDELA_GET(name, kind, 1, static_cast<void>(c); v[0] = (value))
+#define CANDELA_PACK(name, base, modes) \
+  CANDELA_GET(name, K::kInteger, 1, put_modes(v, c.client.pixel_store.modes, name, base))
+
+constexpr std::array kGetTable {
+  // Current values (table 6.5).
+  CANDELA_GET(GL_CURRENT_COLOR, K::kNormalized, 4, put(v, c.state.current.color)),
+      CANDELA_CONSTANT(GL_CURRENT_INDEX, K::kFloat, 1.0),
+      CANDELA_GET(GL_CURRENT_TEXTURE_COORDS, K::kFloat, 4,
+                  put(v, c.state.current.texcoords[active_unit(c)])),
+      CANDELA_GET(GL_CURRENT_NORMAL, K::kNormalized, 3, put(v, Vec4(c.state.current.normal, 0), 3)),
+      CANDELA_GET(GL_CURRENT_RASTER_POSITION, K::kFloat, 4,
+                  put(v, c.state.current.raster_position)),
+      CANDELA_CONSTANT(GL_CURRENT_RASTER_DISTANCE, K::kFloat, 0.0),
+      CANDELA_GET(GL_CURRENT_RASTER_COLOR, K::kNormalized, 4, put(v, c.state.current.raster_color)),
+      CANDELA_CONSTANT(GL_CURRENT_RASTER_INDEX, K::kFloat, 1.0),
+      CANDELA_GET(GL_CURRENT_RASTER_TEXTURE_COORDS, K::kFloat, 4, static_cast<void>(c);
+                  put(v, Vec4(0, 0, 0, 1))),
+      CANDELA_GET(GL_CURRENT_RASTER_POSITION_VALID, K::kBoolean, 1,
+                  v[0] = c.state.current.raster_position_valid),
+      CANDELA_GET(GL_EDGE_FLAG, K::kBoolean, 1, v[0] = c.state.current.edge_flag),
+
+      // Vertex arrays (tables 6.6, 6.7).
+      CANDELA_GET(GL_VERTEX_ARRAY_SIZE, K::kInteger, 1, v[0] = c.client.arrays.vertex.size),
+      CANDELA_GET(GL_VERTEX_ARRAY_TYPE, K::kInteger, 1, v[0] = c.client.arrays.vertex.type),
+      CANDELA_GET(GL_VERTEX_ARRAY_STRIDE, K::kInteger, 1, v[0] = c.client.arrays.vertex.stride),
+      CANDELA_GET(GL_NORMAL_ARRAY_TYPE, K::kInteger, 1, v[0] = c.client.arrays.normal.type),
+      CANDELA_GET(GL_NORMAL_ARRAY_STRIDE, K::kInteger, 1, v[0] = c.client.arrays.normal.stride),
+      CANDELA_GET(GL_COLOR_ARRAY_SIZE, K::kInteger, 1, v[0] = c.client.arrays.color.size),
+      CANDELA_GET(GL_COLOR_ARRAY_TYPE, K::kInteger, 1, v[0] = c.client.arrays.color.type),
+      CANDELA_GET(GL_COLOR_ARRAY_STRIDE, K::kInteger, 1, v[0] = c.client.arrays.color.stride),
+      CANDELA_GET(GL_TEXTURE_COORD_ARRAY_SIZE, K::kInteger, 1, v[0] = client_texcoord(c).size),
+      CANDELA_GET(GL_TEXTURE_COORD_ARRAY_TYPE, K::kInteger, 1, v[0] = client_texcoord(c).type),
+      CANDELA_GET(GL_TEXTURE_COORD_ARRAY_STRIDE, K::kInteger, 1, v[0] = client_texcoord(c).stride),
+      CANDELA_GET(GL_EDGE_FLAG_ARRAY_STRIDE, K::kInteger, 1,
+                  v[0] = c.client.arrays.edge_flag.stride),
+      CANDELA_GET(GL_CLIENT_ACTIVE_TEXTURE, K::kInteger, 1,
+                  v[0] = c.client.arrays.client_active_texture),
+
+      // Transformation (table 6.8).
+      CANDELA_GET(GL_MODELVIEW_MATRIX, K::kFloat, 16, put_matrix(v, c.modelview.top())),
+      CANDELA_GET(GL_PROJECTION_MATRIX, K::kFloat, 16, put_matrix(v, c.projection.top())),
+      CANDELA_GET(GL_TEXTURE_MATRIX, K::kFloat, 16,
+                  put_matrix(v, c.texture_matrices[active_unit(c)].top())),
+      CANDELA_GET(GL_TRANSPOSE_MODELVIEW_MATRIX, K::kFloat, 16,
+                  put_matrix(v, transpose(c.modelview.top()))),
+      CANDELA_GET(GL_TRANSPOSE_PROJECTION_MATRIX, K::kFloat, 16,
+                  put_matrix(v, transpose(c.projection.top()))),
+      CANDELA_GET(GL_TRANSPOSE_TEXTURE_MATRIX, K::kFloat, 16,
+                  put_matrix(v, transpose(c.texture_matrices[active_unit(c)].top()))),
+      CANDELA_GET(GL_MODELVIEW_STACK_DEPTH, K::kInteger, 1,
+                  v[0] = static_cast<double>(c.modelview.matrices.size())),
+      CANDELA_GET(GL_PROJECTION_STACK_DEPTH, K::kInteger, 1,
+                  v[0] = static_cast<double>(c.projection.matrices.size())),
+      CANDELA_GET(GL_TEXTURE_STACK_DEPTH, K::kInteger, 1,
+                  v[0] = static_cast<double>(c.texture_matrices[active_unit(c)].matrices.size())),
+      CANDELA_GET(GL_MATRIX_MODE, K::kInteger, 1, v[0] = c.state.transform.matrix_mode),
+      CANDELA_GET(GL_VIEWPORT, K::kInteger, 4, const ViewportState& s = c.state.viewport;
+                  v[0] = s.x; v[1] = s.y; v[2] = s.width; v[3] = s.height),
+      CANDELA_GET(GL_DEPTH_RANGE, K::kNormalized, 2, v[0] = c.state.viewport.depth_near;
+                  v[1] = c.state.viewport.depth_far),
+
+      // Colouring and rasterization (tables 6.9–6.11).
+      CANDELA_GET(GL_SHADE_MODEL, K::kInteger, 1, v[0] = c.state.lighting.shade_model),
+      CANDELA_GET(GL_POINT_SIZE, K::kFloat, 1, v[0] = c.state.point.size),
+      CANDELA_GET(GL_LINE_WIDTH, K::kFloat, 1, v[0] = c.state.line.width),
+      CANDELA_GET(GL_LINE_STIPPLE_PATTERN, K::kInteger, 1, v[0] = c.state.line.stipple_pattern),
+      CANDELA_GET(GL_LINE_STIPPLE_REPEAT, K::kInteger, 1, v[0] = c.state.line.stipple_factor),
+      CANDELA_GET(GL_CULL_FACE_MODE, K::kInteger, 1, v[0] = c.state.polygon.cull_face_mode),
+      CANDELA_GET(GL_FRONT_FACE, K::kInteger, 1, v[0] = c.state.polygon.front_face),
+      CANDELA_GET(GL_POLYGON_MODE, K::kInteger, 2, v[0] = c.state.polygon.mode_front;
+                  v[1] = c.state.polygon.mode_back),
+      CANDELA_GET(GL_POLYGON_OFFSET_FACTOR, K::kFloat, 1, v[0] = c.state.polygon.offset.factor),
+      CANDELA_GET(GL_POLYGON_OFFSET_UNITS, K::kFloat, 1, v[0] = c.state.polygon.offset.units),
+
+      // Pixel operations and framebuffer control (tables 6.17, 6.18).
+      CANDELA_GET(GL_SCISSOR_BOX, K::kInteger, 4, const ScissorState& s = c.state.scissor;
+                  v[0] = s.x; v[1] = s.y; v[2] = s.width; v[3] = s.height),
+      CANDELA_GET(GL_DEPTH_FUNC, K::kInteger, 1, v[0] = c.state.depth.func),
+      CANDELA_GET(GL_DRAW_BUFFER, K::kInteger, 1, v[0] = c.state.color_buffer.draw_buffer),
+      CANDELA_GET(GL_COLOR_WRITEMASK, K::kBoolean, 4,
+                  for (size_t i = 0; i < 4; ++i) v[i] = c.state.color_buffer.mask[i]),
+      CANDELA_GET(GL_DEPTH_WRITEMASK, K::kBoolean, 1, v[0] = c.state.depth.mask),
+      CANDELA_GET(GL_COLOR_CLEAR_VALUE, K::kNormalized, 4,
+                  put(v, c.state.color_buffer.clear_value)),
+      CANDELA_GET(GL_DEPTH_CLEAR_VALUE, K::kNormalized, 1, v[0] = c.state.depth.clear_value),
+      CANDELA_GET(GL_STENCIL_CLEAR_VALUE, K::kInteger, 1, v[0] = c.state.stencil.clear_value),
+      CANDELA_GET(GL_ACCUM_CLEAR_VALUE, K::kNormalized, 4, put(v, c.state.accum.clear_value)),
+      CANDELA_GET(GL_READ_BUFFER, K::kInteger, 1, v[0] = c.state.pixel.read_buffer),
+
+      // Pixel store (table 6.20).
+      CANDELA_GET(GL_UNPACK_SWAP_BYTES, K::kBoolean, 1,
+                  v[0] = c.client.pixel_store.unpack.swap_bytes),
+      CANDELA_GET(GL_UNPACK_LSB_FIRST, K::kBoolean, 1,
+                  v[0] = c.client.pixel_store.unpack.lsb_first),
+      CANDELA_PACK(GL_UNPACK_ROW_LENGTH, GL_UNPACK_SWAP_BYTES, unpack),
+      CANDELA_PACK(GL_UNPACK_SKIP_ROWS, GL_UNPACK_SWAP_BYTES, unpack),
+      CANDELA_PACK(GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SWAP_BYTES, unpack),
+      CANDELA_PACK(GL_UNPACK_ALIGNMENT, GL_UNPACK_SWAP_BYTES, unpack),
+      CANDELA_GET(GL_UNPACK_IMAGE_HEIGHT, K::kInteger, 1,
+                  v[0] = c.client.pixel_store.unpack.image_height),
+      CANDELA_GET(GL_UNPACK_SKIP_IMAGES, K::kInteger, 1,
+                  v[0] = c.client.pixel_store.unpack.skip_images),
+      CANDELA_GET(GL_PACK_SWAP_BYTES, K::kBoolean, 1, v[0] = c.client.pixel_store.pack.swap_bytes),
+      CANDELA_GET(GL_PACK_LSB_FIRST, K::kBoolean, 1, v[0] = c.client.pixel_store.pack.lsb_first),
+      CANDELA_PACK(GL_PACK_ROW_LENGTH, GL_PACK_SWAP_BYTES, pack),
+      CANDELA_PACK(GL_PACK_SKIP_ROWS, GL_PACK_SWAP_BYTES, pack),
+      CANDELA_PACK(GL_PACK_SKIP_PIXELS, GL_PACK_SWAP_BYTES, pack),
+      CANDELA_PACK(GL_PACK_ALIGNMENT, GL_PACK_SWAP_BYTES, pack),
+      CANDELA_GET(GL_PACK_IMAGE_HEIGHT, K::kInteger, 1,
+                  v[0] = c.client.pixel_store.pack.image_height),
+      CANDELA_GET(GL_PACK_SKIP_IMAGES, K::kInteger, 1,
+                  v[0] = c.client.pixel_store.pack.skip_images),
+
+      // Hints (table 6.30).
+      CANDELA_GET(GL_PERSPECTIVE_CORRECTION_HINT, K::kInteger, 1,
+                  v[0] = c.state.hints.perspective_correction),
+      CANDELA_GET(GL_POINT_SMOOTH_HINT, K::kInteger, 1, v[0] = c.state.hints.point_smooth),
+      CANDELA_GET(GL_LINE_SMOOTH_HINT, K::kInteger, 1, v[0] = c.state.hints.line_smooth),
+      CANDELA_GET(GL_POLYGON_SMOOTH_HINT, K::kInteger, 1, v[0] = c.state.hints.polygon_smooth),
+      CANDELA_GET(GL_FOG_HINT, K::kInteger, 1, v[0] = c.state.hints.fog),
+      CANDELA_GET(GL_GENERATE_MIPMAP_HINT, K::kInteger, 1, v[0] = c.state.hints.generate_mipmap),
+      CANDELA_GET(GL_TEXTURE_COMPRESSION_HINT, K::kInteger, 1,
+                  v[0] = c.state.hints.texture_compression),
+
+      // Implementation limits (tables 6.31–6.34).
+      CANDELA_CONSTANT(GL_MAX_LIGHTS, K::kInteger, kMaxLights),
+      CANDELA_CONSTANT(GL_MAX_CLIP_PLANES, K::kInteger, pipeline::kMaxClipPlanes),
+      CANDELA_CONSTANT(GL_MAX_MODELVIEW_STACK_DEPTH, K::kInteger, kMaxModelviewStackDepth),
+      CANDELA_CONSTANT(GL_MAX_PROJECTION_STACK_DEPTH, K::kInteger, kMaxProjectionStackDepth),
+      CANDELA_CONSTANT(GL_MAX_TEXTURE_STACK_DEPTH, K::kInteger, kMaxTextureStackDepth),
+      CANDELA_CONSTANT(GL_SUBPIXEL_BITS, K::kInteger, kSubpixelBits),
+      CANDELA_CONSTANT(GL_MAX_TEXTURE_SIZE, K::kInteger, kMaxTextureSize),
+      CANDELA_CONSTANT(GL_MAX_3D_TEXTURE_SIZE, K::kInteger, kMax3dTextureSize),
+      CANDELA_CONSTANT(GL_MAX_CUBE_MAP_TEXTURE_SIZE, K::kInteger, kMaxCubeMapTextureSize),
+      CANDELA_CONSTANT(GL_MAX_PIXEL_MAP_TABLE, K::kInteger, kMaxPixelMapTable),
+      CANDELA_CONSTANT(GL_MAX_NAME_STACK_DEPTH, K::kInteger, kMaxNameStackDepth),
+      CANDELA_CONSTANT(GL_MAX_LIST_NESTING, K::kInteger, kMaxListNesting),
+      CANDELA_CONSTANT(GL_MAX_EVAL_ORDER, K::kInteger, kMaxEvalOrder),
+      CANDELA_GET(GL_MAX_VIEWPORT_DIMS, K::kInteger, 2, static_cast<void>(c);
+                  v[0] = v[1] = kMaxViewportSize),
+      CANDELA_CONSTANT(GL_MAX_ATTRIB_STACK_DEPTH, K::kInteger, kMaxAttribStackDepth),
+      CANDELA_CONSTANT(GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, K::kInteger, kMaxClientAttribStackDepth),
+      CANDELA_CONSTANT(GL_AUX_BUFFERS, K::kInteger, 0),
+      CANDELA_CONSTANT(GL_RGBA_MODE, K::kBoolean, 1),
+      CANDELA_CONSTANT(GL_INDEX_MODE, K::kBoolean, 0),
+      CANDELA_CONSTANT(GL_DOUBLEBUFFER, K::kBoolean, 0),
+      CANDELA_CONSTANT(GL_STEREO, K::kBoolean, 0),
+      CANDELA_GET(GL_ALIASED_POINT_SIZE_RANGE, K::kFloat, 2, static_cast<void>(c);
+                  v[0] = kMinPointSize; v[1] = kMaxPointSize),
+      CANDELA_GET(GL_SMOOTH_POINT_SIZE_RANGE, K::kFloat, 2, static_cast<void>(c);
+                  v[0] = kMinPointSize; v[1] = kMaxPointSize),
+      CANDELA_CONSTANT(GL_SMOOTH_POINT_SIZE_GRANULARITY, K::kFloat, kPointSizeGranularity),
+      CANDELA_GET(GL_ALIASED_LINE_WIDTH_RANGE, K::kFloat, 2, static_cast<void>(c);
+                  v[0] = kMinLineWidth; v[1] = kMaxLineWidth),
+      CANDELA_GET(GL_SMOOTH_LINE_WIDTH_RANGE, K::kFloat, 2, static_cast<void>(c);
+                  v[0] = kMinLineWidth; v[1] = kMaxLineWidth),
+      CANDELA_CONSTANT(GL_SMOOTH_LINE_WIDTH_GRANULARITY, K::kFloat, kLineWidthGranularity),
+      CANDELA_CONSTANT(GL_MAX_ELEMENTS_INDICES, K::kInteger, kMaxElementsIndices),
+      CANDELA_CONSTANT(GL_MAX_ELEMENTS_VERTICES, K::kInteger, kMaxElementsVertices),
+      CANDELA_CONSTANT(GL_MAX_TEXTURE_UNITS, K::kInteger, pipeline::kMaxTextureUnits),
+      CANDELA_CONSTANT(GL_MAX_TEXTURE_LOD_BIAS, K::kFloat, kMaxTextureLodBias),
+      CANDELA_CONSTANT(GL_SAMPLE_BUFFERS, K::kInteger, 0),
+      CANDELA_CONSTANT(GL_SAMPLES, K::kInteger, 0),
+
+      // Framebuffer dependent values (table 6.35).
+      CANDELA_GET(GL_RED_BITS, K::kInteger, 1, v[0] = color_bits(c).red),
+      CANDELA_GET(GL_GREEN_BITS, K::kInteger, 1, v[0] = color_bits(c).green),
+      CANDELA_GET(GL_BLUE_BITS, K::kInteger, 1, v[0] = color_bits(c).blue),
+      CANDELA_GET(GL_ALPHA_BITS, K::kInteger, 1, v[0] = color_bits(c).alpha),
+      CANDELA_CONSTANT(GL_INDEX_BITS, K::kInteger, 0),
+      CANDELA_GET(GL_DEPTH_BITS, K::kInteger, 1, v[0] = c.framebuffer.depth.bits),
+      CANDELA_GET(GL_STENCIL_BITS, K::kInteger, 1, v[0] = c.config.stencil_bits),
+      CANDELA_GET(GL_ACCUM_RED_BITS, K::kInteger, 1, v[0] = c.config.accum_bits),
+      CANDELA_GET(GL_ACCUM_GREEN_BITS, K::kInteger, 1, v[0] = c.config.accum_bits),
+      CANDELA_GET(GL_ACCUM_BLUE_BITS, K::kInteger, 1, v[0] = c.config.accum_bits),
+      CANDELA_GET(GL_ACCUM_ALPHA_BITS, K::kInteger, 1, v[0] = c.config.accum_bits),
+
+      // Miscellaneous (table 6.36) and texture-unit selectors.
+      CANDELA_GET(GL_LIST_BASE, K::kInteger, 1, v[0] = c.lists.list_base),
+      CANDELA_GET(GL_LIST_INDEX, K::kInteger, 1, v[0] = c.lists.compiling_name),
+      CANDELA_GET(GL_LIST_MODE, K::kInteger, 1,
+                  v[0] = c.lists.is_compiling() ? c.lists.compile_mode : 0),
+      CANDELA_GET(GL_ATTRIB_STACK_DEPTH, K::kInteger, 1,
+                  v[0] = static_cast<double>(c.attrib_stack.size())),
+      CANDELA_GET(GL_CLIENT_ATTRIB_STACK_DEPTH, K::kInteger, 1,
+                  v[0] = static_cast<double>(c.client_attrib_stack.size())),
+      CANDELA_CONSTANT(GL_NAME_STACK_DEPTH, K::kInteger, 0),
+      CANDELA_CONSTANT(GL_RENDER_MODE, K::kInteger, GL_RENDER),
+      CANDELA_GET(GL_ACTIVE_TEXTURE, K::kInteger, 1, v[0] = c.active_texture),
+};
+
+#undef CANDELA_GET
+#undef CANDELA_CONSTANT
+#undef CANDELA_PACK
+
+}  // namespace
+
+std::span<const GetEntry> get_table() {
+  return kGetTable;
+}
+
+const GetEntry* find_get_entry(GLenum name) {
+  for (const GetEntry& entry : kGetTable)
+    if (entry.name == name) return &entry;
+  return nullptr;
+}
+
+}  // namespace candela::gl
