@@ -18,7 +18,9 @@ candela_add_test_binary(raster_tests raster)
 candela_add_test_binary(pipeline_tests pipeline)
 candela_add_test_binary(gl_tests gl)
 if(TARGET gl_tests)
-  target_link_libraries(gl_tests PRIVATE candela-gl)
+  # The library's objects, not the shared library: the tests call gl::
+  # internals, which the shared library hides.
+  target_link_libraries(gl_tests PRIVATE candela-gl-objects)
 endif()
 add_subdirectory(apps)
 
@@ -27,4 +29,10 @@ add_subdirectory(apps)
 if(NOT CANDELA_SANITIZE)
   add_test(NAME install.pkg_config_and_find_package
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR})
+endif()
+# tests/gl/entry_points_test.cpp compares the entry-point table with the
+# shared library's dynamic symbols.
+if(TARGET gl_tests)
+  add_dependencies(gl_tests candela-gl)
+  target_compile_definitions(gl_tests PRIVATE CANDELA_GL_LIBRARY="$<TARGET_FILE:candela-gl>")
 endif()
