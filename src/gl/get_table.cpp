@@ -108,7 +108,9 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_CLIENT_ACTIVE_TEXTURE, K::kInteger, 1,
                   v[0] = c.client.arrays.client_active_texture),
 
-      // Transformation (table 6.8).
+      // Transformation (table 6.8). Matrices are kFloat: glGetIntegerv rounds
+      // them as §6.1.2 says; Mesa maps them like colours (identity → INT_MAX),
+      // a departure from the spec that Candela does not follow.
       CANDELA_GET(GL_MODELVIEW_MATRIX, K::kFloat, 16, put_matrix(v, c.modelview.top())),
       CANDELA_GET(GL_PROJECTION_MATRIX, K::kFloat, 16, put_matrix(v, c.projection.top())),
       CANDELA_GET(GL_TEXTURE_MATRIX, K::kFloat, 16,
@@ -128,8 +130,10 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_MATRIX_MODE, K::kInteger, 1, v[0] = c.state.transform.matrix_mode),
       CANDELA_GET(GL_VIEWPORT, K::kInteger, 4, const ViewportState& s = c.state.viewport;
                   v[0] = s.x; v[1] = s.y; v[2] = s.width; v[3] = s.height),
-      CANDELA_GET(GL_DEPTH_RANGE, K::kNormalized, 2, v[0] = c.state.viewport.depth_near;
-                  v[1] = c.state.viewport.depth_far),
+      // Mesa keeps the depth range in floats: report what it reports.
+      CANDELA_GET(GL_DEPTH_RANGE, K::kNormalized, 2,
+                  v[0] = static_cast<float>(c.state.viewport.depth_near);
+                  v[1] = static_cast<float>(c.state.viewport.depth_far)),
 
       // Colouring and rasterization (tables 6.9–6.11).
       CANDELA_GET(GL_SHADE_MODEL, K::kInteger, 1, v[0] = c.state.lighting.shade_model),

@@ -80,48 +80,29 @@ int component_count(GLenum format) {
   }
 }
 
-// The components of `format`, in memory order, from an RGBA colour.
-int components_of(GLenum format, Vec4 c, bool clamp, std::array<float, 4>& out) {
-  auto luminance = [&] {
-    float l = c.x + c.y + c.z;  // spec §4.3.2: L = R + G + B
-    return clamp ? std::clamp(l, 0.0f, 1.0f) : l;
-  };
+// Bits per channel of the buffer's integer layout (0: float).
+std::array<int, 4> channel_bits(pipeline::ColorFormat format) {
   switch (format) {
-    case GL_RGBA:
-      out = {c.x, c.y, c.z, c.w};
-      return 4;
-    case GL_BGRA:
-      out = {c.z, c.y, c.x, c.w};
-      return 4;
-    case GL_RGB:
-      out = {c.x, c.y, c.z, 0};
-      return 3;
-    case GL_BGR:
-      out = {c.z, c.y, c.x, 0};
-      return 3;
-    case GL_RED:
-      out[0] = c.x;
-      return 1;
-    case GL_GREEN:
-      out[0] = c.y;
-      return 1;
-    case GL_BLUE:
-      out[0] = c.z;
-      return 1;
-    case GL_ALPHA:
-      out[0] = c.w;
-      return 1;
-    case GL_LUMINANCE:
-      out[0] = luminance();
-      return 1;
-    case GL_LUMINANCE_ALPHA:
-      out[0] = luminance();
-      out[1] = c.w;
-      return 2;
+    case pipeline::ColorFormat::kRgb8:
+    case pipeline::ColorFormat::kBgr8:
+      return {8, 8, 8, 0};
+    case pipeline::ColorFormat::kRgb565:
+      return {5, 6, 5, 0};
+    case pipeline::ColorFormat::kRgbaFloat:
+      return {0, 0, 0, 0};
     default:
-      return 0;
+      return {8, 8, 8, 8};
   }
 }
+
+// One component as read: its value and, from an integer buffer, the
+// stored integer and its width, so that integer types get Mesa's exact
+// unorm → unorm conversion rather than a float round trip.
+struct Sample {
+  float value = 0.0f;
+  int bits = 0;  // 0: a float value only
+  uint32_t raw = 0;
+};
 
 // Float → integer component (spec §2.14.9 / table 2.9 inverted; unsigned
 // types map [0,1] to [0, 2^b − 1], signed types [−1,1] to [−(2^(b−1) − 1),
@@ -132,18 +113,105 @@ double quantise(float value, double max, bool is_signed) {
   return std::round(v * max);
 }
 
-void store_scalar(unsigned char* p, GLenum type, float value, bool swap) {
+// An n-bit unorm value as an m-bit one, as Mesa's _mesa_unorm_to_unorm:
+// widening replicates the bits (0xAB → 0xABAB), narrowing rounds.
+uint32_t unorm_to_unorm(uint32_t x, int n, int m) {
+  if (m == n) return x;
+  if (m < n) {
+    uint64_t max_n = (uint64_t{1} << n) - 1, max_m = (uint64_t{1} << m) - 1;
+    return static_cast<uint32_t>((x * max_m + max_n / 2) / max_n);
+  }
+  uint64_t result = 0;
+  for (int shift = m - n; shift > -n; shift -= n)
+    result |= shift >= 0 ? uint64_t{x} << shift : uint64_t{x} >> -shift;
+  return static_cast<uint32_t>(result & ((uint64_t{1} << m) - 1));
+}
+
+uint32_t to_unsigned(const Sample& s, int m) {
+  if (s.bits > 0) return unorm_to_unorm(s.raw, s.bits, m);
+  return static_cast<uint32_t>(
+      quantise(s.value, static_cast<double>((uint64_t{1} << m) - 1), false));
+}
+
+// The components of `format`, in memory order, from the pixel's RGBA
+// samples. Luminance is R + G + B clamped to [0, 1] (spec §4.3.2, Mesa).
+int components_of(GLenum format, const std::array<Sample, 4>& c, std::array<Sample, 4>& out) {
+  auto luminance = [&] {
+    return Sample{std::clamp(c[0].value + c[1].value + c[2].value, 0.0f, 1.0f)};
+  };
+  switch (format) {
+    case GL_RGBA:
+      out = c;
+      return 4;
+    case GL_BGRA:
+      out = {c[2], c[1], c[0], c[3]};
+      return 4;
+    case GL_RGB:
+      out = {c[0], c[1], c[2], {}};
+      return 3;
+    case GL_BGR:
+      out = {c[2], c[1], c[0], {}};
+      return 3;
+    case GL_RED:
+      out[0] = c[0];
+      return 1;
+    case GL_GREEN:
+      out[0] = c[1];
+      return 1;
+    case GL_BLUE:
+      out[0] = c[2];
+      return 1;
+    case GL_ALPHA:
+      out[0] = c[3];
+      return 1;
+    case GL_LUMINANCE:
+      out[0] = luminance();
+      return 1;
+    case GL_LUMINANCE_ALPHA:
+      out[0] = luminance();
+      out[1] = c[3];
+      return 2;
+    default:
+      return 0;
+  }
+}
+
+std::array<Sample, 4> read_samples(const pipeline::ColorTarget& target, int x, int y) {
+  Vec4 color = pipeline::read_color(target, x, y);
+  std::array<int, 4> bits = channel_bits(target.format);
+  std::array<Sample, 4> samples;
+  for (int i = 0; i < 4; ++i) {
+    Sample& s = samples[static_cast<size_t>(i)];
+    s.value = color[i];
+    s.bits = bits[static_cast<size_t>(i)];
+    if (s.bits > 0)
+      s.raw = static_cast<uint32_t>(std::lround(color[i] * static_cast<float>((1u << s.bits) - 1)));
+  }
+  return samples;
+}
+
+Sample read_depth_sample(const pipeline::DepthTarget& depth, int x, int y) {
+  Sample s;
+  s.value = pipeline::read_depth(depth, x, y);
+  s.bits = depth.bits;
+  s.raw = depth.values[static_cast<size_t>(y) * static_cast<size_t>(depth.width) +
+                       static_cast<size_t>(x)];
+  return s;
+}
+
+void store_scalar(unsigned char* p, GLenum type, const Sample& sample, bool swap) {
   unsigned char bytes[4];
   int size = scalar_type_bytes(type);
+  float value = sample.value;
   switch (type) {
     case GL_UNSIGNED_BYTE:
-      bytes[0] = static_cast<uint8_t>(quantise(value, 255.0, false));
+      bytes[0] = static_cast<uint8_t>(to_unsigned(sample, 8));
       break;
     case GL_BYTE:
       bytes[0] = static_cast<uint8_t>(static_cast<int8_t>(quantise(value, 127.0, true)));
       break;
     case GL_UNSIGNED_SHORT: {
-      auto v = static_cast<uint16_t>(quantise(value, 65535.0, false));
+      auto v = static_cast<uint16_t>(to_unsigned(sample, 16));
       std::memcpy(bytes, &v, 2);
       break;
     }
@@ -153,7 +221,7 @@ void store_scalar(unsigned char* p, GLenum type, float value, bool swap) {
       break;
     }
     case GL_UNSIGNED_INT: {
-      auto v = static_cast<uint32_t>(quantise(value, 4294967295.0, false));
+      uint32_t v = to_unsigned(sample, 32);
       std::memcpy(bytes, &v, 4);
       break;
     }
@@ -170,7 +238,7 @@ void store_scalar(unsigned char* p, GLenum type, float value, bool swap) {
   std::memcpy(p, bytes, static_cast<size_t>(size));
 }
 
-void store_packed(unsigned char* p, const PackedType& packed, const std::array<float, 4>& values,
+void store_packed(unsigned char* p, const PackedType& packed, const std::array<Sample, 4>& values,
                   bool swap) {
   uint32_t word = 0;
   int shift = 0;
@@ -179,8 +247,7 @@ void store_packed(unsigned char* p, const PackedType& packed, const std::array<f
   for (int f = packed.fields - 1; f >= 0; --f) {
     int width = packed.widths[static_cast<size_t>(f)];
     int component = packed.reversed ? packed.fields - 1 - f : f;
-    auto q = static_cast<uint32_t>(
-        quantise(values[static_cast<size_t>(component)], (1u << width) - 1.0, false));
+    uint32_t q = to_unsigned(values[static_cast<size_t>(component)], width);
     word |= q << shift;
     shift += width;
   }
@@ -253,7 +320,6 @@ void pack_pixels(const pipeline::Framebuffer& framebuffer, const ReadRequest& r,
   int64_t i_end = std::min<int64_t>(r.width, int64_t{bounds.x_end} - r.x);
   int64_t j_begin = std::max<int64_t>(0, int64_t{bounds.y_begin} - r.y);
   int64_t j_end = std::min<int64_t>(r.height, int64_t{bounds.y_end} - r.y);
-  bool clamp = r.type != GL_FLOAT;
   bool swap = modes.swap_bytes;
   auto* base = static_cast<unsigned char*>(pixels) + layout.first_pixel;
   for (int64_t j = j_begin; j < j_end; ++j) {
@@ -262,12 +328,12 @@ void pack_pixels(const pipeline::Framebuffer& framebuffer, const ReadRequest& r,
     for (int64_t i = i_begin; i < i_end; ++i) {
       int x = static_cast<int>(r.x + i);
       unsigned char* p = row + static_cast<size_t>(i) * pixel_bytes;
-      std::array<float, 4> values{};
+      std::array<Sample, 4> values{};
       int n = 1;
       if (r.format == GL_DEPTH_COMPONENT)
-        values[0] = pipeline::read_depth(framebuffer.depth, x, y);
+        values[0] = read_depth_sample(framebuffer.depth, x, y);
       else
-        n = components_of(r.format, pipeline::read_color(framebuffer.color, x, y), clamp, values);
+        n = components_of(r.format, read_samples(framebuffer.color, x, y), values);
       if (packed) {
         store_packed(p, *packed, values, swap);
         continue;

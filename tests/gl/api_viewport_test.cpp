@@ -37,7 +37,7 @@ TEST_F(ViewportTest, DepthRangeIsClamped) {
   EXPECT_EQ(d[1], 1.0);
   glDepthRange(0.9, 0.1);  // reversed ranges are fine
   glGetDoublev(GL_DEPTH_RANGE, d);
-  EXPECT_EQ(d[0], 0.9);
+  EXPECT_EQ(d[0], static_cast<double>(0.9f)) << "Mesa keeps the range in floats";
 }
 
 TEST_F(ViewportTest, ClipPlaneIsStoredInEyeCoordinates) {
