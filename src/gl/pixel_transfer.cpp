@@ -1,0 +1,348 @@
+#include "gl/pixel_transfer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace candela::gl {
+namespace {
+
+// A packed type (table 3.8): total bytes and field widths, most
+// significant field first as the name lists them.
+struct PackedType {
+  GLenum type;
+  int bytes;
+  std::array<int, 4> widths;
+  int fields;
+  bool reversed;
+};
+
+constexpr std::array kPackedTypes{
+    PackedType{GL_UNSIGNED_BYTE_3_3_2, 1, {3, 3, 2, 0}, 3, false},
+    PackedType{GL_UNSIGNED_BYTE_2_3_3_REV, 1, {2, 3, 3, 0}, 3, true},
+    PackedType{GL_UNSIGNED_SHORT_5_6_5, 2, {5, 6, 5, 0}, 3, false},
+    PackedType{GL_UNSIGNED_SHORT_5_6_5_REV, 2, {5, 6, 5, 0}, 3, true},
+    PackedType{GL_UNSIGNED_SHORT_4_4_4_4, 2, {4, 4, 4, 4}, 4, false},
+    PackedType{GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, {4, 4, 4, 4}, 4, true},
+    PackedType{GL_UNSIGNED_SHORT_5_5_5_1, 2, {5, 5, 5, 1}, 4, false},
+    PackedType{GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, {1, 5, 5, 5}, 4, true},
+    PackedType{GL_UNSIGNED_INT_8_8_8_8, 4, {8, 8, 8, 8}, 4, false},
+    PackedType{GL_UNSIGNED_INT_8_8_8_8_REV, 4, {8, 8, 8, 8}, 4, true},
+    PackedType{GL_UNSIGNED_INT_10_10_10_2, 4, {10, 10, 10, 2}, 4, false},
+    PackedType{GL_UNSIGNED_INT_2_10_10_10_REV, 4, {2, 10, 10, 10}, 4, true},
+};
+
+const PackedType* find_packed(GLenum type) {
+  for (const PackedType& p : kPackedTypes)
+    if (p.type == type) return &p;
+  return nullptr;
+}
+
+int scalar_type_bytes(GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+      return 1;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+      return 2;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT:
+      return 4;
+    default:
+      return 0;
+  }
+}
+
+int component_count(GLenum format) {
+  switch (format) {
+    case GL_RGBA:
+    case GL_BGRA:
+      return 4;
+    case GL_RGB:
+    case GL_BGR:
+      return 3;
+    case GL_LUMINANCE_ALPHA:
+      return 2;
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+    case GL_DEPTH_COMPONENT:
+    case GL_COLOR_INDEX:
+    case GL_STENCIL_INDEX:
+      return 1;
+    default:
+      return 0;
+  }
+}
+
+// Bits per channel of the buffer's integer layout (0: float).
+std::array<int, 4> channel_bits(pipeline::ColorFormat format) {
+  switch (format) {
+    case pipeline::ColorFormat::kRgb8:
+    case pipeline::ColorFormat::kBgr8:
+      return {8, 8, 8, 0};
+    case pipeline::ColorFormat::kRgb565:
+      return {5, 6, 5, 0};
+    case pipeline::ColorFormat::kRgbaFloat:
+      return {0, 0, 0, 0};
+    default:
+      return {8, 8, 8, 8};
+  }
+}
+
+// One component as read: its value and, from an integer buffer, the
+// stored integer and its width, so that integer types get Mesa's exact
+// unorm → unorm conversion rather than a float round trip.
+struct Sample {
+  float value = 0.0f;
+  int bits = 0;  // 0: a float value only
+  uint32_t raw = 0;
+};
+
+// Float → integer component (spec §2.14.9 / table 2.9 inverted; unsigned
+// types map [0,1] to [0, 2^b − 1], signed types [−1,1] to [−(2^(b−1) − 1),
+// 2^(b−1) − 1]), rounding to nearest as Mesa does.
+double quantise(float value, double max, bool is_signed) {
+  double v = std::isnan(value) ? 0.0 : static_cast<double>(value);
+  v = std::clamp(v, is_signed ? -1.0 : 0.0, 1.0);
+  return std::round(v * max);
+}
+
+// An n-bit unorm value as an m-bit one, as Mesa's _mesa_unorm_to_unorm:
+// widening replicates the bits (0xAB → 0xABAB), narrowing rounds.
+uint32_t unorm_to_unorm(uint32_t x, int n, int m) {
+  if (m == n) return x;
+  if (m < n) {
+    uint64_t max_n = (uint64_t{1} << n) - 1, max_m = (uint64_t{1} << m) - 1;
+    return static_cast<uint32_t>((x * max_m + max_n / 2) / max_n);
+  }
+  uint64_t result = 0;
+  for (int shift = m - n; shift > -n; shift -= n)
+    result |= shift >= 0 ? uint64_t{x} << shift : uint64_t{x} >> -shift;
+  return static_cast<uint32_t>(result & ((uint64_t{1} << m) - 1));
+}
+
+uint32_t to_unsigned(const Sample& s, int m) {
+  if (s.bits > 0) return unorm_to_unorm(s.raw, s.bits, m);
+  return static_cast<uint32_t>(
+      quantise(s.value, static_cast<double>((uint64_t{1} << m) - 1), false));
+}
+
+// The components of `format`, in memory order, from the pixel's RGBA
+// samples. Luminance is R + G + B clamped to [0, 1] (spec §4.3.2, Mesa).
+int components_of(GLenum format, const std::array<Sample, 4>& c, std::array<Sample, 4>& out) {
+  auto luminance = [&] {
+    return Sample{std::clamp(c[0].value + c[1].value + c[2].value, 0.0f, 1.0f)};
+  };
+  switch (format) {
+    case GL_RGBA:
+      out = c;
+      return 4;
+    case GL_BGRA:
+      out = {c[2], c[1], c[0], c[3]};
+      return 4;
+    case GL_RGB:
+      out = {c[0], c[1], c[2], {}};
+      return 3;
+    case GL_BGR:
+      out = {c[2], c[1], c[0], {}};
+      return 3;
+    case GL_RED:
+      out[0] = c[0];
+      return 1;
+    case GL_GREEN:
+      out[0] = c[1];
+      return 1;
+    case GL_BLUE:
+      out[0] = c[2];
+      return 1;
+    case GL_ALPHA:
+      out[0] = c[3];
+      return 1;
+    case GL_LUMINANCE:
+      out[0] = luminance();
+      return 1;
+    case GL_LUMINANCE_ALPHA:
+      out[0] = luminance();
+      out[1] = c[3];
+      return 2;
+    default:
+      return 0;
+  }
+}
+
+std::array<Sample, 4> read_samples(const pipeline::ColorTarget& target, int x, int y) {
+  Vec4 color = pipeline::read_color(target, x, y);
+  std::array<int, 4> bits = channel_bits(target.format);
+  std::array<Sample, 4> samples;
+  for (int i = 0; i < 4; ++i) {
+    Sample& s = samples[static_cast<size_t>(i)];
+    s.value = color[i];
+    s.bits = bits[static_cast<size_t>(i)];
+    if (s.bits > 0)
+      s.raw = static_cast<uint32_t>(std::lround(color[i] * static_cast<float>((1u << s.bits) - 1)));
+  }
+  return samples;
+}
+
+Sample read_depth_sample(const pipeline::DepthTarget& depth, int x, int y) {
+  Sample s;
+  s.value = pipeline::read_depth(depth, x, y);
+  s.bits = depth.bits;
+  s.raw = depth.values[static_cast<size_t>(y) * static_cast<size_t>(depth.width) +
+                       static_cast<size_t>(x)];
+  return s;
+}
+
+void store_scalar(unsigned char* p, GLenum type, const Sample& sample, bool swap) {
+  unsigned char bytes[4];
+  int size = scalar_type_bytes(type);
+  float value = sample.value;
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      bytes[0] = static_cast<uint8_t>(to_unsigned(sample, 8));
+      break;
+    case GL_BYTE:
+      bytes[0] = static_cast<uint8_t>(static_cast<int8_t>(quantise(value, 127.0, true)));
+      break;
+    case GL_UNSIGNED_SHORT: {
+      auto v = static_cast<uint16_t>(to_unsigned(sample, 16));
+      std::memcpy(bytes, &v, 2);
+      break;
+    }
+    case GL_SHORT: {
+      auto v = static_cast<int16_t>(quantise(value, 32767.0, true));
+      std::memcpy(bytes, &v, 2);
+      break;
+    }
+    case GL_UNSIGNED_INT: {
+      uint32_t v = to_unsigned(sample, 32);
+      std::memcpy(bytes, &v, 4);
+      break;
+    }
+    case GL_INT: {
+      auto v = static_cast<int32_t>(quantise(value, 2147483647.0, true));
+      std::memcpy(bytes, &v, 4);
+      break;
+    }
+    default:  // GL_FLOAT
+      std::memcpy(bytes, &value, 4);
+      break;
+  }
+  if (swap) std::reverse(bytes, bytes + size);
+  std::memcpy(p, bytes, static_cast<size_t>(size));
+}
+
+void store_packed(unsigned char* p, const PackedType& packed, const std::array<Sample, 4>& values,
+                  bool swap) {
+  uint32_t word = 0;
+  int shift = 0;
+  // Fields from the least significant end: the last listed field, or the
+  // first component for the _REV types.
+  for (int f = packed.fields - 1; f >= 0; --f) {
+    int width = packed.widths[static_cast<size_t>(f)];
+    int component = packed.reversed ? packed.fields - 1 - f : f;
+    uint32_t q = to_unsigned(values[static_cast<size_t>(component)], width);
+    word |= q << shift;
+    shift += width;
+  }
+  unsigned char bytes[4];
+  if (packed.bytes == 1) {
+    bytes[0] = static_cast<uint8_t>(word);
+  } else if (packed.bytes == 2) {
+    auto v = static_cast<uint16_t>(word);
+    std::memcpy(bytes, &v, 2);
+  } else {
+    std::memcpy(bytes, &word, 4);
+  }
+  if (swap) std::reverse(bytes, bytes + packed.bytes);
+  std::memcpy(p, bytes, static_cast<size_t>(packed.bytes));
+}
+
+}  // namespace
+
+GLenum validate_read(const Context& context, const ReadRequest& r) {
+  if (r.width < 0 || r.height < 0) return GL_INVALID_VALUE;
+  int components = component_count(r.format);
+  const PackedType* packed = find_packed(r.type);
+  if (components == 0) return GL_INVALID_ENUM;
+  if (!packed && scalar_type_bytes(r.type) == 0) return GL_INVALID_ENUM;  // GL_BITMAP too
+  if (packed) {
+    bool rgb = r.format == GL_RGB || r.format == GL_BGR;
+    bool rgba = r.format == GL_RGBA || r.format == GL_BGRA;
+    if (!(packed->fields == 3 ? rgb : rgba)) return GL_INVALID_OPERATION;
+  }
+  // No colour-index or stencil buffers to read from.
+  if (r.format == GL_COLOR_INDEX || r.format == GL_STENCIL_INDEX) return GL_INVALID_OPERATION;
+  if (r.format == GL_DEPTH_COMPONENT) {
+    if (context.framebuffer.depth.bits == 0) return GL_INVALID_OPERATION;
+  } else if (context.state.pixel.read_buffer == GL_NONE) {
+    return GL_INVALID_OPERATION;
+  }
+  return GL_NO_ERROR;
+}
+
+PixelLayout pixel_layout(GLenum format, GLenum type, GLsizei width, const PixelStoreModes& modes) {
+  PixelLayout layout;
+  if (const PackedType* packed = find_packed(type)) {
+    layout.bytes_per_element = static_cast<size_t>(packed->bytes);
+    layout.elements_per_pixel = 1;
+  } else {
+    layout.bytes_per_element = static_cast<size_t>(scalar_type_bytes(type));
+    layout.elements_per_pixel = component_count(format);
+  }
+  size_t pixel_bytes = layout.bytes_per_element * static_cast<size_t>(layout.elements_per_pixel);
+  size_t row_pixels = static_cast<size_t>(modes.row_length > 0 ? modes.row_length : width);
+  size_t alignment = static_cast<size_t>(modes.alignment);
+  size_t row_bytes = pixel_bytes * row_pixels;
+  // Elements at least as large as the alignment need no padding.
+  if (layout.bytes_per_element < alignment)
+    row_bytes = (row_bytes + alignment - 1) / alignment * alignment;
+  layout.row_stride = row_bytes;
+  layout.first_pixel = static_cast<size_t>(modes.skip_rows) * row_bytes +
+                       static_cast<size_t>(modes.skip_pixels) * pixel_bytes;
+  return layout;
+}
+
+void pack_pixels(const pipeline::Framebuffer& framebuffer, const ReadRequest& r,
+                 const PixelStoreModes& modes, void* pixels) {
+  PixelLayout layout = pixel_layout(r.format, r.type, r.width, modes);
+  const PackedType* packed = find_packed(r.type);
+  size_t pixel_bytes = layout.bytes_per_element * static_cast<size_t>(layout.elements_per_pixel);
+  raster::PixelRect bounds = framebuffer.bounds();
+  // The part of the request inside the framebuffer, in 64 bits (x + width may overflow).
+  int64_t i_begin = std::max<int64_t>(0, int64_t{bounds.x_begin} - r.x);
+  int64_t i_end = std::min<int64_t>(r.width, int64_t{bounds.x_end} - r.x);
+  int64_t j_begin = std::max<int64_t>(0, int64_t{bounds.y_begin} - r.y);
+  int64_t j_end = std::min<int64_t>(r.height, int64_t{bounds.y_end} - r.y);
+  bool swap = modes.swap_bytes;
+  auto* base = static_cast<unsigned char*>(pixels) + layout.first_pixel;
+  for (int64_t j = j_begin; j < j_end; ++j) {
+    unsigned char* row = base + static_cast<size_t>(j) * layout.row_stride;
+    int y = static_cast<int>(r.y + j);
+    for (int64_t i = i_begin; i < i_end; ++i) {
+      int x = static_cast<int>(r.x + i);
+      unsigned char* p = row + static_cast<size_t>(i) * pixel_bytes;
+      std::array<Sample, 4> values{};
+      int n = 1;
+      if (r.format == GL_DEPTH_COMPONENT)
+        values[0] = read_depth_sample(framebuffer.depth, x, y);
+      else
+        n = components_of(r.format, read_samples(framebuffer.color, x, y), values);
+      if (packed) {
+        store_packed(p, *packed, values, swap);
+        continue;
+      }
+      for (int k = 0; k < n; ++k)
+        store_scalar(p + static_cast<size_t>(k) * layout.bytes_per_element, r.type,
+                     values[static_cast<size_t>(k)], swap);
+    }
+  }
+}
+
+}  // namespace candela::gl
