@@ -23,10 +23,16 @@ set_target_properties(candela PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${
 # libcandela-gl: the OpenGL 1.x entry points, OSMesa and GLU. Only the
 # gl*/OSMesa*/glu* functions are exported (the Khronos headers mark them
 # visibility("default")); everything else stays hidden.
+# The sources compile once into an object library: the shared library is
+# made of it, and gl_tests links the same objects directly, so white-box
+# tests reach the (hidden) gl:: internals.
 file(GLOB CANDELA_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
-add_library(candela-gl SHARED ${CANDELA_GL_SOURCES})
+add_library(candela-gl-objects OBJECT ${CANDELA_GL_SOURCES})
+target_link_libraries(candela-gl-objects PUBLIC candela PRIVATE candela_build_flags)
+target_compile_options(candela-gl-objects PRIVATE -fno-semantic-interposition)
+set_target_properties(candela-gl-objects PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_library(candela-gl SHARED $<TARGET_OBJECTS:candela-gl-objects>)
 add_library(Candela::candela-gl ALIAS candela-gl)
 target_link_libraries(candela-gl PUBLIC candela PRIVATE candela_build_flags)
-target_compile_options(candela-gl PRIVATE -fno-semantic-interposition)
-set_target_properties(candela-gl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+set_target_properties(candela-gl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

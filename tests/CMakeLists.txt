@@ -18,7 +18,9 @@ candela_add_test_binary(raster_tests raster)
 candela_add_test_binary(pipeline_tests pipeline)
 candela_add_test_binary(gl_tests gl)
 if(TARGET gl_tests)
-  target_link_libraries(gl_tests PRIVATE candela-gl)
+  # The library's objects, not the shared library: the tests call gl::
+  # internals, which the shared library hides.
+  target_link_libraries(gl_tests PRIVATE candela-gl-objects)
 endif()
 add_subdirectory(apps)
 

@@ -1,0 +1,42 @@
+// glBegin / glEnd and the vertices between them (spec 2.1 §2.6): begin()
+// opens a primitive, emit_vertex() captures a vertex with the current
+// attributes (§2.7), end() hands the vertex list to the pipeline.
+//
+// Consumes: the context's current state (colour, normal, texture
+// coordinates, edge flag) and its begin/end state.
+// Produces: pipeline::VertexInput lists, drawn by Pipeline::draw at glEnd.
+// emit_vertex is inline: it is the hottest path of an immediate-mode program.
+#pragma once
+
+#include <optional>
+
+#include "gl/context.hpp"
+#include "gl/gl_headers.hpp"
+
+namespace candela::gl {
+
+// GL_POINTS … GL_POLYGON, or nothing for another enum.
+std::optional<pipeline::Primitive> primitive_from_gl(GLenum mode);
+
+// glBegin: GL_INVALID_ENUM for a bad mode, GL_INVALID_OPERATION inside.
+void begin_primitive(Context& context, GLenum mode);
+// glEnd: draws the vertices; GL_INVALID_OPERATION outside glBegin.
+void end_primitive(Context& context);
+
+// Draws `vertices` as `primitive` with the context's current state (glEnd,
+// glDrawArrays, glDrawElements all end here).
+void draw_vertices(Context& context, pipeline::Primitive primitive,
+                   std::span<const pipeline::VertexInput> vertices);
+
+// glVertex: a vertex at `position` (object coordinates) with the current
+// attributes. Outside glBegin/glEnd it does nothing (the spec leaves it
+// undefined; Mesa ignores it).
+inline void emit_vertex(Context& context, const Vec4& position) {
+  BeginEndState& begin_end = context.begin_end;
+  if (!begin_end.active) return;
+  const CurrentState& current = context.state.current;
+  begin_end.vertices.push_back(pipeline::VertexInput{position, current.color, current.normal,
+                                                     current.texcoords, current.edge_flag});
+}
+
+}  // namespace candela::gl
