@@ -30,6 +30,7 @@ void end_primitive(Context& context) {
 
 void draw_vertices(Context& context, pipeline::Primitive primitive,
                    std::span<const pipeline::VertexInput> vertices) {
+  if (context.draw_observer) context.draw_observer(primitive, vertices);
   context.pipeline.draw(make_draw_state(context), primitive, vertices, context.framebuffer);
 }
 

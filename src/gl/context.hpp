@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "gl/client_state.hpp"
@@ -66,6 +68,10 @@ struct Context {
 
   BeginEndState begin_end;
   DisplayListState lists;
+
+  // When set, sees every draw (glEnd, glDrawArrays, …) just before the
+  // pipeline does: white-box tests check what reaches the pipeline.
+  std::function<void(pipeline::Primitive, std::span<const pipeline::VertexInput>)> draw_observer;
 };
 
 }  // namespace candela::gl
