@@ -18,7 +18,7 @@ struct RecordedDraw {
 };
 
 class GlTest : public ::testing::Test {
- protected:
+ public:  // helper functions of the tests use the fixture too
   GlTest() {
     set_current_context(&context);
     context.draw_observer = [this](pipeline::Primitive primitive,
