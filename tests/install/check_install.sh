@@ -16,9 +16,12 @@ c++ "$source_dir/consumer/main.cpp" -o "$scratch/consumer_pc" $(pkg-config --cfl
 "$scratch/consumer_pc" "$scratch/pc.png"
 test -s "$scratch/pc.png"
 
+cc "$source_dir/consumer/osmesa_main.c" -o "$scratch/osmesa_pc" $(pkg-config --cflags --libs candela-gl)
+"$scratch/osmesa_pc"
+
 cmake -S "$source_dir/consumer" -B "$scratch/consumer_build" -G Ninja \
   -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
 cmake --build "$scratch/consumer_build" >/dev/null
 "$scratch/consumer_build/consumer" "$scratch/cmake.png"
 test -s "$scratch/cmake.png"
-echo "install check: pkg-config and find_package consumers built and ran"
+echo "install check: pkg-config (candela, candela-gl) and find_package consumers built and ran"
