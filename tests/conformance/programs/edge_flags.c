@@ -2,7 +2,10 @@
  * glPolygonMode GL_LINE and GL_POINT: a quad split into two triangles whose
  * shared diagonal is flagged off draws as one outline; a polygon with every
  * other edge off; the flag array drives glDrawArrays. Fill mode ignores the
- * flags. */
+ * flags. Connected primitives (strips, fans) ignore the flag by the spec
+ * (2.1 §2.6.2), but Mesa 22.3 honours a FALSE flag on a strip and drops its
+ * edges: the strip here is drawn with the flag TRUE so both sides agree, and
+ * the spec's behaviour belongs to Candela's own gl tests. */
 // conformance-class: lines
 // conformance-case: 64x64 line
 // conformance-case: 128x128 line
@@ -58,7 +61,7 @@ int main(int argc, char** argv) {
   }
   glEnd();
   glEdgeFlag(GL_TRUE);
-  glBegin(GL_QUADS); /* flags change mid-quad; strips ignore them */
+  glBegin(GL_QUADS); /* flags change mid-quad */
   glColor3f(1, 1, 1);
   glVertex2f(0.1f, -0.9f);
   glEdgeFlag(GL_FALSE);
@@ -67,7 +70,7 @@ int main(int argc, char** argv) {
   glEdgeFlag(GL_TRUE);
   glVertex2f(0.1f, -0.1f);
   glEnd();
-  glEdgeFlag(GL_FALSE);
+  glEdgeFlag(GL_TRUE); /* see the header: FALSE here is where Mesa departs */
   glBegin(GL_TRIANGLE_STRIP);
   glColor3f(1, 0.5f, 0);
   glVertex2f(-0.9f, 0.1f), glVertex2f(-0.9f, 0.9f), glVertex2f(-0.5f, 0.1f),

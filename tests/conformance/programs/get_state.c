@@ -14,18 +14,25 @@ typedef struct {
   const char* name;
   GLenum pname;
   int count;
+  int matrix; /* integers and booleans not compared: see below */
 } Query;
 
 #define Q(pname, count) \
-  { #pname, pname, count }
+  { #pname, pname, count, 0 }
+/* Matrices are read through glGetFloatv/glGetDoublev only: Mesa converts a
+ * matrix to integers as if it were a colour (1.0 -> 2^31-1) and reports its
+ * booleans from the identity, both departing from §6.1.2, and Candela follows
+ * the spec there. */
+#define MATRIX(pname) \
+  { #pname, pname, 16, 1 }
 static const Query kQueries[] = {
     Q(GL_MATRIX_MODE, 1),
     Q(GL_MODELVIEW_STACK_DEPTH, 1),
     Q(GL_PROJECTION_STACK_DEPTH, 1),
     Q(GL_TEXTURE_STACK_DEPTH, 1),
-    Q(GL_MODELVIEW_MATRIX, 16),
-    Q(GL_PROJECTION_MATRIX, 16),
-    Q(GL_TEXTURE_MATRIX, 16),
+    MATRIX(GL_MODELVIEW_MATRIX),
+    MATRIX(GL_PROJECTION_MATRIX),
+    MATRIX(GL_TEXTURE_MATRIX),
     Q(GL_VIEWPORT, 4),
     Q(GL_DEPTH_RANGE, 2),
     Q(GL_SHADE_MODEL, 1),
@@ -117,13 +124,16 @@ static void dump(const char* phase) {
     glGetDoublev(query->pname, dv);
     glGetBooleanv(query->pname, bv);
     fprintf(out, "%s:", query->name);
-    for (int k = 0; k < query->count; ++k) fprintf(out, " %d", iv[k]);
+    for (int k = 0; k < query->count; ++k)
+      query->matrix ? fprintf(out, " -") : fprintf(out, " %d", iv[k]);
     fprintf(out, " |");
-    for (int k = 0; k < query->count; ++k) fprintf(out, " %.5g", fv[k]);
+    for (int k = 0; k < query->count; ++k)
+      fprintf(out, " %.5g", fv[k] + 0.0f); /* + 0: -0 prints as 0 */
     fprintf(out, " |");
-    for (int k = 0; k < query->count; ++k) fprintf(out, " %.5g", dv[k]);
+    for (int k = 0; k < query->count; ++k) fprintf(out, " %.5g", dv[k] + 0.0);
     fprintf(out, " |");
-    for (int k = 0; k < query->count; ++k) fprintf(out, " %d", bv[k]);
+    for (int k = 0; k < query->count; ++k)
+      query->matrix ? fprintf(out, " -") : fprintf(out, " %d", bv[k]);
     fprintf(out, "  err 0x%04x\n", glGetError());
   }
   static const GLenum caps[] = {

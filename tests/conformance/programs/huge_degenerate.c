@@ -47,9 +47,15 @@ int main(int argc, char** argv) {
         glVertex2f(0.2f, -0.1f); /* w = 0 */
   }
   glEnd();
-  glBegin(GL_LINES); /* zero-length and huge lines */
+  /* Zero-length and long lines. Mesa 22.3's llvmpipe drops a line whose
+   * endpoints lie beyond about 1e9 (clip coordinates, w = 1) instead of
+   * drawing its visible part as the spec asks (probe: a horizontal line at
+   * +-1e7 draws, at +-1e9 vanishes), so the differential line stays at 1e7
+   * and the spec's behaviour for larger ones belongs to Candela's own tests.
+   * The triangles above do reach 1e30: llvmpipe clips those correctly. */
+  glBegin(GL_LINES);
   glColor3f(1, 1, 1), glVertex2f(0, -0.95f), glVertex2f(0, -0.95f);
-  glColor3f(0.2f, 1, 0.5f), glVertex2f(-1e10f, -0.97f), glVertex2f(1e10f, -0.97f);
+  glColor3f(0.2f, 1, 0.5f), glVertex2f(-1e7f, -0.97f), glVertex2f(1e7f, -0.97f);
   glEnd();
   glBegin(GL_POINTS);
   glVertex2f(1e30f, 1e30f);

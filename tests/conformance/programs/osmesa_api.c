@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
   OSMesaDestroyContext(second);
   fprintf(out, "current after destroying the other: first %d\n",
           OSMesaGetCurrentContext() == h.context);
-  /* which (format, type) pairs each side accepts */
+  /* which (format, type) pairs each side accepts; BGR is left out: Mesa 22.3
+   * refuses it, a limitation of Mesa's, not a behaviour to copy */
   static const struct {
     const char* name;
     GLenum format, type;
@@ -97,7 +98,6 @@ int main(int argc, char** argv) {
                 {"BGRA/UNSIGNED_BYTE", OSMESA_BGRA, GL_UNSIGNED_BYTE},
                 {"ARGB/UNSIGNED_BYTE", OSMESA_ARGB, GL_UNSIGNED_BYTE},
                 {"RGB/UNSIGNED_BYTE", OSMESA_RGB, GL_UNSIGNED_BYTE},
-                {"BGR/UNSIGNED_BYTE", OSMESA_BGR, GL_UNSIGNED_BYTE},
                 {"RGB_565/UNSIGNED_SHORT_5_6_5", OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5},
                 {"RGBA/FLOAT", OSMESA_RGBA, GL_FLOAT},
                 {"RGBA/UNSIGNED_SHORT", OSMESA_RGBA, GL_UNSIGNED_SHORT},

@@ -6,16 +6,18 @@
  * whole row length is decoded into the PNG in memory order (row 0 on top),
  * so a wrong layout, a flipped image or a write into the padding shows.
  * Mesa 22.3's llvmpipe scrambles triangles drawn into a 24-bit OSMESA_RGB
- * buffer (every third pixel's channels rotate; clears are right), so on the
- * Mesa side only, RGB renders through an RGBA buffer that is then packed to
- * the RGB layout: the oracle image is what the spec asks for.
- * OSMESA_BGR is not here: Mesa 22.3's Gallium OSMesa refuses it, so there is
- * no oracle image (osmesa_api prints which formats each side accepts). */
+ * buffer (every third pixel's channels rotate; clears are right) and refuses
+ * OSMESA_BGR outright, so on the Mesa side only, RGB and BGR render through
+ * an RGBA buffer that is then packed to the 3-byte layout: the oracle image
+ * is what the formats' definitions ask for. */
 // conformance-class: exact
 // conformance-case: 64x48 rgba
 // conformance-case: 64x48 bgra
 // conformance-case: 64x48 argb
 // conformance-case: 64x48 rgb
+// conformance-case: 64x48 bgr
+// conformance-case: 64x48 bgr_ydown
+// conformance-case: 50x40 bgr_row
 // conformance-case: 64x48 565
 // conformance-case: 64x48 float
 // conformance-case: 64x48 rgba_ydown
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
   GLenum context_format = f->format;
   unsigned char* render_buffer = buffer;
 #ifdef CONFORMANCE_ORACLE_IS_MESA
-  if (f->format == OSMESA_RGB) {
+  if (f->format == OSMESA_RGB || f->format == OSMESA_BGR) {
     context_format = OSMESA_RGBA;
     render_buffer = malloc((size_t)row_length * h.height * 4);
   }
@@ -116,11 +118,14 @@ int main(int argc, char** argv) {
   glColor4f(1, 1, 1, 1); /* a marker in the top-right corner (window coords) */
   glRectf(0.5f, 0.5f, 0.95f, 0.95f);
   glFinish();
-  if (render_buffer != buffer) { /* the Mesa-side RGB workaround: pack RGBA to RGB */
+  if (render_buffer != buffer) { /* the Mesa-side workaround: pack RGBA to RGB/BGR */
+    int bgr = f->format == OSMESA_BGR;
     for (int row = 0; row < h.height; ++row)
-      for (int x = 0; x < h.width; ++x)
-        memcpy(buffer + ((size_t)row * row_length + x) * 3,
-               render_buffer + ((size_t)row * row_length + x) * 4, 3);
+      for (int x = 0; x < h.width; ++x) {
+        unsigned char* to = buffer + ((size_t)row * row_length + x) * 3;
+        const unsigned char* from = render_buffer + ((size_t)row * row_length + x) * 4;
+        for (int c = 0; c < 3; ++c) to[c] = from[bgr ? 2 - c : c];
+      }
     free(render_buffer);
   }
   unsigned char* rgba = malloc((size_t)row_length * h.height * 4);
