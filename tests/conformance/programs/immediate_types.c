@@ -4,7 +4,11 @@
  * out-of-range values that clamp; glVertex{2,3,4}{s,i,f,d}[v] (w != 1 for
  * the 4-component forms); glTexCoord/glNormal in between (ignored without
  * lighting and texturing, but must not disturb anything). Each colour
- * command fills one cell of a grid with a flat rect. */
+ * command fills one cell of a grid with a flat rect. Each glColor3* is
+ * preceded by a glColor4f with alpha 1: Mesa 22.3 sometimes keeps the
+ * previous alpha after glColor4* then glColor3* (its vbo attribute-size
+ * shortcut; the spec sets alpha to 1), and the reset makes the spec's and
+ * Mesa's answers the same, leaving the 3-component normalisation tested. */
 // conformance-class: exact
 // conformance-case: 64x64 color
 // conformance-case: 64x64 vertex
@@ -38,36 +42,52 @@ int main(int argc, char** argv) {
     const GLuint ui[4] = {4294967295u, 2147483648u, 16777216u, 0};
     const GLfloat f[4] = {0.25f, 2.0f, -1.0f, 0.6f};
     const GLdouble dd[4] = {0.75, 0.5, 0.125, 1};
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3b(b[0], b[1], b[2]), next_cell();
     glColor4b(b[3], b[0], b[3], b[1]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3bv(b + 1), next_cell();
     glColor4bv(b), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3s(s[0], s[2], s[1]), next_cell();
     glColor4s(s[2], s[3], s[0], s[2]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3sv(s + 1), next_cell();
     glColor4sv(s), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3i(i[0], i[2], i[1]), next_cell();
     glColor4i(i[2], i[3], i[0], i[2]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3iv(i + 1), next_cell();
     glColor4iv(i), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3ub(ub[0], ub[2], ub[1]), next_cell();
     glColor4ub(ub[3], ub[1], ub[2], ub[1]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3ubv(ub + 1), next_cell();
     glColor4ubv(ub), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3us(us[0], us[2], us[1]), next_cell();
     glColor4us(us[2], us[1], us[0], us[1]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3usv(us + 1), next_cell();
     glColor4usv(us), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3ui(ui[0], ui[2], ui[1]), next_cell();
     glColor4ui(ui[2], ui[1], ui[0], ui[1]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3uiv(ui + 1), next_cell();
     glColor4uiv(ui), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3f(f[0], f[1], f[2]), next_cell();
     glColor4f(f[3], f[0], f[1], f[0]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3fv(f + 1), next_cell();
     glColor4fv(f), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3d(dd[0], dd[1], dd[2]), next_cell();
     glColor4d(dd[2], dd[0], dd[1], dd[1]), next_cell();
+    glColor4f(0, 0, 0, 1); /* see the header */
     glColor3dv(dd + 1), next_cell();
     glColor4dv(dd), next_cell();
     glNormal3b(1, 2, 3), glTexCoord1i(4), next_cell(); /* colour unchanged */
