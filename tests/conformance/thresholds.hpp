@@ -33,13 +33,15 @@ inline constexpr std::array kThresholdClasses = {
     ThresholdClass{"filled", 2, 0.995, 40.0, -1,
                    "issue 3: >= 99.5 % of pixels within 2/255 and PSNR >= 40 dB"},
     // Lines and points: the spec leaves freedom (diamond exit, wide lines,
-    // point sizes); Candela matches llvmpipe. Started at the strictest
-    // possible setting: every pixel within 2/255 of llvmpipe's (colour
-    // interpolation rounding only), no pixel allowed to be set differently.
-    ThresholdClass{"lines", 2, 1.0, 40.0, 0,
-                   "strictest: every pixel within 2/255 of llvmpipe (same pixels lit)"},
-    ThresholdClass{"points", 2, 1.0, 40.0, 0,
-                   "strictest: every pixel within 2/255 of llvmpipe (same pixels lit)"},
+    // stipple, point sizes); Candela matches llvmpipe. The class is the
+    // tightest that holds: on 2026-12-13 every passing line and point case
+    // (36 of 40) matched llvmpipe with max_diff 0, so the same pixels must
+    // be lit and each channel may differ only by the one step of float to
+    // 8-bit rounding that the spec allows everywhere (as in "exact").
+    ThresholdClass{"lines", 1, 1.0, 40.0, 0,
+                   "tightest that holds: the same pixels as llvmpipe, each within 1/255"},
+    ThresholdClass{"points", 1, 1.0, 40.0, 0,
+                   "tightest that holds: the same pixels as llvmpipe, each within 1/255"},
     // No rasterization freedom at all (clears, scissor, masks, buffer
     // formats, read-back of flat colours): only the float -> 8-bit rounding
     // of a colour may differ, by one step.
