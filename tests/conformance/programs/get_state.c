@@ -149,10 +149,22 @@ static void dump(const char* phase) {
   glGetClipPlane(GL_CLIP_PLANE0, plane);
   fprintf(out, "glGetClipPlane(0): %.5g %.5g %.5g %.5g  err 0x%04x\n", plane[0], plane[1], plane[2],
           plane[3], glGetError());
-  GLubyte stipple[128];
+  /* glGetPolygonStipple packs through the pack state; read it with the
+   * defaults (the state under test is restored by the pop) into a buffer
+   * with room to spare, and print a checksum of all 128 bytes */
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+  glPixelStorei(GL_PACK_LSB_FIRST, 0);
+  GLubyte stipple[1024] = {0};
   glGetPolygonStipple(stipple);
-  fprintf(out, "glGetPolygonStipple: %02x %02x %02x %02x ... %02x  err 0x%04x\n", stipple[0],
-          stipple[1], stipple[2], stipple[3], stipple[127], glGetError());
+  unsigned sum = 0;
+  for (int k = 0; k < 128; ++k) sum = sum * 31 + stipple[k];
+  fprintf(out, "glGetPolygonStipple: %02x %02x %02x %02x ... %02x sum %08x  err 0x%04x\n",
+          stipple[0], stipple[1], stipple[2], stipple[3], stipple[127], sum, glGetError());
+  glPopClientAttrib();
 }
 
 int main(int argc, char** argv) {

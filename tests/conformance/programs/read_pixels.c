@@ -118,6 +118,25 @@ int main(int argc, char** argv) {
   glReadBuffer(GL_FRONT);
   fprintf(out, "glReadBuffer(GL_FRONT): error 0x%04x\n", glGetError());
   read_case("RGBA after ReadBuffer(FRONT)", 0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, 4, 0, 0, 0);
+  /* glGetPolygonStipple packs through the same state (§6.1.6): skip rows,
+   * alignment and LSB_FIRST move and mirror the 32x32 bitmap */
+  GLubyte pattern[128];
+  for (int k = 0; k < 128; ++k) pattern[k] = (GLubyte)(k * 37 + 1);
+  glPolygonStipple(pattern);
+  memset(dest, 0xEE, sizeof dest);
+  glPixelStorei(GL_PACK_ALIGNMENT, 8);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 40);
+  glPixelStorei(GL_PACK_SKIP_ROWS, 1);
+  glPixelStorei(GL_PACK_SKIP_PIXELS, 8);
+  glPixelStorei(GL_PACK_LSB_FIRST, GL_TRUE);
+  glGetPolygonStipple(dest);
+  fprintf(out, "glGetPolygonStipple row_length 40 skip 8,1 align 8 lsb_first: error 0x%04x\n",
+          glGetError());
+  for (int r = 0; r < 34; ++r) {
+    fprintf(out, " row %d:", r);
+    for (int b = 0; b < 8; ++b) fprintf(out, " %02x", dest[r * 8 + b]);
+    fprintf(out, "\n");
+  }
   fclose(out);
   harness_end(&h);
   return 0;
