@@ -36,3 +36,5 @@ add_library(candela-gl SHARED $<TARGET_OBJECTS:candela-gl-objects>)
 add_library(Candela::candela-gl ALIAS candela-gl)
 target_link_libraries(candela-gl PUBLIC candela PRIVATE candela_build_flags)
 set_target_properties(candela-gl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# glGetString(GL_VERSION) names the release.
+target_compile_definitions(candela-gl-objects PRIVATE CANDELA_VERSION_STRING="${PROJECT_VERSION}")

@@ -30,3 +30,9 @@ if(NOT CANDELA_SANITIZE)
   add_test(NAME install.pkg_config_and_find_package
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR})
 endif()
+# tests/gl/entry_points_test.cpp compares the entry-point table with the
+# shared library's dynamic symbols.
+if(TARGET gl_tests)
+  add_dependencies(gl_tests candela-gl)
+  target_compile_definitions(gl_tests PRIVATE CANDELA_GL_LIBRARY="$<TARGET_FILE:candela-gl>")
+endif()
