@@ -2,6 +2,9 @@
 // glDeleteLists and glIsList are never compiled into a list; glCallList,
 // glCallLists and glListBase are, and glCallList(s) are legal between
 // glBegin and glEnd. The work is in gl/display_lists.hpp.
+#include <new>
+#include <vector>
+
 #include "gl/dispatch.hpp"
 #include "gl/display_lists.hpp"
 #include "gl/gl_headers.hpp"
@@ -48,9 +51,13 @@ GLAPI void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
     return gl::submit([error](gl::Context& c) { gl::record_error(c, error); });
   }
   if (n == 0 || lists == nullptr) return;
-  gl::submit([offsets = gl::decode_call_lists(n, type, lists)](gl::Context& c) {
-    gl::call_lists(c, offsets);
-  });
+  std::vector<GLuint> offsets;
+  try {
+    offsets = gl::decode_call_lists(n, type, lists);
+  } catch (const std::bad_alloc&) {  // exceptions must not cross the C API
+    return gl::submit([](gl::Context& c) { gl::record_error(c, GL_OUT_OF_MEMORY); });
+  }
+  gl::submit([offsets = std::move(offsets)](gl::Context& c) { gl::call_lists(c, offsets); });
 }
 
 GLAPI void GLAPIENTRY glListBase(GLuint base) {

@@ -174,4 +174,78 @@ TEST_F(RenderGeometryTest, RectEqualsItsPolygon) {
   EXPECT_EQ(lit_pixels(rect), kWidth * kHeight / 4);  // the upper right quarter
 }
 
+TEST_F(RenderGeometryTest, CurrentValuesReadBackAsMesaStoresThem) {
+  GLfloat c[4];
+  glColor4b(-128, -1, 0, 127);
+  glGetFloatv(GL_CURRENT_COLOR, c);
+  EXPECT_EQ(c[0], -1.0f);
+  EXPECT_EQ(c[1], -0.00392156886f);
+  EXPECT_EQ(c[2], 0.00392156886f);
+  EXPECT_EQ(c[3], 1.0f);
+  glColor4us(0, 1, 32768, 65535);
+  glGetFloatv(GL_CURRENT_COLOR, c);
+  EXPECT_EQ(c[2], 0.500007629f);
+  glNormal3b(1, -1, 2);
+  glGetFloatv(GL_CURRENT_NORMAL, c);
+  EXPECT_EQ(c[0], 0.011764707f);
+  EXPECT_EQ(c[1], -0.00392156886f);
+  EXPECT_EQ(c[2], 0.0196078438f);
+  glTexCoord1s(3);
+  glGetFloatv(GL_CURRENT_TEXTURE_COORDS, c);
+  EXPECT_EQ(c[0], 3.0f);
+  EXPECT_EQ(c[3], 1.0f);
+}
+
+// A run of bad calls, each followed by glGetError: the codes llvmpipe gave
+// for the same calls (probe programs, GL_INVALID_ENUM = 0x500 …).
+TEST_F(RenderGeometryTest, BadCallsGiveMesasErrorSequence) {
+  std::vector<GLenum> errors;
+  auto check = [&] { errors.push_back(glGetError()); };
+  // clang-format off
+  glBegin(0x1234); check();
+  glEnd(); check();
+  glBegin(GL_POINTS); glBegin(GL_POINTS); glEnd(); check();
+  glBegin(GL_POINTS); glRectf(0, 0, 1, 1); glEnd(); check();
+  glBegin(GL_POINTS); glArrayElement(0); glEdgeFlag(0); glMultiTexCoord2f(GL_TEXTURE1, 1, 2); glIndexi(1); glEnd(); check();
+  glBegin(GL_POINTS); glNewList(1, GL_COMPILE); glEnd(); check();
+  glBegin(GL_POINTS); glDrawArrays(GL_POINTS, 0, 0); glEnd(); check();
+  glBegin(GL_POINTS); glVertexPointer(2, GL_FLOAT, 0, nullptr); glEnd(); check();
+  glGenLists(-1); check();
+  glNewList(0, GL_COMPILE); check();
+  glNewList(1, 0x1234); check();
+  glNewList(1, GL_COMPILE); glNewList(2, GL_COMPILE); check(); glEndList(); check();
+  glEndList(); check();
+  glDeleteLists(1, -1); check();
+  glCallLists(1, 0x1234, nullptr); check();
+  glCallLists(-1, GL_BYTE, nullptr); check();
+  glVertexPointer(1, GL_FLOAT, 0, nullptr); check();
+  glVertexPointer(2, GL_BYTE, 0, nullptr); check();
+  glVertexPointer(2, GL_FLOAT, -1, nullptr); check();
+  glColorPointer(2, GL_FLOAT, 0, nullptr); check();
+  glColorPointer(4, GL_UNSIGNED_INT, 0, nullptr); check();
+  glNormalPointer(GL_UNSIGNED_BYTE, 0, nullptr); check();
+  glTexCoordPointer(2, GL_BYTE, 0, nullptr); check();
+  glEdgeFlagPointer(-1, nullptr); check();
+  glDrawArrays(0x1234, 0, 0); check();
+  glDrawArrays(GL_POINTS, 0, -1); check();
+  glDrawElements(GL_POINTS, 1, GL_BYTE, nullptr); check();
+  glDrawElements(0x1234, -1, 0x1, nullptr); check();
+  glDrawRangeElements(GL_POINTS, 5, 4, 1, GL_UNSIGNED_INT, nullptr); check();
+  glEnableClientState(0x1234); check();
+  glEnableClientState(GL_INDEX_ARRAY); check();
+  glInterleavedArrays(0x1234, 0, nullptr); check();
+  glInterleavedArrays(GL_V2F, -1, nullptr); check();
+  glPopClientAttrib(); check();
+  for (int i = 0; i < 17; ++i) glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
+  check();
+  glClientActiveTexture(GL_TEXTURE0 + 8); check();
+  glPushClientAttrib(0x1234567); check();
+  // clang-format on
+  const std::vector<GLenum> mesa = {
+      0x500, 0x502, 0x502, 0x502, 0,     0x502, 0x502, 0x502, 0x501, 0x501, 0x500, 0x502, 0,
+      0x502, 0x501, 0x500, 0x501, 0x501, 0x500, 0x501, 0x501, 0,     0x500, 0x500, 0x501, 0x500,
+      0x501, 0x500, 0x501, 0x501, 0x500, 0,     0x500, 0x501, 0x504, 0x503, 0x500, 0x503};
+  EXPECT_EQ(errors, mesa);
+}
+
 }  // namespace
