@@ -4,6 +4,7 @@
 // after them is whatever Pipeline::draw is in the tree; the primitive is
 // drawn outside the viewport (all vertices at x = 1e6 … clipped) so the
 // figures are the front end's.
+// BM_SmallTrianglesEndToEnd adds the pipeline behind them (OSMesa buffer).
 //   build/bench/gl_immediate_bench --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 
@@ -87,6 +88,34 @@ void BM_DrawArrays(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kVertices);  // vertices
 }
 BENCHMARK(BM_DrawArrays);
+
+// End to end through OSMesa: 1000 small coloured triangles (about 8 px²
+// each) per glBegin/glEnd into a 512×512 RGBA buffer, then glFinish.
+void BM_SmallTrianglesEndToEnd(benchmark::State& state) {
+  constexpr int kSize = 512, kTriangles = 1000;
+  std::vector<unsigned char> buffer(kSize * kSize * 4);
+  OSMesaContext osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
+  OSMesaMakeCurrent(osmesa, buffer.data(), GL_UNSIGNED_BYTE, kSize, kSize);
+  std::vector<float> corners;
+  for (int i = 0; i < kTriangles; ++i) {
+    const float x = -0.95f + 1.9f * static_cast<float>((i * 37) % 101) / 101.0f;
+    const float y = -0.95f + 1.9f * static_cast<float>((i * 53) % 97) / 97.0f;
+    const float d = 4.0f / kSize;  // 2 px
+    corners.insert(corners.end(), {x, y, x + 2 * d, y, x, y + 2 * d});
+  }
+  for (auto _ : state) {
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < kTriangles * 3; ++i) {
+      glColor3f(static_cast<float>(i % 3) * 0.5f, 0.5f, 1.0f);
+      glVertex2f(corners[2 * i], corners[2 * i + 1]);
+    }
+    glEnd();
+    glFinish();
+  }
+  state.SetItemsProcessed(state.iterations() * kTriangles);  // triangles
+  OSMesaDestroyContext(osmesa);
+}
+BENCHMARK(BM_SmallTrianglesEndToEnd)->UseRealTime();
 
 }  // namespace
 
