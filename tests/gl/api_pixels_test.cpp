@@ -125,6 +125,27 @@ TEST_F(PixelsTest, FloatAndWiderTypes) {
   EXPECT_EQ(error(), GL_NO_ERROR);
 }
 
+TEST_F(PixelsTest, IntegerBuffersWidenByBitReplicationAsMesa) {
+  // Mesa: 51 → 51 · 0x01010101 as GL_UNSIGNED_INT; 10-bit fields 51 → 204.
+  glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  uint32_t u[4];
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_INT, u);
+  EXPECT_EQ(u[0], 858993459u);
+  EXPECT_EQ(u[3], 3435973836u);
+  uint32_t packed;
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_INT_10_10_10_2, &packed);
+  EXPECT_EQ(packed, 0x3319999au);  // probed from llvmpipe
+  uint16_t rev;
+  glReadPixels(0, 0, 1, 1, GL_BGRA, GL_UNSIGNED_SHORT_1_5_5_5_REV, &rev);
+  EXPECT_EQ(rev, 0x9993u);
+  float lum;
+  glClearColor(0.8f, 0.8f, 0.8f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glReadPixels(0, 0, 1, 1, GL_LUMINANCE, GL_FLOAT, &lum);
+  EXPECT_EQ(lum, 1.0f) << "R + G + B clamped, as Mesa";
+}
+
 TEST_F(PixelsTest, AlignmentRowLengthAndSkips) {
   // 3×2 RGB bytes: 9-byte rows padded to 12 by the default alignment of 4.
   std::vector<unsigned char> out(64, 0xEE);
