@@ -3,6 +3,7 @@
 #include <array>
 
 #include "gl/dispatch.hpp"
+#include "gl/limits.hpp"
 
 namespace candela::gl {
 namespace {
@@ -11,8 +12,8 @@ void set_viewport(Context& c, GLint x, GLint y, GLsizei width, GLsizei height) {
   if (reject_inside_begin_end(c)) return;
   if (width < 0 || height < 0) return record_error(c, GL_INVALID_VALUE);
   ViewportState& v = c.state.viewport;
-  v.x = x;
-  v.y = y;
+  v.x = std::clamp(x, kViewportBoundsMin, kViewportBoundsMax);
+  v.y = std::clamp(y, kViewportBoundsMin, kViewportBoundsMax);
   v.width = std::min(width, kMaxViewportSize);  // clamped to GL_MAX_VIEWPORT_DIMS
   v.height = std::min(height, kMaxViewportSize);
 }

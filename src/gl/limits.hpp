@@ -25,6 +25,10 @@ inline constexpr float kPointSizeGranularity = 0.1f;
 inline constexpr float kMinLineWidth = 1.0f, kMaxLineWidth = 255.0f;
 inline constexpr float kLineWidthGranularity = 0.1f;
 
+// glViewport clamps x and y to this range, as Mesa does (its
+// GL_VIEWPORT_BOUNDS_RANGE), so x + width never overflows downstream.
+inline constexpr int kViewportBoundsMin = -32768, kViewportBoundsMax = 32767;
+
 // OSMesa: the largest buffer OSMesaMakeCurrent accepts (OSMESA_MAX_WIDTH).
 inline constexpr int kMaxBufferSize = 16384;
 

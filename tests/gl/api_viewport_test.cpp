@@ -23,6 +23,11 @@ TEST_F(ViewportTest, ViewportClampsToTheMaximumAndRejectsNegativeSizes) {
   EXPECT_EQ(error(), GL_INVALID_VALUE);
   glGetIntegerv(GL_VIEWPORT, v);
   EXPECT_EQ(v[2], 16384);
+  // Mesa clamps the origin to its viewport bounds, [-32768, 32767].
+  glViewport(INT32_MAX, INT32_MIN, 10, 10);
+  glGetIntegerv(GL_VIEWPORT, v);
+  EXPECT_EQ(v[0], 32767);
+  EXPECT_EQ(v[1], -32768);
 }
 
 TEST_F(ViewportTest, DepthRangeIsClamped) {
