@@ -1,6 +1,7 @@
 // Per-fragment and framebuffer state (spec §4.1–4.2): depth function and
 // mask, colour mask, scissor box, clear values, glClear, draw/read buffer.
 #include <algorithm>
+#include <cmath>
 
 #include "gl/dispatch.hpp"
 
@@ -57,7 +58,12 @@ void clear(Context& c, GLbitfield mask) {
   // Stencil and accumulation buffers join with their issues; clearing
   // them is accepted and does nothing yet.
   if (!request.color && !request.depth) return;
-  request.color_value = c.state.color_buffer.clear_value;
+  // Mesa keeps the clear colour as given and clamps it for fixed-point
+  // buffers only: a float buffer is cleared to (2, −1, …) if asked.
+  Vec4 value = c.state.color_buffer.clear_value;
+  if (c.framebuffer.color.format != pipeline::ColorFormat::kRgbaFloat)
+    value = {clamp_unit(value.x), clamp_unit(value.y), clamp_unit(value.z), clamp_unit(value.w)};
+  request.color_value = value;
   request.depth_value = c.state.depth.clear_value;
   request.color_mask = c.state.color_buffer.mask;
   request.depth_mask = c.state.depth.mask;
@@ -129,7 +135,9 @@ void glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
   submit([=](Context& c) { scissor(c, x, y, width, height); });
 }
 void glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha) {
-  candela::Vec4 value{clamp_unit(red), clamp_unit(green), clamp_unit(blue), clamp_unit(alpha)};
+  // Stored unclamped (NaN as 0); glGet reports it clamped, as Mesa.
+  auto finite = [](float v) { return std::isnan(v) ? 0.0f : v; };
+  candela::Vec4 value{finite(red), finite(green), finite(blue), finite(alpha)};
   submit([=](Context& c) {
     if (!reject_inside_begin_end(c)) c.state.color_buffer.clear_value = value;
   });

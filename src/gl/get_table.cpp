@@ -1,5 +1,6 @@
 #include "gl/get_table.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "gl/limits.hpp"
@@ -25,6 +26,11 @@ ColorBits color_bits(const Context& c) {
     default:
       return {8, 8, 8, 8};
   }
+}
+
+Vec4 clamp_unit(Vec4 v) {
+  auto clamp = [](float x) { return std::clamp(x, 0.0f, 1.0f); };
+  return {clamp(v.x), clamp(v.y), clamp(v.z), clamp(v.w)};
 }
 
 size_t active_unit(const Context& c) {
@@ -157,7 +163,7 @@ constexpr std::array kGetTable {
                   for (size_t i = 0; i < 4; ++i) v[i] = c.state.color_buffer.mask[i]),
       CANDELA_GET(GL_DEPTH_WRITEMASK, K::kBoolean, 1, v[0] = c.state.depth.mask),
       CANDELA_GET(GL_COLOR_CLEAR_VALUE, K::kNormalized, 4,
-                  put(v, c.state.color_buffer.clear_value)),
+                  put(v, clamp_unit(c.state.color_buffer.clear_value))),
       CANDELA_GET(GL_DEPTH_CLEAR_VALUE, K::kNormalized, 1, v[0] = c.state.depth.clear_value),
       CANDELA_GET(GL_STENCIL_CLEAR_VALUE, K::kInteger, 1, v[0] = c.state.stencil.clear_value),
       CANDELA_GET(GL_ACCUM_CLEAR_VALUE, K::kNormalized, 4, put(v, c.state.accum.clear_value)),

@@ -162,6 +162,27 @@ TEST_F(FragmentTest, ClearHonoursScissorMaskYUpAndRowLengthInEveryFormat) {
   }
 }
 
+TEST_F(FragmentTest, FloatBuffersClearToTheUnclampedColourAsMesa) {
+  create(OSMESA_RGBA, 16, GL_FLOAT, 16);
+  glClearColor(2, -1, 0.5f, NAN);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  float pixel[4];
+  std::memcpy(pixel, buffer, sizeof pixel);
+  EXPECT_EQ(pixel[0], 2.0f);
+  EXPECT_EQ(pixel[1], -1.0f);
+  EXPECT_EQ(pixel[3], 0.0f) << "NaN is stored as 0";
+  GLfloat reported[4];
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, reported);
+  EXPECT_EQ(reported[0], 1.0f);
+  EXPECT_EQ(reported[1], 0.0f);
+  create(OSMESA_RGBA, 16, GL_UNSIGNED_BYTE, 4);
+  glClearColor(2, -1, 0.5f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(buffer[0], 255);
+  EXPECT_EQ(buffer[1], 0);
+}
+
 TEST_F(FragmentTest, ClearDepthValueAndDepthMask) {
   glClearDepth(0.5);
   glClear(GL_DEPTH_BUFFER_BIT);
