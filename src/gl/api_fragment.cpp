@@ -148,6 +148,20 @@ void glClearDepth(GLclampd depth) {
     if (!reject_inside_begin_end(c)) c.state.depth.clear_value = value;
   });
 }
+// Stored for the stencil and accumulation issues (glClear does not clear
+// those buffers yet). Mesa keeps the stencil value as given.
+void glClearStencil(GLint s) {
+  submit([=](Context& c) {
+    if (!reject_inside_begin_end(c)) c.state.stencil.clear_value = s;
+  });
+}
+void glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha) {
+  auto clamp = [](float v) { return v >= 1.0f ? 1.0f : (v > -1.0f ? v : -1.0f); };  // NaN → -1
+  candela::Vec4 value{clamp(red), clamp(green), clamp(blue), clamp(alpha)};
+  submit([=](Context& c) {
+    if (!reject_inside_begin_end(c)) c.state.accum.clear_value = value;
+  });
+}
 void glClear(GLbitfield mask) {
   submit([=](Context& c) { clear(c, mask); });
 }

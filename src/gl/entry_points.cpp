@@ -89,6 +89,8 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glScissor),
     CANDELA_ENTRY(glClearColor),
     CANDELA_ENTRY(glClearDepth),
+    CANDELA_ENTRY(glClearStencil),
+    CANDELA_ENTRY(glClearAccum),
     CANDELA_ENTRY(glClear),
     CANDELA_ENTRY(glDrawBuffer),
     CANDELA_ENTRY(glReadBuffer),

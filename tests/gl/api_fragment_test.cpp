@@ -47,6 +47,17 @@ TEST_F(FragmentTest, SettersStoreAndQuery) {
   EXPECT_EQ(d.color_mask, (std::array<bool, 4>{false, false, false, false}));
 }
 
+TEST_F(FragmentTest, StencilAndAccumClearValues) {
+  glClearStencil(300);
+  EXPECT_EQ(get_integer(GL_STENCIL_CLEAR_VALUE), 300);  // as given, as Mesa
+  glClearAccum(2, -3, 0.5f, 0);
+  GLfloat f[4];
+  glGetFloatv(GL_ACCUM_CLEAR_VALUE, f);
+  EXPECT_EQ(f[0], 1.0f);
+  EXPECT_EQ(f[1], -1.0f);
+  EXPECT_EQ(f[2], 0.5f);
+}
+
 TEST_F(FragmentTest, Errors) {
   glDepthFunc(GL_NEVER - 1);
   EXPECT_EQ(error(), GL_INVALID_ENUM);
