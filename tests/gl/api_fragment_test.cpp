@@ -47,6 +47,17 @@ TEST_F(FragmentTest, SettersStoreAndQuery) {
   EXPECT_EQ(d.color_mask, (std::array<bool, 4>{false, false, false, false}));
 }
 
+TEST_F(FragmentTest, StencilAndAccumClearValues) {
+  glClearStencil(300);
+  EXPECT_EQ(get_integer(GL_STENCIL_CLEAR_VALUE), 300);  // as given, as Mesa
+  glClearAccum(2, -3, 0.5f, 0);
+  GLfloat f[4];
+  glGetFloatv(GL_ACCUM_CLEAR_VALUE, f);
+  EXPECT_EQ(f[0], 1.0f);
+  EXPECT_EQ(f[1], -1.0f);
+  EXPECT_EQ(f[2], 0.5f);
+}
+
 TEST_F(FragmentTest, Errors) {
   glDepthFunc(GL_NEVER - 1);
   EXPECT_EQ(error(), GL_INVALID_ENUM);
@@ -160,6 +171,27 @@ TEST_F(FragmentTest, ClearHonoursScissorMaskYUpAndRowLengthInEveryFormat) {
       OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     }
   }
+}
+
+TEST_F(FragmentTest, FloatBuffersClearToTheUnclampedColourAsMesa) {
+  create(OSMESA_RGBA, 16, GL_FLOAT, 16);
+  glClearColor(2, -1, 0.5f, NAN);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  float pixel[4];
+  std::memcpy(pixel, buffer, sizeof pixel);
+  EXPECT_EQ(pixel[0], 2.0f);
+  EXPECT_EQ(pixel[1], -1.0f);
+  EXPECT_EQ(pixel[3], 0.0f) << "NaN is stored as 0";
+  GLfloat reported[4];
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, reported);
+  EXPECT_EQ(reported[0], 1.0f);
+  EXPECT_EQ(reported[1], 0.0f);
+  create(OSMESA_RGBA, 16, GL_UNSIGNED_BYTE, 4);
+  glClearColor(2, -1, 0.5f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(buffer[0], 255);
+  EXPECT_EQ(buffer[1], 0);
 }
 
 TEST_F(FragmentTest, ClearDepthValueAndDepthMask) {
