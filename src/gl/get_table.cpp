@@ -11,21 +11,8 @@ namespace {
 using K = GetKind;
 
 // The colour, depth, stencil and accumulation bits of the context's buffers.
-struct ColorBits {
-  int red, green, blue, alpha;
-};
-ColorBits color_bits(const Context& c) {
-  switch (c.framebuffer.color.format) {
-    case pipeline::ColorFormat::kRgb8:
-    case pipeline::ColorFormat::kBgr8:
-      return {8, 8, 8, 0};
-    case pipeline::ColorFormat::kRgb565:
-      return {5, 6, 5, 0};
-    case pipeline::ColorFormat::kRgbaFloat:
-      return {32, 32, 32, 32};
-    default:
-      return {8, 8, 8, 8};
-  }
+int color_bits(const Context& c, int channel) {
+  return pipeline::color_channel_bits(c.framebuffer.color.format)[static_cast<size_t>(channel)];
 }
 
 Vec4 clamp_unit(Vec4 v) {
@@ -245,10 +232,10 @@ constexpr std::array kGetTable {
       CANDELA_CONSTANT(GL_SAMPLES, K::kInteger, 0),
 
       // Framebuffer dependent values (table 6.35).
-      CANDELA_GET(GL_RED_BITS, K::kInteger, 1, v[0] = color_bits(c).red),
-      CANDELA_GET(GL_GREEN_BITS, K::kInteger, 1, v[0] = color_bits(c).green),
-      CANDELA_GET(GL_BLUE_BITS, K::kInteger, 1, v[0] = color_bits(c).blue),
-      CANDELA_GET(GL_ALPHA_BITS, K::kInteger, 1, v[0] = color_bits(c).alpha),
+      CANDELA_GET(GL_RED_BITS, K::kInteger, 1, v[0] = color_bits(c, 0)),
+      CANDELA_GET(GL_GREEN_BITS, K::kInteger, 1, v[0] = color_bits(c, 1)),
+      CANDELA_GET(GL_BLUE_BITS, K::kInteger, 1, v[0] = color_bits(c, 2)),
+      CANDELA_GET(GL_ALPHA_BITS, K::kInteger, 1, v[0] = color_bits(c, 3)),
       CANDELA_CONSTANT(GL_INDEX_BITS, K::kInteger, 0),
       CANDELA_GET(GL_DEPTH_BITS, K::kInteger, 1, v[0] = c.framebuffer.depth.bits),
       CANDELA_GET(GL_STENCIL_BITS, K::kInteger, 1, v[0] = c.config.stencil_bits),

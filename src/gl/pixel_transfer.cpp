@@ -80,19 +80,10 @@ int component_count(GLenum format) {
   }
 }
 
-// Bits per channel of the buffer's integer layout (0: float).
-std::array<int, 4> channel_bits(pipeline::ColorFormat format) {
-  switch (format) {
-    case pipeline::ColorFormat::kRgb8:
-    case pipeline::ColorFormat::kBgr8:
-      return {8, 8, 8, 0};
-    case pipeline::ColorFormat::kRgb565:
-      return {5, 6, 5, 0};
-    case pipeline::ColorFormat::kRgbaFloat:
-      return {0, 0, 0, 0};
-    default:
-      return {8, 8, 8, 8};
-  }
+// Bits per channel of the buffer's integer layout (0: float, or absent).
+std::array<int, 4> integer_channel_bits(pipeline::ColorFormat format) {
+  if (format == pipeline::ColorFormat::kRgbaFloat) return {0, 0, 0, 0};
+  return pipeline::color_channel_bits(format);
 }
 
 // One component as read: its value and, from an integer buffer, the
@@ -178,7 +169,7 @@ int components_of(GLenum format, const std::array<Sample, 4>& c, std::array<Samp
 
 std::array<Sample, 4> read_samples(const pipeline::ColorTarget& target, int x, int y) {
   Vec4 color = pipeline::read_color(target, x, y);
-  std::array<int, 4> bits = channel_bits(target.format);
+  std::array<int, 4> bits = integer_channel_bits(target.format);
   std::array<Sample, 4> samples;
   for (int i = 0; i < 4; ++i) {
     Sample& s = samples[static_cast<size_t>(i)];

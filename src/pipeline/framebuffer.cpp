@@ -26,6 +26,23 @@ int bytes_per_pixel(ColorFormat format) {
   return 4;
 }
 
+std::array<int, 4> color_channel_bits(ColorFormat format) {
+  switch (format) {
+    case ColorFormat::kRgb8:
+    case ColorFormat::kBgr8:
+      return {8, 8, 8, 0};
+    case ColorFormat::kRgb565:
+      return {5, 6, 5, 0};
+    case ColorFormat::kRgbaFloat:
+      return {32, 32, 32, 32};
+    case ColorFormat::kRgba8:
+    case ColorFormat::kBgra8:
+    case ColorFormat::kArgb8:
+      return {8, 8, 8, 8};
+  }
+  return {8, 8, 8, 8};
+}
+
 namespace {
 
 // The memory of window pixel (x, y): rows run bottom-up when y_up.

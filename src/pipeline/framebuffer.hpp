@@ -24,6 +24,10 @@ enum class ColorFormat : uint8_t { kRgba8, kBgra8, kArgb8, kRgb8, kBgr8, kRgb565
 
 int bytes_per_pixel(ColorFormat format);
 
+// Bits of each channel (R, G, B, A) a layout stores: 0 for a channel it
+// lacks, 32 for float (what glGet(GL_RED_BITS …) reports).
+std::array<int, 4> color_channel_bits(ColorFormat format);
+
 struct ColorTarget {
   void* pixels = nullptr;  // not owned
   int width = 0, height = 0;
