@@ -1,5 +1,6 @@
 #include "gl/get_table.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include "gl/limits.hpp"
@@ -10,21 +11,13 @@ namespace {
 using K = GetKind;
 
 // The colour, depth, stencil and accumulation bits of the context's buffers.
-struct ColorBits {
-  int red, green, blue, alpha;
-};
-ColorBits color_bits(const Context& c) {
-  switch (c.framebuffer.color.format) {
-    case pipeline::ColorFormat::kRgb8:
-    case pipeline::ColorFormat::kBgr8:
-      return {8, 8, 8, 0};
-    case pipeline::ColorFormat::kRgb565:
-      return {5, 6, 5, 0};
-    case pipeline::ColorFormat::kRgbaFloat:
-      return {32, 32, 32, 32};
-    default:
-      return {8, 8, 8, 8};
-  }
+int color_bits(const Context& c, int channel) {
+  return pipeline::color_channel_bits(c.framebuffer.color.format)[static_cast<size_t>(channel)];
+}
+
+Vec4 clamp_unit(Vec4 v) {
+  auto clamp = [](float x) { return std::clamp(x, 0.0f, 1.0f); };
+  return {clamp(v.x), clamp(v.y), clamp(v.z), clamp(v.w)};
 }
 
 size_t active_unit(const Context& c) {
@@ -157,7 +150,7 @@ constexpr std::array kGetTable {
                   for (size_t i = 0; i < 4; ++i) v[i] = c.state.color_buffer.mask[i]),
       CANDELA_GET(GL_DEPTH_WRITEMASK, K::kBoolean, 1, v[0] = c.state.depth.mask),
       CANDELA_GET(GL_COLOR_CLEAR_VALUE, K::kNormalized, 4,
-                  put(v, c.state.color_buffer.clear_value)),
+                  put(v, clamp_unit(c.state.color_buffer.clear_value))),
       CANDELA_GET(GL_DEPTH_CLEAR_VALUE, K::kNormalized, 1, v[0] = c.state.depth.clear_value),
       CANDELA_GET(GL_STENCIL_CLEAR_VALUE, K::kInteger, 1, v[0] = c.state.stencil.clear_value),
       CANDELA_GET(GL_ACCUM_CLEAR_VALUE, K::kNormalized, 4, put(v, c.state.accum.clear_value)),
@@ -239,10 +232,10 @@ constexpr std::array kGetTable {
       CANDELA_CONSTANT(GL_SAMPLES, K::kInteger, 0),
 
       // Framebuffer dependent values (table 6.35).
-      CANDELA_GET(GL_RED_BITS, K::kInteger, 1, v[0] = color_bits(c).red),
-      CANDELA_GET(GL_GREEN_BITS, K::kInteger, 1, v[0] = color_bits(c).green),
-      CANDELA_GET(GL_BLUE_BITS, K::kInteger, 1, v[0] = color_bits(c).blue),
-      CANDELA_GET(GL_ALPHA_BITS, K::kInteger, 1, v[0] = color_bits(c).alpha),
+      CANDELA_GET(GL_RED_BITS, K::kInteger, 1, v[0] = color_bits(c, 0)),
+      CANDELA_GET(GL_GREEN_BITS, K::kInteger, 1, v[0] = color_bits(c, 1)),
+      CANDELA_GET(GL_BLUE_BITS, K::kInteger, 1, v[0] = color_bits(c, 2)),
+      CANDELA_GET(GL_ALPHA_BITS, K::kInteger, 1, v[0] = color_bits(c, 3)),
       CANDELA_CONSTANT(GL_INDEX_BITS, K::kInteger, 0),
       CANDELA_GET(GL_DEPTH_BITS, K::kInteger, 1, v[0] = c.framebuffer.depth.bits),
       CANDELA_GET(GL_STENCIL_BITS, K::kInteger, 1, v[0] = c.config.stencil_bits),
