@@ -113,3 +113,11 @@ foreach(source ${conformance_programs})
       ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1" TIMEOUT 60 LABELS conformance)
   endforeach()
 endforeach()
+
+# The comparison can fail (an assertion that cannot fail proves nothing).
+add_test(NAME conformance.self_check
+         COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:clear_color_mesa>
+                 -DCOMPARE_EXE=$<TARGET_FILE:compare_images> -DOUT_DIR=${conformance_out}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/self_check.cmake)
+set_tests_properties(conformance.self_check PROPERTIES
+  ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1" LABELS conformance)
