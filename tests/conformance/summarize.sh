@@ -7,12 +7,11 @@ log="${1:-build}/Testing/Temporary/LastTest.log"
 awk '
   function flush() {
     if (name == "") return
-    if (verdict == "") verdict = (passed ? "PASS" : "FAIL")
-    printf "%-58s %s %s\n", name, verdict, detail
-    name = ""; verdict = ""; detail = ""; passed = 0
+    printf "%-58s %s %s\n", name, (passed ? "PASS" : "FAIL"), detail
+    name = ""; detail = ""; passed = 0
   }
   /^[0-9]+\/[0-9]+ Test: conformance\./ { flush(); name = $3; sub(/^conformance\./, "", name) }
-  name != "" && /^(PASS|FAIL) class=/ { verdict = $1; $1 = ""; detail = detail $0 }
+  name != "" && /^(PASS|FAIL) class=/ { $1 = ""; detail = $0 }
   name != "" && /does not export/ { detail = detail " " $0 }
   name != "" && /exited with/ { if (detail == "") detail = " Candela crashed or failed: " $0 }
   name != "" && /^Test Passed/ { passed = 1 }
