@@ -48,9 +48,9 @@ foreach(side mesa candela)
   target_link_libraries(conformance_harness_${side} PUBLIC PNG::PNG Threads::Threads
                         PRIVATE conformance_c_warnings)
 endforeach()
-# Mesa's side is never instrumented (llvmpipe under ASan only reports Mesa's
-# own leaks); Candela's side carries the sanitizer flags of the build.
 target_link_libraries(conformance_harness_mesa PUBLIC ${conformance_osmesa})
+
+# Candela's side: see README.md for why the stubs come after candela-gl.
 find_path(CONFORMANCE_GL_INCLUDE_DIR GL/gl.h REQUIRED)
 set(missing_c ${CMAKE_CURRENT_BINARY_DIR}/missing_entry_points.c)
 add_custom_command(OUTPUT ${missing_c}
@@ -60,6 +60,8 @@ add_custom_command(OUTPUT ${missing_c}
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/missing_entry_points.cmake
   COMMENT "Stubs for the GL entry points Candela does not export yet")
 add_library(conformance_missing_entry_points SHARED ${missing_c})
+# Mesa's side is never instrumented (llvmpipe under ASan only reports Mesa's
+# own leaks); Candela's side carries the sanitizer flags of the build.
 target_link_libraries(conformance_harness_candela PUBLIC candela-gl conformance_missing_entry_points
   PRIVATE candela_sanitize)
 
