@@ -1,10 +1,13 @@
 /* glLineWidth: aliased wide lines (widths 1-7 and fractional), x-major and
  * y-major at several slopes; wide aliased lines extend perpendicular to the
- * major axis (§3.4.2). Smooth colour along each line. */
+ * major axis (§3.4.2). Smooth colour along each line. The border variant
+ * draws wide lines along and across the window edges, and lines whose
+ * centre line lies just outside (clipped away whole). */
 // conformance-class: lines
 // conformance-case: 64x64
 // conformance-case: 128x128
 // conformance-case: 128x96 fractional
+// conformance-case: 64x48 border
 #include <math.h>
 
 #include "harness.h"
@@ -17,6 +20,17 @@ int main(int argc, char** argv) {
   glClear(GL_COLOR_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glOrtho(0, 1, 0, 1, -1, 1);
+  if (harness_variant(&h, "border")) {
+    glLineWidth(5);
+    glBegin(GL_LINES);
+    glColor3f(1, 0, 0), glVertex2f(0.1f, 0.003f), glVertex2f(0.9f, 0.003f); /* on the edge */
+    glColor3f(0, 1, 0), glVertex2f(0.1f, -0.01f), glVertex2f(0.9f, -0.01f); /* just out */
+    glColor3f(0, 0, 1), glVertex2f(0.004f, 0.1f), glVertex2f(0.004f, 0.9f);
+    glColor3f(1, 1, 0), glVertex2f(-0.3f, 0.2f), glVertex2f(0.5f, 1.2f); /* across */
+    glColor3f(0, 1, 1), glVertex2f(0.99f, 0.1f), glVertex2f(1.05f, 0.9f);
+    glEnd();
+    return harness_finish(&h);
+  }
   int fractional = harness_variant(&h, "fractional");
   for (int k = 0; k < 7; ++k) {
     glLineWidth(fractional ? 0.7f + k * 0.8f : 1.0f + k);
