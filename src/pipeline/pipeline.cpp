@@ -37,9 +37,12 @@ FramebufferLayout layout_of(const Framebuffer& f) {
           f.color.format, f.depth.values.data(), f.depth.width,  f.depth.height,     f.depth.bits};
 }
 
-// Scenes hold at most this many triangles (about 12 MB) before they are
-// rasterized, like llvmpipe's scene size limit.
-constexpr size_t kSceneTriangleLimit = size_t{1} << 16;
+// Scenes hold at most this many set-up triangles (about 0.5 MB, so a scene
+// is still in cache when its tiles are rasterized) before they are
+// rasterized, like llvmpipe's scene size limit. Measured with
+// bench/pipeline_bench (20000 6-pixel triangles, 512×512, 2 threads): 2048
+// gives ~2.7 M triangles/s, 16384 ~1.9 M, 65536 ~1.5 M.
+constexpr size_t kSceneTriangleLimit = 2048;
 
 // The space llvmpipe's line set-up sees (setup_line.hpp): GL window
 // coordinates (false) or rows from the top (true). Chosen by OSMesa probe.
