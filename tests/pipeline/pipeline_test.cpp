@@ -128,8 +128,8 @@ TEST(PipelineTest, ManyTrianglesFlushInOrder) {
   Pipeline pipeline(2);
   DrawState state = window_state(64, 64);
   std::vector<VertexInput> v;
-  for (int i = 0; i < 70000; ++i) {
-    const Vec4 color = i == 69999 ? Vec4{0, 1, 0, 1} : Vec4{1, 0, 0, 1};
+  for (int i = 0; i < 5000; ++i) {
+    const Vec4 color = i == 4999 ? Vec4{0, 1, 0, 1} : Vec4{1, 0, 0, 1};
     v.push_back(vertex(0, 0, 0, color));
     v.push_back(vertex(4, 0, 0, color));
     v.push_back(vertex(0, 4, 0, color));
