@@ -43,7 +43,18 @@ bool triangle_inside(const ClipSpaceVertex& a, const ClipSpaceVertex& b, const C
                      const ClipPlanes& planes);
 
 // Clips triangle (a, b, c) into `output`; false when nothing is left.
+// Edge flags are not tracked (filled polygons do not need them).
 bool clip_triangle(const ClipSpaceVertex& a, const ClipSpaceVertex& b, const ClipSpaceVertex& c,
                    const ClipPlanes& planes, ClippedPolygon& output);
+
+// The same for polygon mode LINE / POINT, tracking edge flags: on input,
+// vertex i's edge_flag says whether the edge from it to the next is a
+// boundary edge; on output, the same for the clipped polygon. An edge that
+// clipping creates along a user clip plane is a boundary edge, one along the
+// view volume is not: Mesa's rule (draw_pipe_clip.c, "copying NVIDIA's
+// behaviour"), so outlines show where user planes cut a polygon but not
+// where the window does. Same arithmetic as raster/clip3d.hpp.
+bool clip_triangle_with_edges(const std::array<ClipSpaceVertex, 3>& triangle,
+                              const ClipPlanes& planes, ClippedPolygon& output);
 
 }  // namespace candela::pipeline

@@ -63,6 +63,7 @@ struct DrawContext {
   uint32_t state_index = 0;
   raster::PixelRect clip;
   LineSetupOptions line;
+  bool outlines = false;  // some polygon mode is LINE or POINT: track edge flags
 };
 
 WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) {
@@ -132,8 +133,8 @@ struct Pipeline::Impl {
   void draw_triangle(const DrawContext& draw, const AssembledTriangle& triangle);
   void fill_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
                     PolygonMode mode);
-  void outline_polygon(const DrawContext& draw, const AssembledTriangle& triangle,
-                       std::span<const WindowVertex> polygon, PolygonMode mode, const Vec4* flat);
+  void outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
+                       std::span<const bool> boundary, PolygonMode mode);
   void draw_line(const DrawContext& draw, const ClipSpaceVertex& a, const ClipSpaceVertex& b,
                  const Vec4* flat_color, float z_offset, LineStippleCounter* stipple_counter);
   void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
@@ -208,14 +209,12 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   add({quad.data(), static_cast<size_t>(count)}, draw.state_index);
 }
 
-// Polygon mode LINE / POINT (§3.5.4): the boundary edges (edge flags) or
-// their start vertices, through the line and point rasterizers. Polygon
-// offset uses the polygon's slope. Edges are clipped as segments, so no edge
-// is drawn along a clip plane (Mesa draws those of user planes: a known
-// difference).
-void Pipeline::Impl::outline_polygon(const DrawContext& draw, const AssembledTriangle& triangle,
-                                     std::span<const WindowVertex> polygon, PolygonMode mode,
-                                     const Vec4* flat) {
+// Polygon mode LINE / POINT (§3.5.4): the boundary edges of the clipped
+// polygon (edge flags, clip_triangle_with_edges) or their start vertices,
+// through the line and point rasterizers, with the polygon's offset (its
+// slope) and, when flat, its provoking colour (already in the vertices).
+void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
+                                     std::span<const bool> boundary, PolygonMode mode) {
   float z_offset = 0;
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   if (offset.enabled && polygon.size() >= 3) {
@@ -226,16 +225,29 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, const AssembledTri
     z_offset =
         static_cast<float>(std::max(std::abs(z.dx), std::abs(z.dy)) * offset.factor + offset.units);
   }
-  for (int i = 0; i < 3; ++i) {
-    if (!(triangle.boundary_edges & (1u << i))) continue;
-    const ClipSpaceVertex& from = vertices[triangle.vertices[static_cast<size_t>(i)]];
+  std::array<SetupTriangle, 2> quad;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    if (!boundary[i]) continue;
+    WindowVertex from = polygon[i];
+    from.z += z_offset;
+    int quads = 0;
     if (mode == PolygonMode::kPoint) {
-      draw_point(draw, from, z_offset);
+      quads = setup_window_point(from, draw.state.point_size, draw.clip, {}, quad);
     } else {
-      const ClipSpaceVertex& to = vertices[triangle.vertices[static_cast<size_t>((i + 1) % 3)]];
-      LineStippleCounter counter;  // restarts per edge
-      draw_line(draw, from, to, flat, z_offset, &counter);
+      WindowVertex to = polygon[(i + 1) % polygon.size()];
+      to.z += z_offset;
+      // The stipple restarts per polygon edge, as in Mesa's draw module.
+      LineStippleCounter counter;
+      auto emit = [&](const WindowVertex& p, const WindowVertex& q) {
+        const int n = setup_window_line(p, q, draw.line, draw.clip, {}, quad);
+        add({quad.data(), static_cast<size_t>(n)}, draw.state_index);
+      };
+      if (draw.state.line_stipple.enabled)
+        stipple_segment(draw.state.line_stipple, counter, from, to, emit);
+      else
+        emit(from, to);
     }
+    add({quad.data(), static_cast<size_t>(quads)}, draw.state_index);
   }
 }
 
@@ -244,12 +256,23 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const ClipSpaceVertex& b = vertices[triangle.vertices[1]];
   const ClipSpaceVertex& c = vertices[triangle.vertices[2]];
   std::array<WindowVertex, ClippedPolygon::kCapacity> window;
+  std::array<bool, ClippedPolygon::kCapacity> boundary{};
   size_t count = 0;
   if (triangle_inside(a, b, c, draw.planes)) {
     window[0] = to_window(draw.window, a);
     window[1] = to_window(draw.window, b);
     window[2] = to_window(draw.window, c);
+    for (size_t i = 0; i < 3; ++i) boundary[i] = (triangle.boundary_edges >> i) & 1u;
     count = 3;
+  } else if (draw.outlines) {
+    std::array<ClipSpaceVertex, 3> flagged{a, b, c};
+    for (size_t i = 0; i < 3; ++i) flagged[i].edge_flag = (triangle.boundary_edges >> i) & 1u;
+    ClippedPolygon clipped;
+    if (!clip_triangle_with_edges(flagged, draw.planes, clipped)) return;
+    for (const ClipSpaceVertex& v : clipped.vertices()) {
+      boundary[count] = v.edge_flag;
+      window[count++] = to_window(draw.window, v);
+    }
   } else {
     ClippedPolygon clipped;
     if (!clip_triangle(a, b, c, draw.planes, clipped)) return;
@@ -258,25 +281,18 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const std::span<const WindowVertex> polygon(window.data(), count);
   const Facing facing = classify_facing(polygon, draw.state.cull);
   if (facing.culled) return;
-  Vec4 color;
-  const bool flat = draw.state.shade_model == ShadeModel::kFlat;
-  if (flat) {
+  if (draw.state.shade_model == ShadeModel::kFlat) {
     const ClipSpaceVertex& provoking = vertices[triangle.provoking];
-    color = {provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
-             provoking.varyings[kVaryingColor + 2], provoking.varyings[kVaryingColor + 3]};
+    const Vec4 color{provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
+                     provoking.varyings[kVaryingColor + 2], provoking.varyings[kVaryingColor + 3]};
     for (size_t i = 0; i < count; ++i) window[i].color = color;
   }
   const PolygonMode mode =
       facing.front ? draw.state.polygon_mode_front : draw.state.polygon_mode_back;
-  switch (mode) {
-    case PolygonMode::kFill:
-      fill_polygon(draw, polygon, mode);
-      break;
-    case PolygonMode::kLine:
-    case PolygonMode::kPoint:
-      outline_polygon(draw, triangle, polygon, mode, flat ? &color : nullptr);
-      break;
-  }
+  if (mode == PolygonMode::kFill)
+    fill_polygon(draw, polygon, mode);
+  else
+    outline_polygon(draw, polygon, {boundary.data(), count}, mode);
 }
 
 Pipeline::Pipeline(int thread_count) : impl_(std::make_unique<Impl>(thread_count)) {}
@@ -310,7 +326,9 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
                    {},
                    0,
                    fragment.clip,
-                   line_options};
+                   line_options,
+                   state.polygon_mode_front != PolygonMode::kFill ||
+                       state.polygon_mode_back != PolygonMode::kFill};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);
