@@ -49,7 +49,8 @@ constexpr size_t kSceneTriangleLimit = 2048;
 constexpr bool kLineSpaceYDown = true;
 
 // The line stipple position (§3.4.2): fragments counted along the major
-// axis since the last reset, in float as Mesa's draw module counts them.
+// axis since the last reset. A segment of major-axis length L advances it by
+// ceil(L), the steps its pattern loop took (what llvmpipe's strips show).
 struct LineStippleCounter {
   float counter = 0;
 };
@@ -101,7 +102,7 @@ void stipple_segment(const LineStipple& stipple, LineStippleCounter& counter, co
     state = bit;
   }
   if (state && start < length) emit(lerp_window(a, b, start / length), b);
-  counter.counter += length;
+  counter.counter += std::ceil(length);  // one per step taken (matches llvmpipe strips)
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 // Scenes: a perspective GL_POLYGON and triangles crossing the near plane,
 // smooth; the same with a user clip plane; polygon mode LINE (no edges along
 // the near plane); flat shading; line loop and strip; 3-pixel points; and
-// LINE mode with the user plane (edges along it drawn, as Mesa draws them).
+// LINE mode with the user plane (edges along it drawn, as Mesa draws them);
+// stippled line loop and strip (glLineStipple(2, 0x33F1)); 3-pixel-wide flat
+// lines. All nine match llvmpipe's coverage exactly.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -53,11 +55,11 @@ struct Expected {
 };
 
 TEST(LlvmpipeSceneTest, ScenesMatchMesa) {
-  const Expected expected[] = {{5930, 753479, 507037, 698489}, {5383, 655032, 464925, 659855},
-                               {347, 40267, 44368, 41646},     {5930, 1408772, 104192, 104192},
-                               {293, 31530, 35894, 32810},     {60, 7272, 8037, 9567},
-                               {310, 36174, 35430, 36000}};
-  for (int scene = 0; scene < 7; ++scene) {
+  const Expected expected[] = {
+      {5930, 753479, 507037, 698489},  {5383, 655032, 464925, 659855}, {347, 40267, 44368, 41646},
+      {5930, 1408772, 104192, 104192}, {293, 31530, 35894, 32810},     {60, 7272, 8037, 9567},
+      {310, 36174, 35430, 36000},      {169, 19870, 21066, 19043},     {829, 90325, 81910, 96445}};
+  for (int scene = 0; scene < 9; ++scene) {
     testing::TestTarget target(kWidth, kHeight, 24);
     DrawState state;
     state.viewport = {0, 0, kWidth, kHeight, 0.0, 1.0};
@@ -75,10 +77,16 @@ TEST(LlvmpipeSceneTest, ScenesMatchMesa) {
       state.polygon_mode_front = state.polygon_mode_back = PolygonMode::kLine;
     if (scene == 3) state.shade_model = ShadeModel::kFlat;
     if (scene == 5) state.point_size = 3;
-    const Primitive first = scene == 4   ? Primitive::kLineLoop
+    if (scene == 7) state.line_stipple = {true, 2, 0x33F1};
+    if (scene == 8) {
+      state.line_width = 3;
+      state.shade_model = ShadeModel::kFlat;
+    }
+    const bool lines = scene == 4 || scene >= 7;
+    const Primitive first = lines        ? Primitive::kLineLoop
                             : scene == 5 ? Primitive::kPoints
                                          : Primitive::kPolygon;
-    const Primitive second = scene == 4   ? Primitive::kLineStrip
+    const Primitive second = lines        ? Primitive::kLineStrip
                              : scene == 5 ? Primitive::kPoints
                                           : Primitive::kTriangles;
     Pipeline pipeline(2);
