@@ -61,11 +61,16 @@ struct DrawContext {
   WindowTransform window;
   ClipPlanes planes;
   std::array<DepthOffset, 3> offset;  // indexed by PolygonMode
-  uint32_t state_index = 0;
+  const FragmentState& fragment;
   raster::PixelRect clip;
   LineSetupOptions line;
   bool outlines = false;  // some polygon mode is LINE or POINT: track edge flags
 };
+
+Vec4 color_of(const ClipSpaceVertex& v) {
+  return {v.varyings[kVaryingColor], v.varyings[kVaryingColor + 1], v.varyings[kVaryingColor + 2],
+          v.varyings[kVaryingColor + 3]};
+}
 
 WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) {
   WindowVertex r;
@@ -123,6 +128,7 @@ struct Pipeline::Impl {
   }
 
   void flush() {
+    state_in_scene = kNoState;
     if (scene.empty()) return;
     // A framebuffer that changed under a queued scene (which the contract
     // forbids) is not drawn into: its memory may be gone.
@@ -140,21 +146,25 @@ struct Pipeline::Impl {
                  const Vec4* flat_color, float z_offset, LineStippleCounter* stipple_counter);
   void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
 
-  // Rasterizes a full scene and starts the next with the draw's state.
-  void flush_if_full(DrawContext& draw, const FragmentState& fragment) {
-    if (scene.triangle_count() + 64 < kSceneTriangleLimit) return;
-    flush();
-    draw.state_index = scene.add_state(fragment);
-  }
-  void add(std::span<const SetupTriangle> setups, uint32_t state_index) {
+  void draw_triangles(const DrawContext& draw, Primitive primitive);
+  void draw_lines(const DrawContext& draw, Primitive primitive);
+
+  // Queues set-up triangles with the draw's fragment state, which enters the
+  // scene with the draw's first triangle (draws that produce nothing add
+  // nothing); a full scene is rasterized first.
+  void add(const DrawContext& draw, std::span<const SetupTriangle> setups) {
     for (SetupTriangle t : setups) {
-      t.state = state_index;
+      if (scene.triangle_count() >= kSceneTriangleLimit) flush();
+      if (state_in_scene == kNoState) state_in_scene = scene.add_state(draw.fragment);
+      t.state = state_in_scene;
       scene.add_triangle(t);
     }
   }
 
+  static constexpr uint32_t kNoState = ~uint32_t{0};
   ThreadPool pool;
   Scene scene;
+  uint32_t state_in_scene = kNoState;  // the current draw's state in the scene
   LineStippleCounter stipple;
   Framebuffer* target = nullptr;
   FramebufferLayout target_layout;
@@ -171,9 +181,7 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
     std::optional<SetupTriangle> setup =
         setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset,
                               draw.state.shade_model == ShadeModel::kFlat);
-    if (!setup) continue;
-    setup->state = draw.state_index;
-    scene.add_triangle(*setup);
+    if (setup) add(draw, {&*setup, 1});
   }
 }
 
@@ -191,7 +199,7 @@ void Pipeline::Impl::draw_line(const DrawContext& draw, const ClipSpaceVertex& a
   std::array<SetupTriangle, 2> quad;
   auto emit = [&](const WindowVertex& from, const WindowVertex& to) {
     const int count = setup_window_line(from, to, draw.line, draw.clip, {}, quad);
-    add({quad.data(), static_cast<size_t>(count)}, draw.state_index);
+    add(draw, {quad.data(), static_cast<size_t>(count)});
   };
   if (draw.state.line_stipple.enabled && stipple_counter)
     stipple_segment(draw.state.line_stipple, *stipple_counter, p, q, emit);
@@ -207,7 +215,7 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   p.z += z_offset;
   std::array<SetupTriangle, 2> quad;
   const int count = setup_window_point(p, draw.state.point_size, draw.clip, {}, quad);
-  add({quad.data(), static_cast<size_t>(count)}, draw.state_index);
+  add(draw, {quad.data(), static_cast<size_t>(count)});
 }
 
 // Polygon mode LINE / POINT (§3.5.4): the boundary edges of the clipped
@@ -241,14 +249,14 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
       LineStippleCounter counter;
       auto emit = [&](const WindowVertex& p, const WindowVertex& q) {
         const int n = setup_window_line(p, q, draw.line, draw.clip, {}, quad);
-        add({quad.data(), static_cast<size_t>(n)}, draw.state_index);
+        add(draw, {quad.data(), static_cast<size_t>(n)});
       };
       if (draw.state.line_stipple.enabled)
         stipple_segment(draw.state.line_stipple, counter, from, to, emit);
       else
         emit(from, to);
     }
-    add({quad.data(), static_cast<size_t>(quads)}, draw.state_index);
+    add(draw, {quad.data(), static_cast<size_t>(quads)});
   }
 }
 
@@ -283,9 +291,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const Facing facing = classify_facing(polygon, draw.state.cull);
   if (facing.culled) return;
   if (draw.state.shade_model == ShadeModel::kFlat) {
-    const ClipSpaceVertex& provoking = vertices[triangle.provoking];
-    const Vec4 color{provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
-                     provoking.varyings[kVaryingColor + 2], provoking.varyings[kVaryingColor + 3]};
+    const Vec4 color = color_of(vertices[triangle.provoking]);
     for (size_t i = 0; i < count; ++i) window[i].color = color;
   }
   const PolygonMode mode =
@@ -308,6 +314,24 @@ void Pipeline::set_batching(bool enabled) {
   impl_->batching = enabled;
 }
 
+void Pipeline::Impl::draw_triangles(const DrawContext& draw, Primitive primitive) {
+  triangles.clear();
+  assemble_triangles(primitive, vertices, triangles);
+  for (const AssembledTriangle& triangle : triangles) draw_triangle(draw, triangle);
+}
+
+void Pipeline::Impl::draw_lines(const DrawContext& draw, Primitive primitive) {
+  lines.clear();
+  assemble_lines(primitive, static_cast<uint32_t>(vertices.size()), lines);
+  const bool flat = draw.state.shade_model == ShadeModel::kFlat;
+  for (const AssembledLine& line : lines) {
+    if (line.restart_stipple) stipple = {};
+    const Vec4 color = color_of(vertices[line.provoking]);
+    draw_line(draw, vertices[line.vertices[0]], vertices[line.vertices[1]], flat ? &color : nullptr,
+              0.0f, &stipple);
+  }
+}
+
 void Pipeline::draw(const DrawState& state, Primitive primitive,
                     std::span<const VertexInput> vertices, Framebuffer& framebuffer) {
   Impl& impl = *impl_;
@@ -315,57 +339,33 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
       framebuffer.height() <= 0)
     return;
   impl.bind(framebuffer);
-  run_vertex_stage(make_vertex_transform(state), vertices, impl.vertices);
-
   const FragmentState fragment = make_fragment_state(state, framebuffer);
   if (fragment.clip.empty()) return;
+  run_vertex_stage(make_vertex_transform(state), vertices, impl.vertices);
+
   const LineSetupOptions line_options{state.line_width, state.shade_model == ShadeModel::kFlat,
                                       kLineSpaceYDown, framebuffer.height()};
+  const bool outlines = state.polygon_mode_front != PolygonMode::kFill ||
+                        state.polygon_mode_back != PolygonMode::kFill;
   DrawContext draw{state,
                    make_window_transform(state.viewport),
                    make_clip_planes(state),
                    {},
-                   0,
+                   fragment,
                    fragment.clip,
                    line_options,
-                   state.polygon_mode_front != PolygonMode::kFill ||
-                       state.polygon_mode_back != PolygonMode::kFill};
+                   outlines};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);
 
+  impl.state_in_scene = Impl::kNoState;  // the state enters with the first triangle
   if (is_triangle_primitive(primitive)) {
-    impl.triangles.clear();
-    assemble_triangles(primitive, impl.vertices, impl.triangles);
-    if (impl.triangles.empty()) return;
-    if (impl.scene.triangle_count() + 2 * impl.triangles.size() > kSceneTriangleLimit) impl.flush();
-    draw.state_index = impl.scene.add_state(fragment);
-    for (const AssembledTriangle& triangle : impl.triangles) {
-      impl.draw_triangle(draw, triangle);
-      impl.flush_if_full(draw, fragment);
-    }
+    impl.draw_triangles(draw, primitive);
+  } else if (primitive == Primitive::kPoints) {
+    for (const ClipSpaceVertex& v : impl.vertices) impl.draw_point(draw, v, 0.0f);
   } else {
-    draw.state_index = impl.scene.add_state(fragment);
-    if (primitive == Primitive::kPoints) {
-      for (const ClipSpaceVertex& v : impl.vertices) {
-        impl.draw_point(draw, v, 0.0f);
-        impl.flush_if_full(draw, fragment);
-      }
-    } else {
-      impl.lines.clear();
-      assemble_lines(primitive, static_cast<uint32_t>(impl.vertices.size()), impl.lines);
-      const bool flat = state.shade_model == ShadeModel::kFlat;
-      for (const AssembledLine& line : impl.lines) {
-        if (line.restart_stipple) impl.stipple = {};
-        const ClipSpaceVertex& provoking = impl.vertices[line.provoking];
-        const Vec4 color{provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
-                         provoking.varyings[kVaryingColor + 2],
-                         provoking.varyings[kVaryingColor + 3]};
-        impl.draw_line(draw, impl.vertices[line.vertices[0]], impl.vertices[line.vertices[1]],
-                       flat ? &color : nullptr, 0.0f, &impl.stipple);
-        impl.flush_if_full(draw, fragment);
-      }
-    }
+    impl.draw_lines(draw, primitive);
   }
   if (!impl.batching) impl.flush();
 }
