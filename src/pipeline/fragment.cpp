@@ -1,6 +1,11 @@
 #include "pipeline/fragment.hpp"
 
 #include <algorithm>
+#include <bit>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace candela::pipeline {
 namespace {
@@ -40,17 +45,40 @@ uint64_t depth_test_span(const SetupTriangle& triangle, const FragmentState& sta
                          DepthTarget& depth, int y, int x0, int count, uint64_t mask) {
   uint32_t* row = depth.values.data() + static_cast<size_t>(y) * static_cast<size_t>(depth.width) +
                   static_cast<size_t>(x0);
-  double z = triangle.depth_at(x0, y);
-  const double z_step = triangle.z_dx;
-  uint64_t passed = 0;
-  for (int i = 0; i < count; ++i, z += z_step) {
-    if (!((mask >> i) & 1)) continue;
-    const float clamped = std::clamp(static_cast<float>(z), state.depth_min, state.depth_max);
-    const uint32_t incoming = quantize_depth(clamped, state.depth_bits);
-    if (depth_passes<kKey>(incoming, row[i])) {
-      passed |= uint64_t{1} << i;
-      if (state.depth_write) row[i] = incoming;
+  // Incoming depths for the whole span first (a loop without branches the
+  // compiler can vectorise), then the test on the covered pixels.
+  std::array<uint32_t, kMaxSpanPixels> incoming;
+  const double z0 = triangle.depth_at(x0, y), z_step = triangle.z_dx;
+  int i = 0;
+#if defined(__SSE2__)
+  if (state.depth_bits <= 24) {
+    // quantize_depth four pixels at a time: the plane in double, then float
+    // clamp, scale and round to nearest even (cvtps2dq), as the scalar path.
+    const __m128 low = _mm_set1_ps(std::max(state.depth_min, 0.0f));
+    const __m128 high = _mm_set1_ps(std::min(state.depth_max, 1.0f));
+    const __m128 scale = _mm_set1_ps(static_cast<float>((1u << state.depth_bits) - 1u));
+    for (; i + 4 <= count; i += 4) {
+      const __m128d a = _mm_set_pd(z0 + z_step * (i + 1), z0 + z_step * i);
+      const __m128d b = _mm_set_pd(z0 + z_step * (i + 3), z0 + z_step * (i + 2));
+      const __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
+      const __m128 clamped = _mm_min_ps(_mm_max_ps(z, low), high);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(incoming.data() + i),
+                       _mm_cvtps_epi32(_mm_mul_ps(clamped, scale)));
     }
+  }
+#endif
+  for (; i < count; ++i) {
+    const auto z = static_cast<float>(z0 + z_step * i);
+    incoming[static_cast<size_t>(i)] =
+        quantize_depth(std::clamp(z, state.depth_min, state.depth_max), state.depth_bits);
+  }
+  uint64_t passed = 0;
+  for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
+    const int k = std::countr_zero(bits);
+    const uint32_t value = incoming[static_cast<size_t>(k)];
+    if (!depth_passes<kKey>(value, row[k])) continue;
+    passed |= uint64_t{1} << k;
+    if (state.depth_write) row[k] = value;
   }
   return passed;
 }

@@ -7,6 +7,10 @@
 
 #include "core/image.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace candela::pipeline {
 
 int bytes_per_pixel(ColorFormat format) {
@@ -144,11 +148,61 @@ void store_pixel(unsigned char* p, const SpanColors& c, int i, const std::array<
   }
 }
 
+// RGBA8 / BGRA8 with every channel written: pack the span in one pass the
+// compiler vectorises, then store covered pixels (whole runs by memcpy).
+template <ColorFormat kFormat>
+void write_span_packed32(unsigned char* row, int count, uint64_t coverage,
+                         const SpanColors& colors) {
+  constexpr ByteLayout layout = byte_layout(kFormat);
+  std::array<uint32_t, kMaxSpanPixels> packed;
+  int i = 0;
+#if defined(__SSE2__)
+  // float_to_unorm(·, 8) four pixels at a time: clamp (max first, so NaN
+  // becomes 0), × 255/256, + 2^15, keep the low 8 bits of the mantissa.
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+  const __m128 scale = _mm_set1_ps(255.0f / 256.0f), bias = _mm_set1_ps(32768.0f);
+  const __m128i low_byte = _mm_set1_epi32(0xFF);
+  auto unorm8 = [&](const float* values) {
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(values), zero), one);
+    return _mm_and_si128(_mm_castps_si128(_mm_add_ps(_mm_mul_ps(clamped, scale), bias)), low_byte);
+  };
+  for (; i + 4 <= count; i += 4) {
+    const auto k = static_cast<size_t>(i);
+    const __m128i value =
+        _mm_or_si128(_mm_or_si128(_mm_slli_epi32(unorm8(&colors.r[k]), 8 * layout.r),
+                                  _mm_slli_epi32(unorm8(&colors.g[k]), 8 * layout.g)),
+                     _mm_or_si128(_mm_slli_epi32(unorm8(&colors.b[k]), 8 * layout.b),
+                                  _mm_slli_epi32(unorm8(&colors.a[k]), 8 * layout.a)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(packed.data() + i), value);
+  }
+#endif
+  for (; i < count; ++i) {
+    const auto k = static_cast<size_t>(i);
+    packed[k] = float_to_unorm(colors.r[k], 8) << (8 * layout.r) |
+                float_to_unorm(colors.g[k], 8) << (8 * layout.g) |
+                float_to_unorm(colors.b[k], 8) << (8 * layout.b) |
+                float_to_unorm(colors.a[k], 8) << (8 * layout.a);
+  }
+  while (coverage != 0) {
+    const int begin = std::countr_zero(coverage);
+    const int length = std::countr_one(coverage >> begin);
+    std::memcpy(row + 4 * static_cast<size_t>(begin), packed.data() + begin,
+                4 * static_cast<size_t>(length));
+    coverage = begin + length >= 64 ? 0 : coverage & ~((uint64_t{1} << (begin + length)) - 1);
+  }
+}
+
 template <ColorFormat kFormat, bool kAllChannels>
 void write_span(const ColorTarget& target, int y, int x0, int count, uint64_t coverage,
                 const SpanColors& colors, const std::array<bool, 4>& mask) {
   if (count < kMaxSpanPixels) coverage &= (uint64_t{1} << count) - 1;
   unsigned char* row = pixel_address(target, x0, y);
+  if constexpr (kAllChannels && std::endian::native == std::endian::little &&
+                (kFormat == ColorFormat::kRgba8 || kFormat == ColorFormat::kBgra8 ||
+                 kFormat == ColorFormat::kArgb8)) {
+    write_span_packed32<kFormat>(row, count, coverage, colors);
+    return;
+  }
   constexpr auto size =
       static_cast<size_t>(kFormat == ColorFormat::kRgbaFloat
                               ? 16

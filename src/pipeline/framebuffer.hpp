@@ -13,6 +13,10 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
+
 #include "core/vec.hpp"
 #include "raster/pixel_rect.hpp"
 
@@ -88,7 +92,10 @@ ColorSpanWriter color_span_writer(ColorFormat format, const std::array<bool, 4>&
 // value times (2^n - 1) / 2^n, plus 2^(23 - n) so the result lands in the
 // low mantissa bits, rounded to nearest even). Clamps; NaN gives 0.
 inline uint32_t float_to_unorm(float value, int bits) {
-  const float clamped = value > 0.0f ? (value < 1.0f ? value : 1.0f) : 0.0f;
+  // Written as max then min so the compiler emits maxss / minss (and
+  // vectorises loops over spans); NaN fails the first test and becomes 0.
+  float clamped = value > 0.0f ? value : 0.0f;
+  clamped = clamped < 1.0f ? clamped : 1.0f;
   const auto one = static_cast<float>(1u << bits);
   const float scaled = clamped * ((one - 1.0f) / one) + static_cast<float>(1u << (23 - bits));
   return std::bit_cast<uint32_t>(scaled) & ((1u << bits) - 1u);
@@ -102,8 +109,13 @@ inline uint32_t quantize_depth(float z, int bits) {
   const float clamped = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
   if (bits >= 32)
     return static_cast<uint32_t>(std::llrint(static_cast<double>(clamped) * 4294967295.0));
-  const auto max_value = static_cast<float>((1u << bits) - 1u);
-  return static_cast<uint32_t>(std::lrint(clamped * max_value));
+  const float scaled = clamped * static_cast<float>((1u << bits) - 1u);
+#if defined(__SSE__)
+  // cvtss2si rounds by the current mode (nearest even), as lrint, inline.
+  return static_cast<uint32_t>(_mm_cvt_ss2si(_mm_set_ss(scaled)));
+#else
+  return static_cast<uint32_t>(std::lrint(scaled));
+#endif
 }
 
 }  // namespace candela::pipeline
