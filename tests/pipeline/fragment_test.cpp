@@ -311,3 +311,39 @@ TEST(FragmentTest, PolygonStippleMasksByWindowPosition) {
 
 }  // namespace
 }  // namespace candela::pipeline
+
+namespace candela::pipeline {
+namespace {
+
+// The vectorised span writers round exactly as float_to_unorm: a flat row
+// of 40 pixels (SIMD body and scalar tail) for values around the ties.
+TEST(FragmentTest, SpanWritersRoundAsTheScalarConversion) {
+  for (ColorFormat format : {ColorFormat::kRgba8, ColorFormat::kBgra8, ColorFormat::kArgb8,
+                             ColorFormat::kRgb8, ColorFormat::kRgb565})
+    for (int k = 0; k < 255; k += 7) {
+      const float v = (static_cast<float>(k) + 0.5f) / 255.0f;
+      const Vec4 color{v, std::nextafter(v, 0.0f), std::nextafter(v, 1.0f), v};
+      testing::TestTarget target(40, 2, 0, format);
+      DrawState state = testing::window_state(40, 2);
+      state.shade_model = ShadeModel::kFlat;
+      Pipeline pipeline(1);
+      testing::draw(pipeline, state, Primitive::kQuads,
+                    {testing::vertex(0, 0, 0, color), testing::vertex(40, 0, 0, color),
+                     testing::vertex(40, 2, 0, color), testing::vertex(0, 2, 0, color)},
+                    target);
+      const int bits = format == ColorFormat::kRgb565 ? 5 : 8;
+      const int green_bits = format == ColorFormat::kRgb565 ? 6 : 8;
+      const auto max = static_cast<float>((1u << bits) - 1u);
+      const auto green_max = static_cast<float>((1u << green_bits) - 1u);
+      for (int x = 0; x < 40; ++x) {
+        const Vec4 c = target.color(x, 1);
+        EXPECT_EQ(std::lround(c.x * max), float_to_unorm(color.x, bits)) << x;
+        EXPECT_EQ(std::lround(c.y * green_max), float_to_unorm(color.y, green_bits)) << x;
+        EXPECT_EQ(std::lround(c.z * max), float_to_unorm(color.z, bits))
+            << static_cast<int>(format) << " k " << k << " x " << x;
+      }
+    }
+}
+
+}  // namespace
+}  // namespace candela::pipeline
