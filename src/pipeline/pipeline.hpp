@@ -1,8 +1,10 @@
 // The renderer every triangle in Candela goes through (DESIGN.md: vertex ►
 // assemble ► clip ► cull ► setup ► bin ► raster ► fragment ► framebuffer).
 // The stages, one file each, in order: vertex_stage.hpp, assemble.hpp,
-// clip.hpp, cull.hpp, setup.hpp, bin.hpp, raster.hpp, fragment.hpp,
-// framebuffer.hpp; pipeline.cpp runs them.
+// clip.hpp, cull.hpp, setup.hpp (with setup_line.hpp: lines and points as
+// triangles), bin.hpp, raster.hpp, fragment.hpp, framebuffer.hpp;
+// pipeline.cpp runs them. Points, lines and polygons in polygon mode
+// POINT / LINE all end as set-up triangles, so there is one rasterizer.
 //
 // Consumes: a DrawState snapshot, a primitive type with its vertices
 // (VertexInput, object space), and the framebuffer to draw into.
