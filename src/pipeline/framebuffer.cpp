@@ -287,15 +287,32 @@ void clear_framebuffer(Framebuffer& framebuffer, const ClearRequest& request) {
   raster::PixelRect rect = raster::intersect(request.rect, framebuffer.bounds());
   if (rect.empty()) return;
   if (request.color && framebuffer.color.pixels) {
-    for (int y = rect.y_begin; y < rect.y_end; ++y)
-      for (int x = rect.x_begin; x < rect.x_end; ++x)
-        write_color(framebuffer.color, x, y, request.color_value, request.color_mask);
+    const ColorTarget& target = framebuffer.color;
+    const std::array<bool, 4>& mask = request.color_mask;
+    if (mask[0] && mask[1] && mask[2] && mask[3]) {
+      // Every channel written: one pixel converted, then copied along the
+      // first row of the rectangle, then that row copied to the others.
+      write_color(target, rect.x_begin, rect.y_begin, request.color_value, mask);
+      const auto size = static_cast<size_t>(bytes_per_pixel(target.format));
+      const auto width = static_cast<size_t>(rect.x_end - rect.x_begin);
+      unsigned char* first = pixel_address(target, rect.x_begin, rect.y_begin);
+      for (size_t i = 1; i < width; ++i) std::memcpy(first + i * size, first, size);
+      for (int y = rect.y_begin + 1; y < rect.y_end; ++y)
+        std::memcpy(pixel_address(target, rect.x_begin, y), first, width * size);
+    } else {
+      for (int y = rect.y_begin; y < rect.y_end; ++y)
+        for (int x = rect.x_begin; x < rect.x_end; ++x)
+          write_color(target, x, y, request.color_value, mask);
+    }
   }
   DepthTarget& depth = framebuffer.depth;
   if (request.depth && request.depth_mask && depth.bits > 0 && !depth.values.empty()) {
-    double clamped = std::clamp(request.depth_value, 0.0, 1.0);
-    auto value =
-        static_cast<uint32_t>(std::llround(clamped * static_cast<double>(depth_max(depth.bits))));
+    // Round half to even of z · (2^n − 1) in double: what llvmpipe stores
+    // for glClearDepth (OSMesa probe, 1000 values each for 16 and 24 bits,
+    // many exact ties: identical; llround differs on the ties).
+    const double clamped = std::clamp(request.depth_value, 0.0, 1.0);
+    const auto value =
+        static_cast<uint32_t>(std::llrint(clamped * static_cast<double>(depth_max(depth.bits))));
     raster::PixelRect depth_rect =
         raster::intersect(rect, raster::pixel_rect_of_size(depth.width, depth.height));
     for (int y = depth_rect.y_begin; y < depth_rect.y_end; ++y)

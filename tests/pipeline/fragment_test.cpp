@@ -347,3 +347,54 @@ TEST(FragmentTest, SpanWritersRoundAsTheScalarConversion) {
 
 }  // namespace
 }  // namespace candela::pipeline
+
+namespace candela::pipeline {
+namespace {
+
+// glClearDepth stores round-half-even of z · (2^n − 1) (llvmpipe, by probe).
+TEST(FramebufferTest, ClearDepthRoundsHalfToEven) {
+  struct Case {
+    int bits;
+    double z;
+    uint32_t expected;
+  };
+  const Case cases[] = {{16, 0.5 / 65535, 0},           {16, 1.5 / 65535, 2}, {16, 2.5 / 65535, 2},
+                        {16, 240.5 / 65535, 240},       {24, 0.5, 8388608},   {24, 1.0, 16777215},
+                        {16, 0.009315632867933167, 611}};
+  for (const Case& c : cases) {
+    testing::TestTarget target(4, 4, c.bits);
+    ClearRequest clear;
+    clear.depth = true;
+    clear.depth_value = c.z;
+    clear.rect = target.framebuffer.bounds();
+    clear_framebuffer(target.framebuffer, clear);
+    EXPECT_EQ(target.depth(1, 2), c.expected) << c.bits << " " << c.z;
+  }
+}
+
+// Clears fill exactly the rectangle, in every format and layout, with or
+// without a colour mask.
+TEST(FramebufferTest, ClearFillsTheRectangleOnly) {
+  for (ColorFormat format :
+       {ColorFormat::kRgba8, ColorFormat::kRgb8, ColorFormat::kRgb565, ColorFormat::kRgbaFloat})
+    for (bool y_up : {true, false})
+      for (bool masked : {false, true}) {
+        testing::TestTarget target(9, 7, 0, format, 11, y_up);
+        ClearRequest clear;
+        clear.color = true;
+        clear.color_value = {1, 1, 1, 1};
+        clear.color_mask = {true, !masked, true, true};
+        clear.rect = {2, 1, 7, 5};
+        clear_framebuffer(target.framebuffer, clear);
+        for (int y = 0; y < 7; ++y)
+          for (int x = 0; x < 9; ++x) {
+            const Vec4 c = target.color(x, y);
+            const bool inside = clear.rect.contains(x, y);
+            EXPECT_EQ(c.x, inside ? 1.0f : 0.0f) << x << "," << y;
+            EXPECT_EQ(c.y, inside && !masked ? 1.0f : 0.0f) << x << "," << y;
+          }
+      }
+}
+
+}  // namespace
+}  // namespace candela::pipeline
