@@ -116,7 +116,8 @@ void process_span(const SetupTriangle& triangle, const FragmentState& state,
   uint64_t mask = count >= kMaxSpanPixels ? ~uint64_t{0} : (uint64_t{1} << count) - 1;
   // 1. Ownership and scissor: the span lies inside state.clip already.
   // 2. Polygon stipple.
-  if (state.stipple) mask &= stipple_mask(state.stipple_rows, x0, y, count);
+  if (state.stipple && triangle.filled_polygon)
+    mask &= stipple_mask(state.stipple_rows, x0, y, count);
   // 3. Depth test.
   if constexpr (kKey != DepthKey::kNoDepthTest)
     mask = depth_test_span<kKey>(triangle, state, framebuffer.depth, y, x0, count, mask);

@@ -8,8 +8,8 @@
 // in fragment.cpp, applied to a 64-bit coverage mask:
 //   1. pixel ownership and scissor (§4.1.1–2): folded into the rectangle
 //      setup clips to (FragmentState::clip), so no pixel outside arrives;
-//   2. polygon stipple (§3.5.2, a rasterization step, applied here to the
-//      mask);
+//   2. polygon stipple (§3.5.2, a rasterization step of filled polygons
+//      only, applied here to the mask);
 //   [alpha test §4.1.4 — later issue: must come before the depth test, so
 //    when it lands the early depth test below may only run while it is off]
 //   [stencil test §4.1.5 — later issue]

@@ -68,6 +68,7 @@ std::optional<SetupTriangle> setup_window_triangle(const WindowVertex& a, const 
   if (!edges) return std::nullopt;
   SetupTriangle t;
   t.edges = *edges;
+  t.filled_polygon = true;
   // The planes go through the unsnapped window positions, as llvmpipe sets
   // up its interpolants: with steep depth, snapping x and y to 1/256 pixel
   // would move z by hundreds of 24-bit units.

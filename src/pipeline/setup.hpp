@@ -73,6 +73,9 @@ struct SetupTriangle {
   Plane inverse_w;
   std::array<Plane, 4> color_over_w;
   uint32_t state = 0;  // the draw's FragmentState in the scene
+  // A filled polygon's (§3.5.2: the polygon stipple masks polygons only, not
+  // the lines and points of polygon mode LINE / POINT or of line primitives).
+  bool filled_polygon = false;
 
   double depth_at(int px, int py) const { return z_origin + z_dx * px + z_dy * py; }
 };

@@ -398,3 +398,30 @@ TEST(FramebufferTest, ClearFillsTheRectangleOnly) {
 
 }  // namespace
 }  // namespace candela::pipeline
+
+namespace candela::pipeline {
+namespace {
+
+TEST(FragmentTest, PolygonStippleSparesLinesAndOutlines) {
+  for (bool outline : {false, true}) {
+    testing::TestTarget target(32, 8);
+    DrawState state = testing::window_state(32, 8);
+    state.polygon_stipple.enabled = true;  // all-zero pattern: fills draw nothing
+    Pipeline pipeline(1);
+    if (outline) {
+      state.polygon_mode_front = PolygonMode::kLine;
+      testing::draw(pipeline, state, Primitive::kQuads,
+                    {testing::vertex(1.5f, 1.5f), testing::vertex(30.5f, 1.5f),
+                     testing::vertex(30.5f, 6.5f), testing::vertex(1.5f, 6.5f)},
+                    target);
+    } else {
+      testing::draw(pipeline, state, Primitive::kLines,
+                    {testing::vertex(1.5f, 1.5f), testing::vertex(30.5f, 1.5f)}, target);
+    }
+    EXPECT_TRUE(target.lit(10, 1)) << outline;
+    EXPECT_FALSE(target.lit(10, 3)) << outline;
+  }
+}
+
+}  // namespace
+}  // namespace candela::pipeline
