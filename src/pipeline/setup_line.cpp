@@ -1,5 +1,6 @@
 #include "pipeline/setup_line.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace candela::pipeline {
@@ -164,12 +165,17 @@ int setup_window_line(const WindowVertex& v1, const WindowVertex& v2,
   const auto to_space = [&](float y) {
     return options.y_down ? static_cast<float>(options.height) - y : y;
   };
+  const auto in_band = [](float v) {
+    return v <= raster::kGuardBandPixels && v >= -raster::kGuardBandPixels;  // NaN fails
+  };
+  if (!in_band(v1.x) || !in_band(v1.y) || !in_band(v2.x) || !in_band(v2.y)) return 0;
   const float x1 = v1.x, y1 = to_space(v1.y), x2 = v2.x, y2 = to_space(v2.y);
   const float dx = x1 - x2, dy = y1 - y2;
   if (!(dx * dx + dy * dy > 0.0f) || !std::isfinite(dx * dx + dy * dy)) return 0;
   const bool x_major = std::abs(dx) >= std::abs(dy);
-  const int32_t half_width =
-      static_cast<int32_t>(std::lround(std::max(1.0f, options.width))) * raster::kSubpixelScale / 2;
+  // Widths beyond 1024 pixels (and NaN) are clamped; GL's range is smaller.
+  const float width = std::clamp(options.width > 1.0f ? options.width : 1.0f, 1.0f, 1024.0f);
+  const int32_t half_width = static_cast<int32_t>(std::lround(width)) * raster::kSubpixelScale / 2;
   const EndShift s = x_major ? x_major_shift(x1, y1, x2, y2, dx, dy)
                              : y_major_shift(x1, y1, x2, y2, dx, dy, options.y_down);
   // Ends in fixed point, then the four corners.

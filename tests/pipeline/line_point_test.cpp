@@ -2,6 +2,7 @@
 // simple lines, wide lines, stipple, point sizes, and llvmpipe pixels.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <set>
 
 #include "pipeline/pipeline.hpp"
@@ -128,6 +129,37 @@ TEST(PointTest, ClippedByCentreOnly) {
   EXPECT_TRUE(target.lit(0, 8));
   EXPECT_TRUE(target.lit(2, 8));
   EXPECT_FALSE(target.lit(0, 2));
+}
+
+}  // namespace
+}  // namespace candela::pipeline
+
+namespace candela::pipeline {
+namespace {
+
+TEST(LineTest, AbsurdWidthsSizesAndViewportsDoNotCrash) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (float size : {nan, 1e30f, -5.0f, 0.0f, 2000.0f}) {
+    testing::TestTarget target(16, 16);
+    DrawState state = testing::window_state(16, 16);
+    state.line_width = size;
+    state.point_size = size;
+    Pipeline pipeline(1);
+    testing::draw(pipeline, state, Primitive::kLines,
+                  {testing::vertex(1.5f, 1.5f), testing::vertex(14.5f, 9.5f)}, target);
+    testing::draw(pipeline, state, Primitive::kPoints, {testing::vertex(7.5f, 7.5f)}, target);
+    EXPECT_TRUE(target.lit(7, 7)) << size;
+  }
+  testing::TestTarget target(16, 16);
+  DrawState state = testing::window_state(16, 16);
+  state.viewport = {-2000000000, 5, 2000000000, 16, 0, 1};
+  Pipeline pipeline(1);
+  testing::draw(pipeline, state, Primitive::kLines,
+                {testing::vertex(1.5f, 1.5f), testing::vertex(14.5f, 9.5f)}, target);
+  testing::draw(pipeline, state, Primitive::kTriangles,
+                {testing::vertex(1.5f, 1.5f), testing::vertex(14.5f, 9.5f), testing::vertex(3, 12)},
+                target);
+  SUCCEED();
 }
 
 }  // namespace
