@@ -37,16 +37,20 @@ FramebufferLayout layout_of(const Framebuffer& f) {
           f.color.format, f.depth.values.data(), f.depth.width,  f.depth.height,     f.depth.bits};
 }
 
-// Scenes hold at most this many triangles (about 12 MB) before they are
-// rasterized, like llvmpipe's scene size limit.
-constexpr size_t kSceneTriangleLimit = size_t{1} << 16;
+// Scenes hold at most this many set-up triangles (about 0.5 MB, so a scene
+// is still in cache when its tiles are rasterized) before they are
+// rasterized, like llvmpipe's scene size limit. Measured with
+// bench/pipeline_bench (20000 6-pixel triangles, 512×512, 2 threads): 2048
+// gives ~2.7 M triangles/s, 16384 ~1.9 M, 65536 ~1.5 M.
+constexpr size_t kSceneTriangleLimit = 2048;
 
 // The space llvmpipe's line set-up sees (setup_line.hpp): GL window
 // coordinates (false) or rows from the top (true). Chosen by OSMesa probe.
 constexpr bool kLineSpaceYDown = true;
 
 // The line stipple position (§3.4.2): fragments counted along the major
-// axis since the last reset, in float as Mesa's draw module counts them.
+// axis since the last reset. A segment of major-axis length L advances it by
+// ceil(L), the steps its pattern loop took (what llvmpipe's strips show).
 struct LineStippleCounter {
   float counter = 0;
 };
@@ -57,10 +61,16 @@ struct DrawContext {
   WindowTransform window;
   ClipPlanes planes;
   std::array<DepthOffset, 3> offset;  // indexed by PolygonMode
-  uint32_t state_index = 0;
+  const FragmentState& fragment;
   raster::PixelRect clip;
   LineSetupOptions line;
+  bool outlines = false;  // some polygon mode is LINE or POINT: track edge flags
 };
+
+Vec4 color_of(const ClipSpaceVertex& v) {
+  return {v.varyings[kVaryingColor], v.varyings[kVaryingColor + 1], v.varyings[kVaryingColor + 2],
+          v.varyings[kVaryingColor + 3]};
+}
 
 WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) {
   WindowVertex r;
@@ -97,7 +107,7 @@ void stipple_segment(const LineStipple& stipple, LineStippleCounter& counter, co
     state = bit;
   }
   if (state && start < length) emit(lerp_window(a, b, start / length), b);
-  counter.counter += length;
+  counter.counter += std::ceil(length);  // one per step taken (matches llvmpipe strips)
 }
 
 }  // namespace
@@ -118,6 +128,7 @@ struct Pipeline::Impl {
   }
 
   void flush() {
+    state_in_scene = kNoState;
     if (scene.empty()) return;
     // A framebuffer that changed under a queued scene (which the contract
     // forbids) is not drawn into: its memory may be gone.
@@ -129,27 +140,31 @@ struct Pipeline::Impl {
   void draw_triangle(const DrawContext& draw, const AssembledTriangle& triangle);
   void fill_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
                     PolygonMode mode);
-  void outline_polygon(const DrawContext& draw, const AssembledTriangle& triangle,
-                       std::span<const WindowVertex> polygon, PolygonMode mode, const Vec4* flat);
+  void outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
+                       std::span<const bool> boundary, PolygonMode mode);
   void draw_line(const DrawContext& draw, const ClipSpaceVertex& a, const ClipSpaceVertex& b,
                  const Vec4* flat_color, float z_offset, LineStippleCounter* stipple_counter);
   void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
 
-  // Rasterizes a full scene and starts the next with the draw's state.
-  void flush_if_full(DrawContext& draw, const FragmentState& fragment) {
-    if (scene.triangle_count() + 64 < kSceneTriangleLimit) return;
-    flush();
-    draw.state_index = scene.add_state(fragment);
-  }
-  void add(std::span<const SetupTriangle> setups, uint32_t state_index) {
+  void draw_triangles(const DrawContext& draw, Primitive primitive);
+  void draw_lines(const DrawContext& draw, Primitive primitive);
+
+  // Queues set-up triangles with the draw's fragment state, which enters the
+  // scene with the draw's first triangle (draws that produce nothing add
+  // nothing); a full scene is rasterized first.
+  void add(const DrawContext& draw, std::span<const SetupTriangle> setups) {
     for (SetupTriangle t : setups) {
-      t.state = state_index;
+      if (scene.triangle_count() >= kSceneTriangleLimit) flush();
+      if (state_in_scene == kNoState) state_in_scene = scene.add_state(draw.fragment);
+      t.state = state_in_scene;
       scene.add_triangle(t);
     }
   }
 
+  static constexpr uint32_t kNoState = ~uint32_t{0};
   ThreadPool pool;
   Scene scene;
+  uint32_t state_in_scene = kNoState;  // the current draw's state in the scene
   LineStippleCounter stipple;
   Framebuffer* target = nullptr;
   FramebufferLayout target_layout;
@@ -166,9 +181,7 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
     std::optional<SetupTriangle> setup =
         setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset,
                               draw.state.shade_model == ShadeModel::kFlat);
-    if (!setup) continue;
-    setup->state = draw.state_index;
-    scene.add_triangle(*setup);
+    if (setup) add(draw, {&*setup, 1});
   }
 }
 
@@ -186,7 +199,7 @@ void Pipeline::Impl::draw_line(const DrawContext& draw, const ClipSpaceVertex& a
   std::array<SetupTriangle, 2> quad;
   auto emit = [&](const WindowVertex& from, const WindowVertex& to) {
     const int count = setup_window_line(from, to, draw.line, draw.clip, {}, quad);
-    add({quad.data(), static_cast<size_t>(count)}, draw.state_index);
+    add(draw, {quad.data(), static_cast<size_t>(count)});
   };
   if (draw.state.line_stipple.enabled && stipple_counter)
     stipple_segment(draw.state.line_stipple, *stipple_counter, p, q, emit);
@@ -202,17 +215,15 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   p.z += z_offset;
   std::array<SetupTriangle, 2> quad;
   const int count = setup_window_point(p, draw.state.point_size, draw.clip, {}, quad);
-  add({quad.data(), static_cast<size_t>(count)}, draw.state_index);
+  add(draw, {quad.data(), static_cast<size_t>(count)});
 }
 
-// Polygon mode LINE / POINT (§3.5.4): the boundary edges (edge flags) or
-// their start vertices, through the line and point rasterizers. Polygon
-// offset uses the polygon's slope. Edges are clipped as segments, so no edge
-// is drawn along a clip plane (Mesa draws those of user planes: a known
-// difference).
-void Pipeline::Impl::outline_polygon(const DrawContext& draw, const AssembledTriangle& triangle,
-                                     std::span<const WindowVertex> polygon, PolygonMode mode,
-                                     const Vec4* flat) {
+// Polygon mode LINE / POINT (§3.5.4): the boundary edges of the clipped
+// polygon (edge flags, clip_triangle_with_edges) or their start vertices,
+// through the line and point rasterizers, with the polygon's offset (its
+// slope) and, when flat, its provoking colour (already in the vertices).
+void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
+                                     std::span<const bool> boundary, PolygonMode mode) {
   float z_offset = 0;
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   if (offset.enabled && polygon.size() >= 3) {
@@ -223,16 +234,29 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, const AssembledTri
     z_offset =
         static_cast<float>(std::max(std::abs(z.dx), std::abs(z.dy)) * offset.factor + offset.units);
   }
-  for (int i = 0; i < 3; ++i) {
-    if (!(triangle.boundary_edges & (1u << i))) continue;
-    const ClipSpaceVertex& from = vertices[triangle.vertices[static_cast<size_t>(i)]];
+  std::array<SetupTriangle, 2> quad;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    if (!boundary[i]) continue;
+    WindowVertex from = polygon[i];
+    from.z += z_offset;
+    int quads = 0;
     if (mode == PolygonMode::kPoint) {
-      draw_point(draw, from, z_offset);
+      quads = setup_window_point(from, draw.state.point_size, draw.clip, {}, quad);
     } else {
-      const ClipSpaceVertex& to = vertices[triangle.vertices[static_cast<size_t>((i + 1) % 3)]];
-      LineStippleCounter counter;  // restarts per edge
-      draw_line(draw, from, to, flat, z_offset, &counter);
+      WindowVertex to = polygon[(i + 1) % polygon.size()];
+      to.z += z_offset;
+      // The stipple restarts per polygon edge, as in Mesa's draw module.
+      LineStippleCounter counter;
+      auto emit = [&](const WindowVertex& p, const WindowVertex& q) {
+        const int n = setup_window_line(p, q, draw.line, draw.clip, {}, quad);
+        add(draw, {quad.data(), static_cast<size_t>(n)});
+      };
+      if (draw.state.line_stipple.enabled)
+        stipple_segment(draw.state.line_stipple, counter, from, to, emit);
+      else
+        emit(from, to);
     }
+    add(draw, {quad.data(), static_cast<size_t>(quads)});
   }
 }
 
@@ -241,12 +265,23 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const ClipSpaceVertex& b = vertices[triangle.vertices[1]];
   const ClipSpaceVertex& c = vertices[triangle.vertices[2]];
   std::array<WindowVertex, ClippedPolygon::kCapacity> window;
+  std::array<bool, ClippedPolygon::kCapacity> boundary{};
   size_t count = 0;
   if (triangle_inside(a, b, c, draw.planes)) {
     window[0] = to_window(draw.window, a);
     window[1] = to_window(draw.window, b);
     window[2] = to_window(draw.window, c);
+    for (size_t i = 0; i < 3; ++i) boundary[i] = (triangle.boundary_edges >> i) & 1u;
     count = 3;
+  } else if (draw.outlines) {
+    std::array<ClipSpaceVertex, 3> flagged{a, b, c};
+    for (size_t i = 0; i < 3; ++i) flagged[i].edge_flag = (triangle.boundary_edges >> i) & 1u;
+    ClippedPolygon clipped;
+    if (!clip_triangle_with_edges(flagged, draw.planes, clipped)) return;
+    for (const ClipSpaceVertex& v : clipped.vertices()) {
+      boundary[count] = v.edge_flag;
+      window[count++] = to_window(draw.window, v);
+    }
   } else {
     ClippedPolygon clipped;
     if (!clip_triangle(a, b, c, draw.planes, clipped)) return;
@@ -255,25 +290,16 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const std::span<const WindowVertex> polygon(window.data(), count);
   const Facing facing = classify_facing(polygon, draw.state.cull);
   if (facing.culled) return;
-  Vec4 color;
-  const bool flat = draw.state.shade_model == ShadeModel::kFlat;
-  if (flat) {
-    const ClipSpaceVertex& provoking = vertices[triangle.provoking];
-    color = {provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
-             provoking.varyings[kVaryingColor + 2], provoking.varyings[kVaryingColor + 3]};
+  if (draw.state.shade_model == ShadeModel::kFlat) {
+    const Vec4 color = color_of(vertices[triangle.provoking]);
     for (size_t i = 0; i < count; ++i) window[i].color = color;
   }
   const PolygonMode mode =
       facing.front ? draw.state.polygon_mode_front : draw.state.polygon_mode_back;
-  switch (mode) {
-    case PolygonMode::kFill:
-      fill_polygon(draw, polygon, mode);
-      break;
-    case PolygonMode::kLine:
-    case PolygonMode::kPoint:
-      outline_polygon(draw, triangle, polygon, mode, flat ? &color : nullptr);
-      break;
-  }
+  if (mode == PolygonMode::kFill)
+    fill_polygon(draw, polygon, mode);
+  else
+    outline_polygon(draw, polygon, {boundary.data(), count}, mode);
 }
 
 Pipeline::Pipeline(int thread_count) : impl_(std::make_unique<Impl>(thread_count)) {}
@@ -288,6 +314,24 @@ void Pipeline::set_batching(bool enabled) {
   impl_->batching = enabled;
 }
 
+void Pipeline::Impl::draw_triangles(const DrawContext& draw, Primitive primitive) {
+  triangles.clear();
+  assemble_triangles(primitive, vertices, triangles);
+  for (const AssembledTriangle& triangle : triangles) draw_triangle(draw, triangle);
+}
+
+void Pipeline::Impl::draw_lines(const DrawContext& draw, Primitive primitive) {
+  lines.clear();
+  assemble_lines(primitive, static_cast<uint32_t>(vertices.size()), lines);
+  const bool flat = draw.state.shade_model == ShadeModel::kFlat;
+  for (const AssembledLine& line : lines) {
+    if (line.restart_stipple) stipple = {};
+    const Vec4 color = color_of(vertices[line.provoking]);
+    draw_line(draw, vertices[line.vertices[0]], vertices[line.vertices[1]], flat ? &color : nullptr,
+              0.0f, &stipple);
+  }
+}
+
 void Pipeline::draw(const DrawState& state, Primitive primitive,
                     std::span<const VertexInput> vertices, Framebuffer& framebuffer) {
   Impl& impl = *impl_;
@@ -295,55 +339,33 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
       framebuffer.height() <= 0)
     return;
   impl.bind(framebuffer);
-  run_vertex_stage(make_vertex_transform(state), vertices, impl.vertices);
-
   const FragmentState fragment = make_fragment_state(state, framebuffer);
   if (fragment.clip.empty()) return;
+  run_vertex_stage(make_vertex_transform(state), vertices, impl.vertices);
+
   const LineSetupOptions line_options{state.line_width, state.shade_model == ShadeModel::kFlat,
                                       kLineSpaceYDown, framebuffer.height()};
+  const bool outlines = state.polygon_mode_front != PolygonMode::kFill ||
+                        state.polygon_mode_back != PolygonMode::kFill;
   DrawContext draw{state,
                    make_window_transform(state.viewport),
                    make_clip_planes(state),
                    {},
-                   0,
+                   fragment,
                    fragment.clip,
-                   line_options};
+                   line_options,
+                   outlines};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);
 
+  impl.state_in_scene = Impl::kNoState;  // the state enters with the first triangle
   if (is_triangle_primitive(primitive)) {
-    impl.triangles.clear();
-    assemble_triangles(primitive, impl.vertices, impl.triangles);
-    if (impl.triangles.empty()) return;
-    if (impl.scene.triangle_count() + 2 * impl.triangles.size() > kSceneTriangleLimit) impl.flush();
-    draw.state_index = impl.scene.add_state(fragment);
-    for (const AssembledTriangle& triangle : impl.triangles) {
-      impl.draw_triangle(draw, triangle);
-      impl.flush_if_full(draw, fragment);
-    }
+    impl.draw_triangles(draw, primitive);
+  } else if (primitive == Primitive::kPoints) {
+    for (const ClipSpaceVertex& v : impl.vertices) impl.draw_point(draw, v, 0.0f);
   } else {
-    draw.state_index = impl.scene.add_state(fragment);
-    if (primitive == Primitive::kPoints) {
-      for (const ClipSpaceVertex& v : impl.vertices) {
-        impl.draw_point(draw, v, 0.0f);
-        impl.flush_if_full(draw, fragment);
-      }
-    } else {
-      impl.lines.clear();
-      assemble_lines(primitive, static_cast<uint32_t>(impl.vertices.size()), impl.lines);
-      const bool flat = state.shade_model == ShadeModel::kFlat;
-      for (const AssembledLine& line : impl.lines) {
-        if (line.restart_stipple) impl.stipple = {};
-        const ClipSpaceVertex& provoking = impl.vertices[line.provoking];
-        const Vec4 color{provoking.varyings[kVaryingColor], provoking.varyings[kVaryingColor + 1],
-                         provoking.varyings[kVaryingColor + 2],
-                         provoking.varyings[kVaryingColor + 3]};
-        impl.draw_line(draw, impl.vertices[line.vertices[0]], impl.vertices[line.vertices[1]],
-                       flat ? &color : nullptr, 0.0f, &impl.stipple);
-        impl.flush_if_full(draw, fragment);
-      }
-    }
+    impl.draw_lines(draw, primitive);
   }
   if (!impl.batching) impl.flush();
 }
