@@ -11,7 +11,7 @@ awk '
     name = ""; detail = ""; passed = 0
   }
   /^[0-9]+\/[0-9]+ Test: conformance\./ { flush(); name = $3; sub(/^conformance\./, "", name) }
-  name != "" && /^(PASS|FAIL) class=/ { $1 = ""; detail = $0 }
+  name != "" && /^(PASS|FAIL) class=/ { $1 = ""; detail = $0 detail }
   name != "" && /does not export/ { detail = detail " " $0 }
   name != "" && /exited with/ { if (detail == "") detail = " Candela crashed or failed: " $0 }
   name != "" && /^Test Passed/ { passed = 1 }
