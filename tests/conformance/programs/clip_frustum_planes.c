@@ -9,6 +9,7 @@
 // conformance-case: 64x64 top
 // conformance-case: 128x96 all
 // conformance-case: 96x128 all
+// conformance-case: 256x200 all
 #include "harness.h"
 
 static void tri(float ax, float ay, float az, float bx, float by, float bz, float cx, float cy,

@@ -15,6 +15,7 @@
 // conformance-case: 64x64 ALWAYS
 // conformance-case: 128x96 LEQUAL
 // conformance-case: 128x96 disabled
+// conformance-case: 256x256 LESS
 #include "harness.h"
 
 int main(int argc, char** argv) {

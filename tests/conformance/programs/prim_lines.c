@@ -5,6 +5,7 @@
 // conformance-case: 64x64
 // conformance-case: 128x96
 // conformance-case: 200x200 flat
+// conformance-case: 256x192
 #include <math.h>
 
 #include "harness.h"

@@ -8,6 +8,7 @@
 // conformance-case: 64x64 smooth
 // conformance-case: 160x120 flat
 // conformance-case: 160x120 smooth
+// conformance-case: 256x240 smooth
 #include "harness.h"
 
 static int next_colour = 0;
