@@ -11,7 +11,7 @@ install(TARGETS candela candela-gl EXPORT CandelaTargets
 # consumers but must be part of the export set.
 install(TARGETS candela_build_flags candela_warnings candela_sanitize EXPORT CandelaTargets)
 
-foreach(folder core raster pipeline)
+foreach(folder core raster geom shade pipeline)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${folder}
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candela
     FILES_MATCHING PATTERN "*.hpp")

@@ -1,14 +1,16 @@
-# libcandela: the C++ core (core/, raster/, pipeline/; geom/ and shade/
-# join it as they land). Sources are globbed per folder so that a new
-# file in a stage folder is picked up without touching this list.
+# libcandela: the C++ core (core/, raster/, geom/, shade/, pipeline/).
+# Sources are globbed per folder so that a new file in a stage folder is
+# picked up without touching this list.
 file(GLOB CANDELA_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 file(GLOB CANDELA_RASTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/raster/*.cpp)
 file(GLOB CANDELA_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/*.cpp)
+file(GLOB CANDELA_GEOM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/geom/*.cpp)
+file(GLOB CANDELA_SHADE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shade/*.cpp)
 
 # Shared, so that an installed libcandela serves programs linked with
 # `pkg-config --libs candela` without listing its private dependencies.
 add_library(candela SHARED ${CANDELA_CORE_SOURCES} ${CANDELA_RASTER_SOURCES}
-  ${CANDELA_PIPELINE_SOURCES})
+  ${CANDELA_PIPELINE_SOURCES} ${CANDELA_GEOM_SOURCES} ${CANDELA_SHADE_SOURCES})
 add_library(Candela::candela ALIAS candela)
 target_include_directories(candela PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

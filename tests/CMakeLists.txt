@@ -15,6 +15,8 @@ endfunction()
 
 candela_add_test_binary(core_tests core)
 candela_add_test_binary(raster_tests raster)
+candela_add_test_binary(geom_tests geom)
+candela_add_test_binary(shade_tests shade)
 candela_add_test_binary(pipeline_tests pipeline)
 candela_add_test_binary(gl_tests gl)
 if(TARGET gl_tests)
