@@ -280,6 +280,22 @@ TEST(Lighting, SpotFactorAppliesToDirectionalLights) {
   EXPECT_EQ(primary(p).x, 0.0f);
 }
 
+TEST(Lighting, AllTermsTogetherAtOnePoint) {
+  LightingParameters p = dark_scene();
+  p.model.ambient = gray(0.2f);
+  p.model.local_viewer = true;
+  p.front = Material{gray(0.5f), gray(0.5f), kWhite, gray(0.1f), 2.0f};
+  Light& light = p.lights[0];
+  light =
+      Light{kWhite, kWhite, kWhite, {0, 0, 1, 1}, {0, 0, -1}, 2.0f, 60.0f, 0.0f, 0.0f, 1.0f, true};
+  // At (0.75, 0, 0): VP = (−0.6, 0, 0.8), d = 1.25, att = 1/d² = 0.64;
+  // −VP·ŝ = 0.8 ≥ cos 60°, spot = 0.8² = 0.64. Eye direction (−1, 0, 0):
+  // h = (−1.6, 0, 0.8), n·ĥ = 0.8/√3.2 = 1/√5, squared 0.2.
+  // Light: 0.64·0.64·(0.5 + 0.5·0.8 + 0.2) = 0.45056;
+  // plus emission 0.1 and global ambient 0.2·0.5 = 0.1.
+  expect_rgba(primary(p, {0.75f, 0.0f, 0.0f}), {0.65056f, 0.65056f, 0.65056f, 1.0f});
+}
+
 TEST(Lighting, TwoSidedBackFacesUseTheBackMaterialAndTheNegatedNormal) {
   LightingParameters p = dark_scene();
   white_directional(p, {0.0f, 0.0f, 1.0f});
