@@ -5,58 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <limits>
 #include <vector>
+
+#include "shade/lighting_scenes.hpp"
 
 namespace candela::shade {
 namespace {
 
-constexpr float kTolerance = 1e-5f;
-
-void expect_rgba(Vec4 actual, Vec4 expected, float tolerance = kTolerance) {
-  EXPECT_NEAR(actual.x, expected.x, tolerance);
-  EXPECT_NEAR(actual.y, expected.y, tolerance);
-  EXPECT_NEAR(actual.z, expected.z, tolerance);
-  EXPECT_NEAR(actual.w, expected.w, tolerance);
-}
-
-constexpr Vec4 kBlack{0.0f, 0.0f, 0.0f, 1.0f};
-constexpr Vec4 kWhite{1.0f, 1.0f, 1.0f, 1.0f};
-constexpr Vec4 gray(float v) {
-  return {v, v, v, 1.0f};
-}
-
-// A scene that contributes nothing: no global ambient, a black material,
-// every light black and disabled, colours not clamped. Each test turns on
-// only the term it checks.
-LightingParameters dark_scene() {
-  LightingParameters p;
-  p.model.ambient = kBlack;
-  p.model.clamp_color = false;
-  p.front = Material{kBlack, kBlack, kBlack, kBlack, 0.0f};
-  p.back = p.front;
-  for (Light& light : p.lights) light = initial_light(1);
-  return p;
-}
-
-// Light 0 as a white directional light from `direction`, diffuse and specular only.
-Light& white_directional(LightingParameters& p, Vec3 direction) {
-  Light& light = p.lights[0];
-  light.enabled = true;
-  light.diffuse = kWhite;
-  light.specular = kWhite;
-  light.position = Vec4{direction, 0.0f};
-  return light;
-}
-
-constexpr Vec3 kOrigin{0.0f, 0.0f, 0.0f};
-constexpr Vec3 kUp{0.0f, 0.0f, 1.0f};  // normal facing the infinite viewer
-
-Vec4 primary(const LightingParameters& p, Vec3 position = kOrigin, Vec3 normal = kUp,
-             Face face = Face::kFront) {
-  return light_point(p, face, position, normal).primary;
-}
+using namespace test_scenes;  // NOLINT(google-build-using-namespace): test helpers
 
 TEST(InitialState, LightsAndMaterialHaveTheGlInitialValues) {
   const Light light0 = initial_light(0), light5 = initial_light(5);
@@ -187,115 +143,6 @@ TEST(Lighting, DirectionalLightsAreNotAttenuated) {
   EXPECT_NEAR(primary(p, {0.0f, 0.0f, -10.0f}).x, 1.0f, kTolerance);
 }
 
-// A white point light at distance 2 straight above the origin (n·VP = 1).
-LightingParameters point_light_scene(float k0, float k1, float k2) {
-  LightingParameters p = dark_scene();
-  Light& light = white_directional(p, {});
-  light.position = {0.0f, 0.0f, 4.0f, 2.0f};  // homogeneous: the point (0, 0, 2)
-  light.ambient = kWhite;
-  light.constant_attenuation = k0;
-  light.linear_attenuation = k1;
-  light.quadratic_attenuation = k2;
-  p.front.diffuse = gray(0.5f);
-  p.front.ambient = gray(0.5f);
-  return p;
-}
-
-TEST(Lighting, PointLightAttenuationEachCoefficient) {
-  // Unattenuated: ambient 0.5 + diffuse 0.5 · 1 = 1.
-  EXPECT_NEAR(primary(point_light_scene(1, 0, 0)).x, 1.0f, kTolerance);
-  EXPECT_NEAR(primary(point_light_scene(4, 0, 0)).x, 0.25f, kTolerance);        // 1/4
-  EXPECT_NEAR(primary(point_light_scene(0, 1, 0)).x, 0.5f, kTolerance);         // 1/(1·2)
-  EXPECT_NEAR(primary(point_light_scene(0, 0, 1)).x, 0.25f, kTolerance);        // 1/(1·2²)
-  EXPECT_NEAR(primary(point_light_scene(1, 1, 1)).x, 1.0f / 7.0f, kTolerance);  // 1/(1+2+4)
-}
-
-TEST(Lighting, PointLightDirectionDependsOnThePoint) {
-  LightingParameters p = point_light_scene(1, 0, 0);
-  p.front.ambient = kBlack;
-  // From (1.5, 0, 0) the light at (0, 0, 2) is along (-0.6, 0, 0.8): n·VP = 0.8.
-  EXPECT_NEAR(primary(p, {1.5f, 0.0f, 0.0f}).x, 0.4f, kTolerance);
-}
-
-// A white spot at (0, 0, 1) pointing down -z; the point (x, 0, 0) is at angle
-// atan(x) off the axis. n = (0,0,1), so n·VP = cos of that angle.
-LightingParameters spot_scene(float cutoff, float exponent) {
-  LightingParameters p = dark_scene();
-  Light& light = white_directional(p, {});
-  light.position = {0.0f, 0.0f, 1.0f, 1.0f};
-  light.spot_direction = {0.0f, 0.0f, -3.0f};  // not unit on purpose
-  light.spot_cutoff = cutoff;
-  light.spot_exponent = exponent;
-  p.front.diffuse = kWhite;
-  return p;
-}
-
-TEST(Lighting, SpotExponents) {
-  // At (0.75, 0, 0): VP = (-0.6, 0, 0.8), −VP·ŝ = 0.8, distance 1.25 (k0 = 1).
-  const Vec3 point{0.75f, 0.0f, 0.0f};
-  EXPECT_NEAR(primary(spot_scene(45, 0), point).x, 0.8f, kTolerance);          // 1 · 0.8
-  EXPECT_NEAR(primary(spot_scene(45, 2), point).x, 0.512f, kTolerance);        // 0.64 · 0.8
-  EXPECT_NEAR(primary(spot_scene(45, 128), point).x, 3.1521605e-13f, 1e-16f);  // 0.8^129
-  EXPECT_NEAR(primary(spot_scene(180, 128), point).x, 0.8f, kTolerance);       // not a spot
-}
-
-TEST(Lighting, SpotCutoffEdges) {
-  // Cutoff 45°: the edge is at x = 1 (tan 45°).
-  EXPECT_GT(primary(spot_scene(45, 0), {0.98f, 0.0f, 0.0f}).x, 0.7f);  // n·VP = 0.714
-  expect_rgba(primary(spot_scene(45, 0), {1.02f, 0.0f, 0.0f}), {0.0f, 0.0f, 0.0f, 1.0f});
-  // Outside the cone the light's ambient vanishes too (spot_i multiplies it).
-  LightingParameters p = spot_scene(45, 0);
-  p.lights[0].ambient = kWhite;
-  p.front.ambient = kWhite;
-  EXPECT_EQ(primary(p, {1.02f, 0.0f, 0.0f}).x, 0.0f);
-  // Cutoff 0: only the exact axis is lit.
-  EXPECT_NEAR(primary(spot_scene(0, 0), kOrigin).x, 1.0f, kTolerance);
-  EXPECT_EQ(primary(spot_scene(0, 0), {0.01f, 0.0f, 0.0f}).x, 0.0f);
-  // Cutoff 180 lights even points behind the spot direction.
-  LightingParameters behind = spot_scene(180, 10);
-  EXPECT_NEAR(primary(behind, {0.0f, 0.0f, 2.0f}, -kUp).x, 1.0f, kTolerance);
-}
-
-TEST(Lighting, SpotCutoffNinetyIncludesTheBoundaryPlane) {
-  LightingParameters p = dark_scene();
-  Light& light = white_directional(p, {});
-  light.position = {0.0f, 0.0f, 0.0f, 1.0f};
-  light.spot_direction = {1.0f, 0.0f, 0.0f};
-  light.spot_cutoff = 90.0f;
-  p.front.diffuse = kWhite;
-  // (0,0,-1) is exactly 90° off the spot axis: −VP·ŝ = 0 ≥ cos 90° = 0, so
-  // inside; exponent 0 gives spot = 1 and n·VP = 1.
-  EXPECT_NEAR(primary(p, {0.0f, 0.0f, -1.0f}).x, 1.0f, kTolerance);
-  EXPECT_EQ(primary(p, {-0.01f, 0.0f, -1.0f}).x, 0.0f);
-}
-
-TEST(Lighting, SpotFactorAppliesToDirectionalLights) {
-  LightingParameters p = dark_scene();
-  Light& light = white_directional(p, {0.0f, 0.0f, 1.0f});
-  light.spot_cutoff = 30.0f;
-  p.front.diffuse = kWhite;
-  light.spot_direction = {0.0f, 0.0f, -1.0f};  // −VP·ŝ = 1 ≥ cos 30°
-  EXPECT_NEAR(primary(p).x, 1.0f, kTolerance);
-  p.lights[0].spot_direction = {1.0f, 0.0f, 0.0f};  // −VP·ŝ = 0 < cos 30°
-  EXPECT_EQ(primary(p).x, 0.0f);
-}
-
-TEST(Lighting, AllTermsTogetherAtOnePoint) {
-  LightingParameters p = dark_scene();
-  p.model.ambient = gray(0.2f);
-  p.model.local_viewer = true;
-  p.front = Material{gray(0.5f), gray(0.5f), kWhite, gray(0.1f), 2.0f};
-  Light& light = p.lights[0];
-  light =
-      Light{kWhite, kWhite, kWhite, {0, 0, 1, 1}, {0, 0, -1}, 2.0f, 60.0f, 0.0f, 0.0f, 1.0f, true};
-  // At (0.75, 0, 0): VP = (−0.6, 0, 0.8), d = 1.25, att = 1/d² = 0.64;
-  // −VP·ŝ = 0.8 ≥ cos 60°, spot = 0.8² = 0.64. Eye direction (−1, 0, 0):
-  // h = (−1.6, 0, 0.8), n·ĥ = 0.8/√3.2 = 1/√5, squared 0.2.
-  // Light: 0.64·0.64·(0.5 + 0.5·0.8 + 0.2) = 0.45056;
-  // plus emission 0.1 and global ambient 0.2·0.5 = 0.1.
-  expect_rgba(primary(p, {0.75f, 0.0f, 0.0f}), {0.65056f, 0.65056f, 0.65056f, 1.0f});
-}
-
 TEST(Lighting, TwoSidedBackFacesUseTheBackMaterialAndTheNegatedNormal) {
   LightingParameters p = dark_scene();
   white_directional(p, {0.0f, 0.0f, 1.0f});
@@ -391,24 +238,6 @@ TEST(Lighting, BatchMatchesOnePointAtATime) {
     const LitColor one = light_face(prepared, Face::kFront, positions[i], normals[i]);
     EXPECT_EQ(out[i].primary, one.primary);
     EXPECT_EQ(out[i].secondary, one.secondary);
-  }
-}
-
-TEST(LightingRobustness, DegenerateGeometryGivesFiniteColours) {
-  LightingParameters p = point_light_scene(0, 0, 0);  // all attenuation zero
-  p.model.local_viewer = true;
-  p.front.specular = kWhite;
-  p.front.shininess = 10.0f;
-  p.model.clamp_color = true;
-  // The point is at the light and at the eye: VP and VP_e are zero vectors.
-  const LitColor at_light = light_point(p, Face::kFront, {0.0f, 0.0f, 2.0f}, kUp);
-  EXPECT_TRUE(std::isfinite(at_light.primary.x));
-  EXPECT_EQ(light_point(p, Face::kFront, kOrigin, kUp).primary.x, 1.0f);  // huge, clamped
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const LitColor bad = light_point(p, Face::kFront, {nan, 0.0f, 0.0f}, {0.0f, nan, 1.0f});
-  for (int i = 0; i < 4; ++i) {
-    EXPECT_TRUE(std::isfinite(bad.primary[i]));
-    EXPECT_TRUE(std::isfinite(bad.secondary[i]));
   }
 }
 
