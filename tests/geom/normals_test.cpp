@@ -8,6 +8,8 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace candela::geom {
 namespace {
@@ -63,6 +65,7 @@ std::vector<std::pair<float, float>> random_angles(int count) {
   std::mt19937 rng(20240604);
   std::uniform_real_distribution<float> azimuth(0.0f, 2.0f * kPi), polar(0.05f, kPi - 0.05f);
   std::vector<std::pair<float, float>> angles;
+  angles.reserve(static_cast<size_t>(count));
   for (int i = 0; i < count; ++i) angles.emplace_back(azimuth(rng), polar(rng));
   return angles;
 }
