@@ -8,7 +8,7 @@ CMAKE_FLAGS  ?=
 
 CANDELA := $(BUILD_DIR)/apps/candela/candela
 
-.PHONY: all deps configure build demo test test-sanitize bench install format tidy clean
+.PHONY: all deps configure build demo test test-sanitize bench bench-compare install format tidy clean
 
 all: build
 
@@ -41,6 +41,12 @@ test-sanitize: deps $(SANITIZE_DIR)/build.ninja
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/*_bench; do $$b --benchmark_min_time=0.2; done
+
+# Candela against Mesa's OSMesa (llvmpipe): the same GL programs, medians and
+# speedups as JSON lines. Options: BENCH_COMPARE_ARGS="--runs 11 --threads 1".
+bench-compare: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target gl_compare_driver
+	$(BUILD_DIR)/bench/gl_compare/gl_compare_driver $(BENCH_COMPARE_ARGS)
 
 install: build
 	cmake --install $(BUILD_DIR) --prefix $(PREFIX)

@@ -12,3 +12,5 @@ foreach(source ${CANDELA_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE candela-gl-objects)
   endif()
 endforeach()
+# The same OSMesa programs against Mesa and Candela, side by side.
+add_subdirectory(gl_compare)
