@@ -1,7 +1,7 @@
-#gl_compare : the same OSMesa C programs built twice, < workload> _mesa against
-#Mesa's libOSMesa (never libGL) and <workload>_candela against candela-gl,
-#and gl_compare_driver, which runs them side by side(`make bench - compare`).
-#Built with the benchmarks, not run by ctest.
+# gl_compare: the same OSMesa C programs built twice, <workload>_mesa against
+# Mesa's libOSMesa (never libGL) and <workload>_candela against candela-gl,
+# and gl_compare_driver, which runs them side by side (`make bench-compare`).
+# Built with the benchmarks, not run by ctest.
 find_library(CANDELA_OSMESA_LIBRARY OSMesa)
 if(NOT CANDELA_OSMESA_LIBRARY)
   message(STATUS "bench/gl_compare: libOSMesa not found, Mesa comparison not built")
@@ -9,8 +9,7 @@ if(NOT CANDELA_OSMESA_LIBRARY)
 endif()
 find_library(CANDELA_LIBM m)
 
-file(GLOB CANDELA_GL_COMPARE_WORKLOADS CONFIGURE_DEPENDS ${
-  CMAKE_CURRENT_SOURCE_DIR}/*.c)
+file(GLOB CANDELA_GL_COMPARE_WORKLOADS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 set(CANDELA_GL_COMPARE_PROGRAMS)
 foreach(source ${CANDELA_GL_COMPARE_WORKLOADS})
   get_filename_component(name ${source} NAME_WE)
