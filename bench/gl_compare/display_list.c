@@ -4,8 +4,6 @@
  * 16 times per frame under a small rotation so each pass transforms the
  * vertices anew. Metric: triangles/s.
  * Usage: display_list [grid_size] */
-#include <math.h>
-
 #include "workload_common.h"
 
 enum { kCallsPerFrame = 16 };

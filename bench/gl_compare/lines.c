@@ -2,8 +2,6 @@
  * 40 pixels in random directions, smooth colour, depth test, width 1, no
  * smoothing, one glBegin/glEnd. Metric: lines/s.
  * Usage: lines [line_count] */
-#include <math.h>
-
 #include "workload_common.h"
 
 typedef struct {

@@ -3,8 +3,6 @@
  * per-vertex colours, GL_TRIANGLES with GL_UNSIGNED_INT indices, drawn
  * 3 times per frame. Metric: triangles/s.
  * Usage: mesh_elements [grid_size] */
-#include <math.h>
-
 #include "workload_common.h"
 
 enum { kDrawsPerFrame = 3 };

@@ -13,8 +13,14 @@
 #ifndef CANDELA_BENCH_GL_COMPARE_WORKLOAD_COMMON_H
 #define CANDELA_BENCH_GL_COMPARE_WORKLOAD_COMMON_H
 
+/* clock_gettime is POSIX: ask for it even under a strict -std=c11. */
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 199309L
+#endif
+
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
