@@ -30,29 +30,34 @@ void submit_draw_error(GLenum error) {
   });
 }
 
-void submit_draw(pipeline::Primitive primitive, gl::GatheredVertices gathered);
+// The draw itself, now or at display-list playback.
+void execute_draw(gl::Context& c, pipeline::Primitive primitive, gl::GatheredVertices& gathered) {
+  if (gl::reject_inside_begin_end(c)) return;
+  gl::refresh_current_attributes(c.state.current, gathered);
+  if (!gathered.vertices.empty()) gl::draw_vertices(c, primitive, gathered.vertices);
+}
 
-// Gathers with `gather` and submits the draw; a count too large to hold
-// is GL_OUT_OF_MEMORY (exceptions must not cross the C API).
+// Gathers with `gather(out)` and draws. Executed at once, the vertices go
+// into the context's scratch buffer (no allocation per draw once warm);
+// compiled into a list, into a copy the list keeps. A count too large to
+// hold is GL_OUT_OF_MEMORY (exceptions must not cross the C API).
 template <class Gather>
-void gather_and_submit_draw(pipeline::Primitive primitive, Gather gather) {
-  gl::GatheredVertices gathered;
+void gather_and_submit_draw(gl::Context& context, pipeline::Primitive primitive, Gather gather) {
   try {
-    gathered = gather();
+    if (!context.lists.is_compiling()) {
+      gather(context.array_scratch);
+      return execute_draw(context, primitive, context.array_scratch);
+    }
+    gl::GatheredVertices gathered;
+    gather(gathered);
+    gl::submit([primitive, gathered = std::move(gathered)](gl::Context& c) mutable {
+      execute_draw(c, primitive, gathered);
+    });
   } catch (const std::bad_alloc&) {
     return submit_draw_error(GL_OUT_OF_MEMORY);
   } catch (const std::length_error&) {
     return submit_draw_error(GL_OUT_OF_MEMORY);
   }
-  submit_draw(primitive, std::move(gathered));
-}
-
-void submit_draw(pipeline::Primitive primitive, gl::GatheredVertices gathered) {
-  gl::submit([primitive, gathered = std::move(gathered)](gl::Context& c) mutable {
-    if (gl::reject_inside_begin_end(c)) return;
-    gl::refresh_current_attributes(c.state.current, gathered);
-    if (!gathered.vertices.empty()) gl::draw_vertices(c, primitive, gathered.vertices);
-  });
 }
 
 bool valid_index_type(GLenum type) {
@@ -67,8 +72,9 @@ void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indice
   if (!primitive) return submit_draw_error(GL_INVALID_ENUM);
   if (!valid_index_type(type)) return submit_draw_error(GL_INVALID_ENUM);
   if (indices == nullptr) count = 0;  // no element buffers: nothing to read
-  gather_and_submit_draw(
-      *primitive, [&] { return gl::gather_indexed_vertices(*context, count, type, indices); });
+  gather_and_submit_draw(*context, *primitive, [&](gl::GatheredVertices& out) {
+    gl::gather_indexed_vertices(*context, count, type, indices, out);
+  });
 }
 
 }  // namespace
@@ -133,8 +139,9 @@ GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   const auto primitive = gl::primitive_from_gl(mode);
   if (!primitive) return submit_draw_error(GL_INVALID_ENUM);
   if (first < 0) count = 0;
-  gather_and_submit_draw(*primitive,
-                         [&] { return gl::gather_vertex_range(*context, first, count); });
+  gather_and_submit_draw(*context, *primitive, [&](gl::GatheredVertices& out) {
+    gl::gather_vertex_range(*context, first, count, out);
+  });
 }
 
 GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "gl/gl_headers.hpp"
 #include "pipeline/vertex.hpp"
@@ -44,6 +45,13 @@ struct PixelStoreModes {
 struct PixelStoreState {
   PixelStoreModes pack;
   PixelStoreModes unpack;
+};
+
+// Vertices read out of the client arrays for one draw (vertex_array_fetch.hpp),
+// with a mask of the attributes that came from arrays (kFrom*Array bits).
+struct GatheredVertices {
+  uint32_t from_arrays = 0;
+  std::vector<pipeline::VertexInput> vertices;  // empty when the vertex array is disabled
 };
 
 struct ClientState {

@@ -69,6 +69,9 @@ struct Context {
   std::vector<ClientAttribStackEntry> client_attrib_stack;
 
   BeginEndState begin_end;
+  // glDrawArrays / glDrawElements executed at once gather here, so a draw
+  // allocates nothing once the buffer has grown to its size.
+  GatheredVertices array_scratch;
   DisplayListState lists;
 
   // When set, sees every draw (glEnd, glDrawArrays, …) just before the

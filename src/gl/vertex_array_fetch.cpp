@@ -108,14 +108,13 @@ pipeline::VertexInput current_vertex(const CurrentState& current) {
 }
 
 template <class IndexAt>
-GatheredVertices gather(const Context& context, size_t count, IndexAt index_at) {
+void gather(const Context& context, size_t count, IndexAt index_at, GatheredVertices& gathered) {
   const BoundArrays bound = bind_arrays(context.client.arrays);
-  GatheredVertices gathered;
   gathered.from_arrays = bound.mask;
-  if (!(bound.mask & kFromVertexArray)) return gathered;  // no vertex array: nothing to draw
-  gathered.vertices.assign(count, current_vertex(context.state.current));
+  gathered.vertices.clear();
+  if (!(bound.mask & kFromVertexArray)) return;  // no vertex array: nothing to draw
+  gathered.vertices.resize(count, current_vertex(context.state.current));
   for (size_t i = 0; i < count; ++i) read_element(bound, index_at(i), gathered.vertices[i]);
-  return gathered;
 }
 
 template <class T>
@@ -127,21 +126,26 @@ size_t load_index(const void* indices, size_t i) {
 
 }  // namespace
 
-GatheredVertices gather_vertex_range(const Context& context, GLint first, GLsizei count) {
+void gather_vertex_range(const Context& context, GLint first, GLsizei count,
+                         GatheredVertices& out) {
   const auto start = static_cast<size_t>(first);
-  return gather(context, static_cast<size_t>(count), [start](size_t i) { return start + i; });
+  gather(
+      context, static_cast<size_t>(count), [start](size_t i) { return start + i; }, out);
 }
 
-GatheredVertices gather_indexed_vertices(const Context& context, GLsizei count, GLenum type,
-                                         const void* indices) {
+void gather_indexed_vertices(const Context& context, GLsizei count, GLenum type,
+                             const void* indices, GatheredVertices& out) {
   const auto n = static_cast<size_t>(count);
   switch (type) {
     case GL_UNSIGNED_BYTE:
-      return gather(context, n, [indices](size_t i) { return load_index<GLubyte>(indices, i); });
+      return gather(
+          context, n, [indices](size_t i) { return load_index<GLubyte>(indices, i); }, out);
     case GL_UNSIGNED_SHORT:
-      return gather(context, n, [indices](size_t i) { return load_index<GLushort>(indices, i); });
+      return gather(
+          context, n, [indices](size_t i) { return load_index<GLushort>(indices, i); }, out);
     default:
-      return gather(context, n, [indices](size_t i) { return load_index<GLuint>(indices, i); });
+      return gather(
+          context, n, [indices](size_t i) { return load_index<GLuint>(indices, i); }, out);
   }
 }
 

@@ -28,16 +28,14 @@ inline constexpr uint32_t kFromNormalArray = 1u << 2;
 inline constexpr uint32_t kFromEdgeFlagArray = 1u << 3;
 inline constexpr uint32_t kFromTexcoordArray0 = 1u << 4;  // << unit
 
-struct GatheredVertices {
-  uint32_t from_arrays = 0;
-  std::vector<pipeline::VertexInput> vertices;  // empty when the vertex array is disabled
-};
-
 // Elements first … first + count - 1 (glDrawArrays); first, count >= 0.
-GatheredVertices gather_vertex_range(const Context& context, GLint first, GLsizei count);
+// The vertices go into `out`, whose capacity is reused (a draw executed at
+// once gathers into the context's scratch buffer and allocates nothing once
+// it has grown to the draw's size).
+void gather_vertex_range(const Context& context, GLint first, GLsizei count, GatheredVertices& out);
 // The elements `indices` names, of GL_UNSIGNED_BYTE/SHORT/INT `type` (glDrawElements).
-GatheredVertices gather_indexed_vertices(const Context& context, GLsizei count, GLenum type,
-                                         const void* indices);
+void gather_indexed_vertices(const Context& context, GLsizei count, GLenum type,
+                             const void* indices, GatheredVertices& out);
 
 // One element (glArrayElement), attributes of disabled arrays left at
 // their current values; `from_arrays` tells which were read.
