@@ -41,17 +41,18 @@ void front_face(Context& c, GLenum mode) {
   c.state.polygon.front_face = mode;
 }
 
-// Sizes are stored as given (clamped when drawn); a size that is not > 0
-// (NaN included: Mesa stores NaN, Candela refuses it) is GL_INVALID_VALUE.
+// Sizes are stored as given and clamped when drawn (a NaN size draws as 1).
+// The spec's error is for size <= 0 (§3.3, §3.4), which NaN is not: NaN is
+// stored without an error, as Mesa does.
 void point_size(Context& c, float size) {
   if (reject_inside_begin_end(c)) return;
-  if (!(size > 0.0f)) return record_error(c, GL_INVALID_VALUE);
+  if (size <= 0.0f) return record_error(c, GL_INVALID_VALUE);
   c.state.point.size = size;
 }
 
 void line_width(Context& c, float width) {
   if (reject_inside_begin_end(c)) return;
-  if (!(width > 0.0f)) return record_error(c, GL_INVALID_VALUE);
+  if (width <= 0.0f) return record_error(c, GL_INVALID_VALUE);
   c.state.line.width = width;
 }
 

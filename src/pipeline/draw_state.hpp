@@ -14,7 +14,9 @@
 
 namespace candela::pipeline {
 
-inline constexpr int kMaxClipPlanes = 6;
+// GL_MAX_CLIP_PLANES: the spec asks for at least 6; Mesa offers 8, and so
+// do we, so programs written against Mesa find the planes they use.
+inline constexpr int kMaxClipPlanes = 8;
 
 enum class ShadeModel : uint8_t { kFlat, kSmooth };         // glShadeModel
 enum class PolygonMode : uint8_t { kPoint, kLine, kFill };  // glPolygonMode

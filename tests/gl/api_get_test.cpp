@@ -79,7 +79,7 @@ TEST_F(GetTest, InitialIntegerState) {
       {GL_MAX_NAME_STACK_DEPTH, {64}},
       {GL_MAX_LIST_NESTING, {64}},
       {GL_MAX_VIEWPORT_DIMS, {16384, 16384}},
-      {GL_MAX_CLIP_PLANES, {6}},
+      {GL_MAX_CLIP_PLANES, {8}},
       {GL_MAX_LIGHTS, {8}},
       {GL_MAX_TEXTURE_SIZE, {16384}},
       {GL_MAX_TEXTURE_UNITS, {4}},

@@ -63,7 +63,7 @@ TEST_F(RasterStateTest, Errors) {
   EXPECT_EQ(error(), GL_INVALID_ENUM);
   glFrontFace(GL_FRONT);
   EXPECT_EQ(error(), GL_INVALID_ENUM);
-  for (float bad : {0.0f, -1.0f, NAN}) {
+  for (float bad : {0.0f, -1.0f, -INFINITY}) {
     glPointSize(bad);
     EXPECT_EQ(error(), GL_INVALID_VALUE);
     glLineWidth(bad);
@@ -74,6 +74,14 @@ TEST_F(RasterStateTest, Errors) {
   glHint(GL_RGBA, GL_NICEST);
   EXPECT_EQ(error(), GL_INVALID_ENUM);
   EXPECT_EQ(get_float(GL_POINT_SIZE), 1.0f);
+  // NaN is not <= 0, so the spec (and Mesa) store it without an error; it
+  // draws as size 1.
+  glPointSize(NAN);
+  glLineWidth(NAN);
+  EXPECT_EQ(error(), GL_NO_ERROR);
+  EXPECT_TRUE(std::isnan(get_float(GL_POINT_SIZE)));
+  glPointSize(1.0f);
+  glLineWidth(1.0f);
   context().begin_end.active = true;
   glShadeModel(GL_FLAT);
   glPolygonOffset(1, 1);

@@ -65,7 +65,7 @@ TEST_F(StateTest, TextureEnablesFollowTheActiveUnit) {
 TEST_F(StateTest, Errors) {
   glEnable(0x1234);
   EXPECT_EQ(error(), GL_INVALID_ENUM);
-  glDisable(GL_CLIP_PLANE0 + 6);
+  glDisable(GL_CLIP_PLANE0 + 8);
   EXPECT_EQ(error(), GL_INVALID_ENUM);
   glEnable(GL_LIGHT0 + 8);
   EXPECT_EQ(error(), GL_INVALID_ENUM);

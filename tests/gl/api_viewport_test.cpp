@@ -76,7 +76,7 @@ TEST_F(ViewportTest, ClipPlaneIsStoredInEyeCoordinates) {
 
 TEST_F(ViewportTest, ClipPlaneErrors) {
   const GLdouble plane[4] = {1, 0, 0, 0};
-  glClipPlane(GL_CLIP_PLANE0 + 6, plane);
+  glClipPlane(GL_CLIP_PLANE0 + 8, plane);
   EXPECT_EQ(error(), GL_INVALID_ENUM);
   GLdouble eye[4];
   glGetClipPlane(GL_CLIP_PLANE0 - 1, eye);

@@ -315,7 +315,7 @@ TEST(FragmentTest, PolygonStippleMasksByWindowPosition) {
 namespace candela::pipeline {
 namespace {
 
-// The vectorised span writers round exactly as float_to_unorm: a flat row
+// The vectorised span writers round exactly as the scalar conversion: a flat row
 // of 40 pixels (SIMD body and scalar tail) for values around the ties.
 TEST(FragmentTest, SpanWritersRoundAsTheScalarConversion) {
   for (ColorFormat format : {ColorFormat::kRgba8, ColorFormat::kBgra8, ColorFormat::kArgb8,
@@ -335,11 +335,16 @@ TEST(FragmentTest, SpanWritersRoundAsTheScalarConversion) {
       const int green_bits = format == ColorFormat::kRgb565 ? 6 : 8;
       const auto max = static_cast<float>((1u << bits) - 1u);
       const auto green_max = static_cast<float>((1u << green_bits) - 1u);
+      // Each channel is rounded to 8 bits; RGB565 then keeps the high bits,
+      // as Mesa's OSMesa stores it (the conformance suite's osmesa_formats).
+      auto expected = [](float value, int channel_bits) {
+        return static_cast<long>(float_to_unorm(value, 8) >> (8 - channel_bits));
+      };
       for (int x = 0; x < 40; ++x) {
         const Vec4 c = target.color(x, 1);
-        EXPECT_EQ(std::lround(c.x * max), float_to_unorm(color.x, bits)) << x;
-        EXPECT_EQ(std::lround(c.y * green_max), float_to_unorm(color.y, green_bits)) << x;
-        EXPECT_EQ(std::lround(c.z * max), float_to_unorm(color.z, bits))
+        EXPECT_EQ(std::lround(c.x * max), expected(color.x, bits)) << x;
+        EXPECT_EQ(std::lround(c.y * green_max), expected(color.y, green_bits)) << x;
+        EXPECT_EQ(std::lround(c.z * max), expected(color.z, bits))
             << static_cast<int>(format) << " k " << k << " x " << x;
       }
     }
