@@ -38,6 +38,57 @@ constexpr bool depth_passes(uint32_t incoming, uint32_t stored) {
   return true;
 }
 
+#if defined(__SSE2__)
+// depth_passes on four lanes at once: all-ones lanes pass. The stored values
+// are any uint32, so both sides are biased by 2^31 to compare unsigned with
+// the signed SSE2 compares.
+template <DepthKey kKey>
+__m128i depth_passes_x4(__m128i incoming, __m128i stored) {
+  const __m128i bias = _mm_set1_epi32(static_cast<int>(0x80000000u));
+  const __m128i a = _mm_xor_si128(incoming, bias), b = _mm_xor_si128(stored, bias);
+  const __m128i ones = _mm_set1_epi32(-1);
+  if constexpr (kKey == DepthKey::kNever) return _mm_setzero_si128();
+  if constexpr (kKey == DepthKey::kLess) return _mm_cmplt_epi32(a, b);
+  if constexpr (kKey == DepthKey::kEqual) return _mm_cmpeq_epi32(a, b);
+  if constexpr (kKey == DepthKey::kLessEqual) return _mm_xor_si128(_mm_cmpgt_epi32(a, b), ones);
+  if constexpr (kKey == DepthKey::kGreater) return _mm_cmpgt_epi32(a, b);
+  if constexpr (kKey == DepthKey::kNotEqual) return _mm_xor_si128(_mm_cmpeq_epi32(a, b), ones);
+  if constexpr (kKey == DepthKey::kGreaterEqual) return _mm_xor_si128(_mm_cmplt_epi32(a, b), ones);
+  return ones;
+}
+
+// Four pixels x0 + i … x0 + i + 3 with the plane in double, then float
+// clamp, scale and round to nearest even (cvtps2dq) exactly as the scalar
+// quantize_depth; tested, written and returned as 4 bits of survivors.
+template <DepthKey kKey>
+struct DepthQuad {
+  __m128d z0, step, index_low, index_high;
+  __m128 low, high, scale;
+  bool write;
+
+  uint32_t test(uint32_t* row, uint32_t lanes_bits) {
+    const __m128d a = _mm_add_pd(z0, _mm_mul_pd(step, index_low));
+    const __m128d b = _mm_add_pd(z0, _mm_mul_pd(step, index_high));
+    const __m128d four = _mm_set1_pd(4.0);
+    index_low = _mm_add_pd(index_low, four);
+    index_high = _mm_add_pd(index_high, four);
+    if (lanes_bits == 0) return 0;
+    const __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(z, low), high);
+    const __m128i incoming = _mm_cvtps_epi32(_mm_mul_ps(clamped, scale));
+    const __m128i stored = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row));
+    const __m128i lane_bit = _mm_set_epi32(8, 4, 2, 1);
+    const __m128i covered = _mm_cmpeq_epi32(
+        _mm_and_si128(_mm_set1_epi32(static_cast<int>(lanes_bits)), lane_bit), lane_bit);
+    const __m128i pass = _mm_and_si128(depth_passes_x4<kKey>(incoming, stored), covered);
+    if (write)
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(row),
+                       _mm_or_si128(_mm_and_si128(pass, incoming), _mm_andnot_si128(pass, stored)));
+    return static_cast<uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(pass)));
+  }
+};
+#endif
+
 // Step 3: tests the pixels in `mask`, writes passing depths, returns the
 // survivors.
 template <DepthKey kKey>
@@ -45,40 +96,31 @@ uint64_t depth_test_span(const SetupTriangle& triangle, const FragmentState& sta
                          DepthTarget& depth, int y, int x0, int count, uint64_t mask) {
   uint32_t* row = depth.values.data() + static_cast<size_t>(y) * static_cast<size_t>(depth.width) +
                   static_cast<size_t>(x0);
-  // Incoming depths for the whole span first (a loop without branches the
-  // compiler can vectorise), then the test on the covered pixels.
-  std::array<uint32_t, kMaxSpanPixels> incoming;
   const double z0 = triangle.depth_at(x0, y), z_step = triangle.z_dx;
+  uint64_t passed = 0;
   int i = 0;
 #if defined(__SSE2__)
   if (state.depth_bits <= 24) {
-    // quantize_depth four pixels at a time: the plane in double, then float
-    // clamp, scale and round to nearest even (cvtps2dq), as the scalar path.
-    const __m128 low = _mm_set1_ps(std::max(state.depth_min, 0.0f));
-    const __m128 high = _mm_set1_ps(std::min(state.depth_max, 1.0f));
-    const __m128 scale = _mm_set1_ps(static_cast<float>((1u << state.depth_bits) - 1u));
-    for (; i + 4 <= count; i += 4) {
-      const __m128d a = _mm_set_pd(z0 + z_step * (i + 1), z0 + z_step * i);
-      const __m128d b = _mm_set_pd(z0 + z_step * (i + 3), z0 + z_step * (i + 2));
-      const __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
-      const __m128 clamped = _mm_min_ps(_mm_max_ps(z, low), high);
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(incoming.data() + i),
-                       _mm_cvtps_epi32(_mm_mul_ps(clamped, scale)));
-    }
+    DepthQuad<kKey> quad{_mm_set1_pd(z0),
+                         _mm_set1_pd(z_step),
+                         _mm_set_pd(1.0, 0.0),
+                         _mm_set_pd(3.0, 2.0),
+                         _mm_set1_ps(std::max(state.depth_min, 0.0f)),
+                         _mm_set1_ps(std::min(state.depth_max, 1.0f)),
+                         _mm_set1_ps(static_cast<float>((1u << state.depth_bits) - 1u)),
+                         state.depth_write};
+    for (; i + 4 <= count; i += 4)
+      passed |= uint64_t{quad.test(row + i, static_cast<uint32_t>(mask >> i) & 0xFu)} << i;
   }
 #endif
   for (; i < count; ++i) {
+    if (((mask >> i) & 1u) == 0) continue;
     const auto z = static_cast<float>(z0 + z_step * i);
-    incoming[static_cast<size_t>(i)] =
+    const uint32_t value =
         quantize_depth(std::clamp(z, state.depth_min, state.depth_max), state.depth_bits);
-  }
-  uint64_t passed = 0;
-  for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
-    const int k = std::countr_zero(bits);
-    const uint32_t value = incoming[static_cast<size_t>(k)];
-    if (!depth_passes<kKey>(value, row[k])) continue;
-    passed |= uint64_t{1} << k;
-    if (state.depth_write) row[k] = value;
+    if (!depth_passes<kKey>(value, row[i])) continue;
+    passed |= uint64_t{1} << i;
+    if (state.depth_write) row[i] = value;
   }
   return passed;
 }
@@ -97,15 +139,42 @@ void shade_span(const SetupTriangle& triangle, int y, int x0, int count, SpanCol
   } else {
     const float w0 = triangle.inverse_w.at(x0, y), w_dx = triangle.inverse_w.dx;
     const float r0 = c[0].at(x0, y), g0 = c[1].at(x0, y), b0 = c[2].at(x0, y), a0 = c[3].at(x0, y);
+    // 1/w constant along the row (glOrtho, affine): w0 + w_dx·i is then the
+    // same float for every i >= 0, so one division serves the whole span.
+    const bool constant_w = w_dx == 0.0f;
+    const float w_constant = 1.0f / (w0 + w_dx * 0.0f);
+#if defined(__SSE2__)
+    // Four pixels at a time with the scalar loop's operations in the same
+    // order (IEEE per lane: identical values). Lanes past `count` stay in
+    // the arrays and are never read.
+    static_assert(kMaxSpanPixels % 4 == 0);
+    const __m128 vw0 = _mm_set1_ps(w0), vw_dx = _mm_set1_ps(w_dx), one = _mm_set1_ps(1.0f);
+    const __m128 vr0 = _mm_set1_ps(r0), vg0 = _mm_set1_ps(g0), vb0 = _mm_set1_ps(b0);
+    const __m128 va0 = _mm_set1_ps(a0), vw = _mm_set1_ps(w_constant);
+    const __m128 r_dx = _mm_set1_ps(c[0].dx), g_dx = _mm_set1_ps(c[1].dx);
+    const __m128 b_dx = _mm_set1_ps(c[2].dx), a_dx = _mm_set1_ps(c[3].dx);
+    for (int i = 0; i < count; i += 4) {
+      const __m128 fi =
+          _mm_cvtepi32_ps(_mm_add_epi32(_mm_set1_epi32(i), _mm_set_epi32(3, 2, 1, 0)));
+      const __m128 w = constant_w ? vw : _mm_div_ps(one, _mm_add_ps(vw0, _mm_mul_ps(vw_dx, fi)));
+      const auto k = static_cast<size_t>(i);
+      _mm_storeu_ps(&out.r[k], _mm_mul_ps(_mm_add_ps(vr0, _mm_mul_ps(r_dx, fi)), w));
+      _mm_storeu_ps(&out.g[k], _mm_mul_ps(_mm_add_ps(vg0, _mm_mul_ps(g_dx, fi)), w));
+      _mm_storeu_ps(&out.b[k], _mm_mul_ps(_mm_add_ps(vb0, _mm_mul_ps(b_dx, fi)), w));
+      _mm_storeu_ps(&out.a[k], _mm_mul_ps(_mm_add_ps(va0, _mm_mul_ps(a_dx, fi)), w));
+    }
+#else
+    const float r_dx = c[0].dx, g_dx = c[1].dx, b_dx = c[2].dx, a_dx = c[3].dx;
     for (int i = 0; i < count; ++i) {
       const auto fi = static_cast<float>(i);
-      const float w = 1.0f / (w0 + w_dx * fi);
+      const float w = constant_w ? w_constant : 1.0f / (w0 + w_dx * fi);
       const auto k = static_cast<size_t>(i);
-      out.r[k] = (r0 + c[0].dx * fi) * w;
-      out.g[k] = (g0 + c[1].dx * fi) * w;
-      out.b[k] = (b0 + c[2].dx * fi) * w;
-      out.a[k] = (a0 + c[3].dx * fi) * w;
+      out.r[k] = (r0 + r_dx * fi) * w;
+      out.g[k] = (g0 + g_dx * fi) * w;
+      out.b[k] = (b0 + b_dx * fi) * w;
+      out.a[k] = (a0 + a_dx * fi) * w;
     }
+#endif
   }
 }
 
