@@ -130,6 +130,21 @@ constexpr std::array kGetTable {
 
       // Colouring and rasterization (tables 6.9–6.11).
       CANDELA_GET(GL_SHADE_MODEL, K::kInteger, 1, v[0] = c.state.lighting.shade_model),
+      // Lighting (tables 6.12–6.13).
+      CANDELA_GET(GL_LIGHT_MODEL_AMBIENT, K::kNormalized, 4,
+                  put(v, c.state.lighting.parameters.model.ambient)),
+      CANDELA_GET(GL_LIGHT_MODEL_LOCAL_VIEWER, K::kBoolean, 1,
+                  v[0] = c.state.lighting.parameters.model.local_viewer),
+      CANDELA_GET(GL_LIGHT_MODEL_TWO_SIDE, K::kBoolean, 1,
+                  v[0] = c.state.lighting.parameters.model.two_sided),
+      CANDELA_GET(GL_LIGHT_MODEL_COLOR_CONTROL, K::kInteger, 1,
+                  v[0] = c.state.lighting.parameters.model.separate_specular
+                             ? GL_SEPARATE_SPECULAR_COLOR
+                             : GL_SINGLE_COLOR),
+      CANDELA_GET(GL_COLOR_MATERIAL_FACE, K::kInteger, 1,
+                  v[0] = c.state.lighting.color_material_face),
+      CANDELA_GET(GL_COLOR_MATERIAL_PARAMETER, K::kInteger, 1,
+                  v[0] = c.state.lighting.color_material_parameter),
       CANDELA_GET(GL_POINT_SIZE, K::kFloat, 1, v[0] = c.state.point.size),
       CANDELA_GET(GL_LINE_WIDTH, K::kFloat, 1, v[0] = c.state.line.width),
       CANDELA_GET(GL_LINE_STIPPLE_PATTERN, K::kInteger, 1, v[0] = c.state.line.stipple_pattern),

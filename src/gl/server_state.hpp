@@ -12,6 +12,7 @@
 #include "gl/gl_headers.hpp"
 #include "pipeline/draw_state.hpp"
 #include "pipeline/vertex.hpp"
+#include "shade/material.hpp"
 
 namespace candela::gl {
 
@@ -89,14 +90,19 @@ struct PointState {
   bool smooth = false;
 };
 
-// GL_LIGHTING_BIT holds the shade model (lighting proper joins with the
-// lighting issue).
+// GL_LIGHTING_BIT: shade model, the lighting enables, lights, light model,
+// materials and colour material (spec §2.14, table 6.x). `parameters` holds
+// light positions and spot directions in eye space (glLight transforms them
+// when called); its Light::enabled flags are unused: `lights_enabled` is the
+// GL_LIGHTi state (gl/draw_state_builder.cpp copies it in).
 struct LightingState {
   GLenum shade_model = GL_SMOOTH;
-  // Enables stored for the lighting issue (glEnable accepts them now).
   bool lighting = false;
   uint32_t lights_enabled = 0;  // bit i: GL_LIGHTi
   bool color_material = false;
+  shade::LightingParameters parameters;
+  GLenum color_material_face = GL_FRONT_AND_BACK;  // glColorMaterial
+  GLenum color_material_parameter = GL_AMBIENT_AND_DIFFUSE;
 };
 
 // GL_FOG_BIT (the fog issue adds the parameters).
