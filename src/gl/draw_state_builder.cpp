@@ -25,6 +25,31 @@ raster::PixelRect scissor_rect(const ScissorState& s) {
   return {s.x, s.y, saturate(int64_t{s.x} + s.width), saturate(int64_t{s.y} + s.height)};
 }
 
+// GL_LIGHTING's state for the vertex stage: the enabled lights prepared
+// once per draw, the normal flags and the colour-material terms.
+pipeline::VertexLighting vertex_lighting(const ServerState& s) {
+  pipeline::VertexLighting l;
+  l.enabled = s.lighting.lighting;
+  if (!l.enabled) return l;
+  shade::LightingParameters parameters = s.lighting.parameters;
+  for (int i = 0; i < shade::kMaxLights; ++i)
+    parameters.lights[static_cast<size_t>(i)].enabled = (s.lighting.lights_enabled >> i) & 1u;
+  l.prepared = shade::prepare_lighting(parameters);
+  l.normalize = s.transform.normalize;
+  l.rescale_normal = s.transform.rescale_normal;
+  if (s.lighting.color_material) {
+    const GLenum p = s.lighting.color_material_parameter;
+    const GLenum face = s.lighting.color_material_face;
+    l.color_material = {p == GL_AMBIENT || p == GL_AMBIENT_AND_DIFFUSE,
+                        p == GL_DIFFUSE || p == GL_AMBIENT_AND_DIFFUSE,
+                        p == GL_SPECULAR,
+                        p == GL_EMISSION,
+                        face != GL_BACK,
+                        face != GL_FRONT};
+  }
+  return l;
+}
+
 }  // namespace
 
 pipeline::DrawState make_draw_state(const Context& context) {
@@ -34,6 +59,7 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.projection = context.projection.top();
   d.clip_planes = s.transform.clip_planes;
   d.clip_plane_enabled = s.transform.clip_plane_enabled;
+  d.lighting = vertex_lighting(s);
 
   d.viewport = {s.viewport.x,      s.viewport.y,          s.viewport.width,
                 s.viewport.height, s.viewport.depth_near, s.viewport.depth_far};

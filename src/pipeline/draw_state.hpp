@@ -11,6 +11,7 @@
 #include "raster/cull.hpp"
 #include "raster/depth.hpp"
 #include "raster/pixel_rect.hpp"
+#include "shade/lighting.hpp"
 
 namespace candela::pipeline {
 
@@ -54,12 +55,31 @@ struct PolygonStipple {  // glPolygonStipple, GL_POLYGON_STIPPLE
   std::array<uint32_t, 32> rows{};  // row r bit c (MSB first, as unpacked) = pixel (c, r) mod 32
 };
 
+// Which material terms the current colour replaces (glColorMaterial with
+// GL_COLOR_MATERIAL enabled, spec §2.14.3).
+struct ColorMaterial {
+  bool ambient = false, diffuse = false, specular = false, emission = false;
+  bool front = false, back = false;  // the faces it applies to
+};
+
+// GL_LIGHTING on: the vertex stage lights every vertex (spec §2.14) with the
+// prepared lights (eye space) and replaces its colour; with two-sided
+// lighting it also computes the back colour, chosen after facing (§2.14.1).
+struct VertexLighting {
+  bool enabled = false;
+  shade::PreparedLighting prepared;
+  bool normalize = false;       // GL_NORMALIZE
+  bool rescale_normal = false;  // GL_RESCALE_NORMAL
+  ColorMaterial color_material;
+};
+
 struct DrawState {
   // Vertex stage.
   Mat4 modelview = Mat4::identity();
   Mat4 projection = Mat4::identity();
   std::array<Vec4, kMaxClipPlanes> clip_planes{};  // eye-space planes (glClipPlane)
   uint32_t clip_plane_enabled = 0;                 // bit i: GL_CLIP_PLANEi
+  VertexLighting lighting;                         // GL_LIGHTING and its state
 
   // Primitive assembly and rasterization.
   Viewport viewport;

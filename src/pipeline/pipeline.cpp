@@ -67,9 +67,13 @@ struct DrawContext {
   bool outlines = false;  // some polygon mode is LINE or POINT: track edge flags
 };
 
-Vec4 color_of(const ClipSpaceVertex& v) {
-  return {v.varyings[kVaryingColor], v.varyings[kVaryingColor + 1], v.varyings[kVaryingColor + 2],
-          v.varyings[kVaryingColor + 3]};
+Vec4 color_of(const ClipSpaceVertex& v, int first = kVaryingColor) {
+  return {v.varyings[static_cast<size_t>(first)], v.varyings[static_cast<size_t>(first + 1)],
+          v.varyings[static_cast<size_t>(first + 2)], v.varyings[static_cast<size_t>(first + 3)]};
+}
+
+bool two_sided_lighting(const DrawState& state) {
+  return state.lighting.enabled && state.lighting.prepared.model.two_sided;
 }
 
 WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) {
@@ -266,11 +270,19 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const ClipSpaceVertex& c = vertices[triangle.vertices[2]];
   std::array<WindowVertex, ClippedPolygon::kCapacity> window;
   std::array<bool, ClippedPolygon::kCapacity> boundary{};
+  // Two-sided lighting: each vertex's back colour, selected after facing.
+  const bool two_sided = two_sided_lighting(draw.state);
+  std::array<Vec4, ClippedPolygon::kCapacity> back{};
   size_t count = 0;
   if (triangle_inside(a, b, c, draw.planes)) {
     window[0] = to_window(draw.window, a);
     window[1] = to_window(draw.window, b);
     window[2] = to_window(draw.window, c);
+    if (two_sided) {
+      back[0] = color_of(a, kVaryingBackColor);
+      back[1] = color_of(b, kVaryingBackColor);
+      back[2] = color_of(c, kVaryingBackColor);
+    }
     for (size_t i = 0; i < 3; ++i) boundary[i] = (triangle.boundary_edges >> i) & 1u;
     count = 3;
   } else if (draw.outlines) {
@@ -280,18 +292,28 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
     if (!clip_triangle_with_edges(flagged, draw.planes, clipped)) return;
     for (const ClipSpaceVertex& v : clipped.vertices()) {
       boundary[count] = v.edge_flag;
+      back[count] = color_of(v, kVaryingBackColor);
       window[count++] = to_window(draw.window, v);
     }
   } else {
     ClippedPolygon clipped;
     if (!clip_triangle(a, b, c, draw.planes, clipped)) return;
-    for (const ClipSpaceVertex& v : clipped.vertices()) window[count++] = to_window(draw.window, v);
+    for (const ClipSpaceVertex& v : clipped.vertices()) {
+      back[count] = color_of(v, kVaryingBackColor);
+      window[count++] = to_window(draw.window, v);
+    }
   }
   const std::span<const WindowVertex> polygon(window.data(), count);
   const Facing facing = classify_facing(polygon, draw.state.cull);
   if (facing.culled) return;
+  // §2.14.1: a back-facing polygon takes the back colours under two-sided
+  // lighting (flat: the provoking vertex's back colour).
+  const bool use_back = two_sided && !facing.front;
+  if (use_back)
+    for (size_t i = 0; i < count; ++i) window[i].color = back[i];
   if (draw.state.shade_model == ShadeModel::kFlat) {
-    const Vec4 color = color_of(vertices[triangle.provoking]);
+    const Vec4 color =
+        color_of(vertices[triangle.provoking], use_back ? kVaryingBackColor : kVaryingColor);
     for (size_t i = 0; i < count; ++i) window[i].color = color;
   }
   const PolygonMode mode =

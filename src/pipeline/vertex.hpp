@@ -30,7 +30,10 @@ struct VertexInput {
 // per-fragment lighting) extend the list.
 inline constexpr int kVaryingColor = 0;
 inline constexpr int kVaryingTexcoord0 = 4;
-inline constexpr int kVaryingCount = kVaryingTexcoord0 + 4 * kMaxTextureUnits;
+// The back-face colour of two-sided lighting (spec §2.14.1), clipped with
+// the rest and selected in place of the colour for back-facing polygons.
+inline constexpr int kVaryingBackColor = kVaryingTexcoord0 + 4 * kMaxTextureUnits;
+inline constexpr int kVaryingCount = kVaryingBackColor + 4;
 
 struct ClipSpaceVertex {
   Vec4 position;  // clip coordinates

@@ -4,21 +4,90 @@
 
 namespace candela::pipeline {
 
+namespace {
+
+// Colour values are clamped to [0, 1] before rasterization (§2.14.7, GL's
+// CLAMP_VERTEX_COLOR default); NaN becomes 0.
+void store_color(ClipSpaceVertex& out, int first, Vec4 color) {
+  for (int c = 0; c < 4; ++c) {
+    const float value = color[c];
+    out.varyings[static_cast<size_t>(first + c)] = value > 0.0f ? std::min(value, 1.0f) : 0.0f;
+  }
+}
+
+Vec3 eye_normal(const VertexTransform& transform, Vec3 normal) {
+  Vec3 n = transform.normal_matrix * normal;
+  if (transform.lighting->rescale_normal) n = n * transform.rescale;
+  if (transform.lighting->normalize) {
+    const float len = length(n);
+    if (len > 0.0f) n = n * (1.0f / len);
+  }
+  return n;
+}
+
+shade::Material with_color_material(const ColorMaterial& cm, shade::Material m, Vec4 color) {
+  if (cm.ambient) m.ambient = color;
+  if (cm.diffuse) m.diffuse = color;
+  if (cm.specular) m.specular = color;
+  if (cm.emission) m.emission = color;
+  return m;
+}
+
+// The colour the fragment sees without texturing: with separate specular
+// the secondary colour is added back (the colour sum, §3.9; exact while no
+// texture environment runs between them).
+Vec4 summed(const shade::LitColor& lit, bool separate_specular) {
+  if (!separate_specular) return lit.primary;
+  return {lit.primary.x + lit.secondary.x, lit.primary.y + lit.secondary.y,
+          lit.primary.z + lit.secondary.z, lit.primary.w};
+}
+
+// Front colour (and back colour under two-sided lighting) of one vertex,
+// through the one lighting equation of shade/lighting.hpp.
+void light_vertex(const VertexTransform& transform, const VertexInput& input,
+                  ClipSpaceVertex& out) {
+  const VertexLighting& l = *transform.lighting;
+  const shade::PreparedLighting& p = l.prepared;
+  const float w = out.eye.w;
+  const float inverse_w = w != 0.0f && w != 1.0f ? 1.0f / w : 1.0f;
+  const Vec3 position{out.eye.x * inverse_w, out.eye.y * inverse_w, out.eye.z * inverse_w};
+  const Vec3 n = eye_normal(transform, input.normal);
+  const ColorMaterial& cm = l.color_material;
+  const bool separate = p.model.separate_specular;
+  const shade::Material front = cm.front ? with_color_material(cm, p.front, input.color) : p.front;
+  store_color(out, kVaryingColor,
+              summed(shade::evaluate_lighting(p, front, position, n), separate));
+  if (!p.model.two_sided) return;
+  const shade::Material back = cm.back ? with_color_material(cm, p.back, input.color) : p.back;
+  store_color(
+      out, kVaryingBackColor,
+      summed(shade::evaluate_lighting(p, back, position, Vec3{-n.x, -n.y, -n.z}), separate));
+}
+
+}  // namespace
+
 VertexTransform make_vertex_transform(const DrawState& state) {
-  return {state.modelview, state.projection * state.modelview};
+  VertexTransform t{state.modelview, state.projection * state.modelview};
+  if (state.lighting.enabled) {
+    t.lighting = &state.lighting;
+    t.normal_matrix = inverse_transpose(state.modelview);
+    // §2.11.3: f = 1 / sqrt(m31² + m32² + m33²), the third row of M⁻¹, which
+    // is the third column of its transpose.
+    const Vec3 row3 = t.normal_matrix.column(2);
+    const float len = length(row3);
+    t.rescale = len > 0.0f ? 1.0f / len : 1.0f;
+  }
+  return t;
 }
 
 ClipSpaceVertex transform_vertex(const VertexTransform& transform, const VertexInput& input) {
   ClipSpaceVertex out;
   out.position = transform.modelview_projection * input.position;
   out.eye = transform.modelview * input.position;
-  // Colours are clamped to [0, 1] before rasterization (§2.14.7, GL's
-  // CLAMP_VERTEX_COLOR default); NaN becomes 0.
-  for (int c = 0; c < 4; ++c) {
-    const float value = input.color[c];
-    out.varyings[static_cast<size_t>(kVaryingColor + c)] =
-        value > 0.0f ? std::min(value, 1.0f) : 0.0f;
-  }
+  if (transform.lighting)
+    light_vertex(transform, input, out);
+  else
+    store_color(out, kVaryingColor, input.color);
   for (int unit = 0; unit < kMaxTextureUnits; ++unit) {
     const Vec4 t = input.texcoords[static_cast<size_t>(unit)];
     for (int c = 0; c < 4; ++c)

@@ -7,6 +7,11 @@
 //   and, later, lighting and fog) and the varyings the rasterizer
 //   interpolates (colour, texture coordinates).
 //
+// With GL_LIGHTING on, the colour varyings are the lit colour of the eye-space
+// vertex (shade/lighting.hpp, the one lighting equation; spec §2.14) — front,
+// and back in kVaryingBackColor under two-sided lighting — instead of the
+// current colour (which colour material substitutes for material terms).
+//
 // Source: OpenGL 2.1 spec §2.11 (coordinate transformations). Like Mesa's
 // fixed-function vertex program, clip coordinates come from the combined
 // matrix P·M computed once per draw in float, so positions match llvmpipe's
@@ -25,6 +30,13 @@ namespace candela::pipeline {
 struct VertexTransform {
   Mat4 modelview = Mat4::identity();
   Mat4 modelview_projection = Mat4::identity();  // projection × modelview
+  // Lighting (spec §2.11.3, §2.14): null when GL_LIGHTING is off. Normals go
+  // to eye space by the inverse-transpose of the modelview's 3×3, then
+  // GL_RESCALE_NORMAL scales them by `rescale` (1 / |third row of M⁻¹|) and
+  // GL_NORMALIZE makes them unit.
+  const VertexLighting* lighting = nullptr;
+  Mat3 normal_matrix = Mat3::identity();
+  float rescale = 1.0f;
 };
 
 VertexTransform make_vertex_transform(const DrawState& state);
