@@ -33,13 +33,22 @@ shade::Material with_color_material(const ColorMaterial& cm, shade::Material m, 
   return m;
 }
 
-// The colour the fragment sees without texturing: with separate specular
-// the secondary colour is added back (the colour sum, §3.9; exact while no
-// texture environment runs between them).
-Vec4 summed(const shade::LitColor& lit, bool separate_specular) {
-  if (!separate_specular) return lit.primary;
-  return {lit.primary.x + lit.secondary.x, lit.primary.y + lit.secondary.y,
-          lit.primary.z + lit.secondary.z, lit.primary.w};
+// The lit colour into the colour varyings. With separate specular the
+// secondary colour is added back here (the colour sum of §3.9, exact while
+// no texture environment runs between them) and NOT clamped: Mesa
+// interpolates the two colours separately and clamps their sum per
+// fragment, and interpolating the sum of the clamped colours is the same
+// thing; the framebuffer's unorm conversion does the final clamp (a float
+// colour buffer sees sums up to 2 in highlights: see the lighting report).
+void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit,
+               bool separate_specular) {
+  if (!separate_specular) return store_color(out, first, lit.primary);
+  const Vec4 sum{lit.primary.x + lit.secondary.x, lit.primary.y + lit.secondary.y,
+                 lit.primary.z + lit.secondary.z, lit.primary.w};
+  for (int c = 0; c < 4; ++c) {
+    const float value = sum[c];
+    out.varyings[static_cast<size_t>(first + c)] = value > 0.0f ? std::min(value, 2.0f) : 0.0f;
+  }
 }
 
 // Front colour (and back colour under two-sided lighting) of one vertex,
@@ -55,13 +64,11 @@ void light_vertex(const VertexTransform& transform, const VertexInput& input,
   const ColorMaterial& cm = l.color_material;
   const bool separate = p.model.separate_specular;
   const shade::Material front = cm.front ? with_color_material(cm, p.front, input.color) : p.front;
-  store_color(out, kVaryingColor,
-              summed(shade::evaluate_lighting(p, front, position, n), separate));
+  store_lit(out, kVaryingColor, shade::evaluate_lighting(p, front, position, n), separate);
   if (!p.model.two_sided) return;
   const shade::Material back = cm.back ? with_color_material(cm, p.back, input.color) : p.back;
-  store_color(
-      out, kVaryingBackColor,
-      summed(shade::evaluate_lighting(p, back, position, Vec3{-n.x, -n.y, -n.z}), separate));
+  store_lit(out, kVaryingBackColor,
+            shade::evaluate_lighting(p, back, position, Vec3{-n.x, -n.y, -n.z}), separate);
 }
 
 }  // namespace
