@@ -8,14 +8,15 @@
 // vbo Materialfv): the scalar forms (glLightf, glLightModelf, glMaterialf)
 // pass (param, 0, 0, 0) to the vector form, so a vector pname is accepted;
 // glMaterial of a term that glColorMaterial tracks is ignored while
-// GL_COLOR_MATERIAL is enabled. Candela departs from Mesa only for NaN range
-// checks (Mesa's "x < 0 || x > 128" lets NaN through; Candela gives
-// GL_INVALID_VALUE).
+// GL_COLOR_MATERIAL is enabled. Range checks are Mesa's "x < low || x > high",
+// so NaN is accepted and stored (the lighting equation maps the NaN colours
+// it produces to 0).
 #include <array>
 #include <cmath>
 #include <cstdint>
 
 #include "gl/dispatch.hpp"
+#include "gl/lighting_state.hpp"
 
 namespace candela::gl {
 namespace {
@@ -52,7 +53,7 @@ int light_param_count(GLenum pname) {
 }
 
 bool in_range(float v, float low, float high) {
-  return v >= low && v <= high;  // false for NaN
+  return !(v < low || v > high);  // Mesa's test: NaN passes
 }
 
 // §2.14.2: the position is transformed by the modelview matrix, the spot
@@ -88,7 +89,7 @@ void light(Context& c, GLenum light_name, GLenum pname, Params p) {
       l->spot_cutoff = p[0];
       return;
     default:  // the three attenuations
-      if (!(p[0] >= 0.0f)) return record_error(c, GL_INVALID_VALUE);
+      if (p[0] < 0.0f) return record_error(c, GL_INVALID_VALUE);
       (pname == GL_CONSTANT_ATTENUATION ? l->constant_attenuation
        : pname == GL_LINEAR_ATTENUATION ? l->linear_attenuation
                                         : l->quadratic_attenuation) = p[0];
@@ -179,9 +180,13 @@ void material(Context& c, GLenum face, GLenum pname, Params p) {
   if (!is_face(face) || material_param_count(pname) == 0) return record_error(c, GL_INVALID_ENUM);
   if (pname == GL_SHININESS && !in_range(p[0], 0.0f, kMaxShininess))
     return record_error(c, GL_INVALID_VALUE);
-  if (pname == GL_COLOR_INDEXES) return;  // colour-index mode only: no RGBA effect
   LightingState& s = c.state.lighting;
   const bool front = face != GL_BACK, back = face != GL_FRONT;
+  if (pname == GL_COLOR_INDEXES) {  // colour-index mode only: stored, no RGBA effect
+    if (front) s.color_indexes[0] = {p[0], p[1], p[2]};
+    if (back) s.color_indexes[1] = {p[0], p[1], p[2]};
+    return;
+  }
   for (int side = 0; side < 2; ++side) {
     if (!(side == 0 ? front : back)) continue;
     shade::Material& m = side == 0 ? s.parameters.front : s.parameters.back;
@@ -206,6 +211,7 @@ void material(Context& c, GLenum face, GLenum pname, Params p) {
 void color_material(Context& c, GLenum face, GLenum mode) {
   if (reject_inside_begin_end(c)) return;
   if (!is_face(face) || material_param_count(mode) != 4) return record_error(c, GL_INVALID_ENUM);
+  latch_color_material(c);
   c.state.lighting.color_material_face = face;
   c.state.lighting.color_material_parameter = mode;
 }
@@ -305,11 +311,12 @@ int get_material(Context& c, GLenum face, GLenum pname, float* out) {
   if (s.color_material &&
       (s.color_material_face == GL_FRONT_AND_BACK || s.color_material_face == face))
     set_material_terms(m, terms_of(s.color_material_parameter), c.state.current.color);
+  const Vec3 indexes = s.color_indexes[face == GL_FRONT ? 0 : 1];
   const Vec4 v = pname == GL_AMBIENT    ? m.ambient
                  : pname == GL_DIFFUSE  ? m.diffuse
                  : pname == GL_SPECULAR ? m.specular
                  : pname == GL_EMISSION ? m.emission
-                                        : Vec4{0.0f, 1.0f, 1.0f, 0.0f};  // COLOR_INDEXES
+                                        : Vec4{indexes.x, indexes.y, indexes.z, 0.0f};
   if (pname == GL_SHININESS) {
     out[0] = m.shininess;
   } else {
@@ -330,6 +337,17 @@ void ints_from_floats(GLenum pname, const float* values, int count, GLint* out) 
 }
 
 }  // namespace
+
+void latch_color_material(Context& c) {
+  LightingState& s = c.state.lighting;
+  if (!s.color_material) return;
+  const MaterialTerms terms = terms_of(s.color_material_parameter);
+  if (s.color_material_face != GL_BACK)
+    set_material_terms(s.parameters.front, terms, c.state.current.color);
+  if (s.color_material_face != GL_FRONT)
+    set_material_terms(s.parameters.back, terms, c.state.current.color);
+}
+
 }  // namespace candela::gl
 
 using namespace candela::gl;  // NOLINT(google-build-using-namespace): the C API bodies

@@ -1,6 +1,7 @@
 // glEnable, glDisable, glIsEnabled over the table of gl/capabilities.hpp.
 #include "gl/capabilities.hpp"
 #include "gl/dispatch.hpp"
+#include "gl/lighting_state.hpp"
 
 namespace candela::gl {
 namespace {
@@ -9,6 +10,7 @@ void set_capability(Context& c, GLenum cap, bool on) {
   if (reject_inside_begin_end(c)) return;
   const Capability* capability = find_capability(cap);
   if (!capability) return record_error(c, GL_INVALID_ENUM);
+  if (cap == GL_COLOR_MATERIAL && !on) latch_color_material(c);
   set_enabled(c, *capability, on);
 }
 

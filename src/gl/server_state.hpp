@@ -103,6 +103,7 @@ struct LightingState {
   shade::LightingParameters parameters;
   GLenum color_material_face = GL_FRONT_AND_BACK;  // glColorMaterial
   GLenum color_material_parameter = GL_AMBIENT_AND_DIFFUSE;
+  std::array<Vec3, 2> color_indexes{{{0, 1, 1}, {0, 1, 1}}};  // GL_COLOR_INDEXES front, back
 };
 
 // GL_FOG_BIT (the fog issue adds the parameters).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "gl_fixture.hpp"
@@ -100,6 +101,8 @@ TEST_F(LightingApiTest, LightErrors) {
     EXPECT_EQ(take_error(), GL_INVALID_VALUE);
   }
   EXPECT_EQ(get_light(GL_LIGHT0, GL_CONSTANT_ATTENUATION)[0], 1.0f);  // no other effect
+  glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, std::nanf(""));  // Mesa's range test lets NaN through
+  EXPECT_EQ(take_error(), GL_NO_ERROR);
   float v[4];
   glGetLightfv(GL_LIGHT0 - 1, GL_AMBIENT, v);
   EXPECT_EQ(take_error(), GL_INVALID_ENUM);
@@ -154,6 +157,13 @@ TEST_F(LightingApiTest, MaterialFacesAndErrors) {
   float v[4];
   glGetMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, v);
   EXPECT_EQ(take_error(), GL_INVALID_ENUM);
+  glGetMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, v);
+  EXPECT_EQ(take_error(), GL_INVALID_ENUM);
+  const float indexes[] = {1, 2, 3};
+  glMaterialfv(GL_BACK, GL_COLOR_INDEXES, indexes);
+  EXPECT_EQ(get_material(GL_BACK, GL_COLOR_INDEXES)[2], 3.0f);
+  EXPECT_EQ(get_material(GL_FRONT, GL_COLOR_INDEXES)[2], 1.0f);
+  EXPECT_EQ(take_error(), GL_NO_ERROR);
   // Legal between glBegin and glEnd.
   glBegin(GL_POINTS);
   glMaterialf(GL_FRONT, GL_SHININESS, 3);
@@ -183,8 +193,10 @@ TEST_F(LightingApiTest, ColorMaterialTracksTheCurrentColour) {
   EXPECT_EQ(get_material(GL_BACK, GL_DIFFUSE), (std::array<float, 4>{0.8f, 0.8f, 0.8f, 1}));
   const float red[] = {1, 0, 0, 1};
   glMaterialfv(GL_FRONT, GL_DIFFUSE, red);  // tracked: ignored, as Mesa
-  glDisable(GL_COLOR_MATERIAL);
-  EXPECT_EQ(get_material(GL_FRONT, GL_DIFFUSE), (std::array<float, 4>{0.8f, 0.8f, 0.8f, 1}));
+  glDisable(GL_COLOR_MATERIAL);             // the material keeps the last tracked colour (Mesa)
+  glColor4f(1, 1, 1, 1);
+  EXPECT_EQ(get_material(GL_FRONT, GL_DIFFUSE), (std::array<float, 4>{0, 1, 0, 1}));
+  EXPECT_EQ(get_material(GL_FRONT, GL_AMBIENT), (std::array<float, 4>{0.2f, 0.2f, 0.2f, 1}));
   glColorMaterial(GL_FRONT, GL_SHININESS);
   EXPECT_EQ(take_error(), GL_INVALID_ENUM);
 }

@@ -105,11 +105,11 @@ TEST_F(LightingRenderTest, ColorMaterialSubstitutesTheCurrentColour) {
   quad({0, 0, 1});
   // emission 0 + 0.5·c (global ambient) + 1·c (diffuse): 1.5·c; alpha = diffuse alpha.
   expect_color(pixel(), {0.0f, 0.75f, 0.375f, 0.5f});
-  glColorMaterial(GL_FRONT, GL_EMISSION);
+  glColorMaterial(GL_FRONT, GL_EMISSION);  // ambient and diffuse keep the tracked colour
   glColor4f(0.25f, 0.0f, 0.0f, 1.0f);
   quad({0, 0, 1});
-  // emission c + 0.5·0.2 (default ambient) + 0.8 (default diffuse).
-  expect_color(pixel(), {1.0f, 0.9f, 0.9f, 1.0f});
+  // emission c + 0.5·(0, 0.5, 0.25) + (0, 0.5, 0.25); alpha 0.5 from the diffuse.
+  expect_color(pixel(), {0.25f, 0.75f, 0.375f, 0.5f});
 }
 
 TEST_F(LightingRenderTest, SpecularAtTheHalfVector) {
