@@ -45,6 +45,7 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.cull.mode = static_cast<raster::CullFace>(s.polygon.cull_face_mode);
   d.cull.front_face = static_cast<raster::FrontFace>(s.polygon.front_face);
   d.polygon_offset = s.polygon.offset;
+  d.from_display_list = context.lists.call_depth > 0;
   d.point_size = s.point.size;
   d.line_width = s.line.width;
   d.line_stipple = {s.line.stipple, s.line.stipple_factor, s.line.stipple_pattern};

@@ -7,14 +7,25 @@ uint8_t flag_bit(const ClipSpaceVertex& v, int bit) {
   return v.edge_flag ? static_cast<uint8_t>(1u << bit) : uint8_t{0};
 }
 
-void assemble_quads(std::span<const ClipSpaceVertex> v, std::vector<AssembledTriangle>& out) {
+void assemble_quads(std::span<const ClipSpaceVertex> v, QuadSplit split,
+                    std::vector<AssembledTriangle>& out) {
   for (uint32_t i = 0; i + 3 < v.size(); i += 4) {
     const uint32_t last = i + 3;
-    out.push_back(
-        {{i, i + 1, i + 2}, last, static_cast<uint8_t>(flag_bit(v[i], 0) | flag_bit(v[i + 1], 1))});
-    out.push_back({{i, i + 2, i + 3},
-                   last,
-                   static_cast<uint8_t>(flag_bit(v[i + 2], 1) | flag_bit(v[i + 3], 2))});
+    if (split == QuadSplit::kDiagonal02) {
+      out.push_back({{i, i + 1, i + 2},
+                     last,
+                     static_cast<uint8_t>(flag_bit(v[i], 0) | flag_bit(v[i + 1], 1))});
+      out.push_back({{i, i + 2, i + 3},
+                     last,
+                     static_cast<uint8_t>(flag_bit(v[i + 2], 1) | flag_bit(v[i + 3], 2))});
+    } else {
+      out.push_back({{i, i + 1, i + 3},
+                     last,
+                     static_cast<uint8_t>(flag_bit(v[i], 0) | flag_bit(v[i + 3], 2))});
+      out.push_back({{i + 1, i + 2, i + 3},
+                     last,
+                     static_cast<uint8_t>(flag_bit(v[i + 1], 0) | flag_bit(v[i + 2], 1))});
+    }
   }
 }
 
@@ -41,7 +52,7 @@ bool is_line_primitive(Primitive primitive) {
 }
 
 void assemble_triangles(Primitive primitive, std::span<const ClipSpaceVertex> v,
-                        std::vector<AssembledTriangle>& out) {
+                        std::vector<AssembledTriangle>& out, QuadSplit quad_split) {
   const auto n = static_cast<uint32_t>(v.size());
   switch (primitive) {
     case Primitive::kTriangles:
@@ -63,7 +74,7 @@ void assemble_triangles(Primitive primitive, std::span<const ClipSpaceVertex> v,
       for (uint32_t i = 0; i + 2 < n; ++i) out.push_back({{0, i + 1, i + 2}, i + 2, 0b111});
       break;
     case Primitive::kQuads:
-      assemble_quads(v, out);
+      assemble_quads(v, quad_split, out);
       break;
     case Primitive::kQuadStrip:
       for (uint32_t i = 0; i + 3 < n; i += 2) {

@@ -13,7 +13,9 @@
 //   triangles  (3i, 3i+1, 3i+2)
 //   strip      (i, i+1, i+2), odd i as (i+1, i, i+2) to keep one winding
 //   fan        (0, i+1, i+2)
-//   quads      (4i, 4i+1, 4i+2) and (4i, 4i+2, 4i+3): diagonal 4i–4i+2
+//   quads      (4i, 4i+1, 4i+2) and (4i, 4i+2, 4i+3): diagonal 4i–4i+2, or
+//              (4i, 4i+1, 4i+3) and (4i+1, 4i+2, 4i+3): diagonal 4i+1–4i+3
+//              (QuadSplit below says when llvmpipe uses which)
 //   quad strip a=2i, b=2i+1, c=2i+3, d=2i+2 as (a, b, c), (a, c, d)
 //   polygon    the fan (0, i+1, i+2)
 // Interior diagonals are never boundary edges; edge flags (glEdgeFlag) mark
@@ -55,9 +57,20 @@ struct AssembledLine {
 bool is_triangle_primitive(Primitive primitive);  // triangles, strips, fans, quads, polygons
 bool is_line_primitive(Primitive primitive);      // lines, strips, loops
 
-// Appends the triangles of `primitive` over vertices [0, edge_flags.size()).
+// The diagonal GL_QUADS are split along. llvmpipe (OSMesa probe, smoothly
+// shaded quads) draws a quad along 0–2 when the draw goes straight to its
+// rasterizer, and along 1–3 when the draw goes through Mesa's draw pipeline
+// (draw_pt_decompose: (0,1,3), (1,2,3)): when any vertex of the draw needs
+// clipping (every quad of that draw, inside or not), a polygon mode is not
+// FILL, or polygon stipple is on; and always for quads replayed from a
+// display list (Mesa compiles them into triangles split the same way).
+// Quad strips (diagonal 2i–2i+3) and polygons (fan) are the same in all paths.
+enum class QuadSplit { kDiagonal02, kDiagonal13 };
+
+// Appends the triangles of `primitive` over vertices [0, vertices.size()).
 void assemble_triangles(Primitive primitive, std::span<const ClipSpaceVertex> vertices,
-                        std::vector<AssembledTriangle>& output);
+                        std::vector<AssembledTriangle>& output,
+                        QuadSplit quad_split = QuadSplit::kDiagonal02);
 
 void assemble_lines(Primitive primitive, uint32_t vertex_count, std::vector<AssembledLine>& output);
 

@@ -72,6 +72,7 @@ struct DrawState {
   float line_width = 1.0f;  // glLineWidth
   LineStipple line_stipple;
   PolygonStipple polygon_stipple;
+  bool from_display_list = false;  // the draw replays a display list (assemble.hpp QuadSplit)
 
   // Per-fragment operations (spec §4.1), in order.
   bool scissor_enabled = false;

@@ -314,9 +314,22 @@ void Pipeline::set_batching(bool enabled) {
   impl_->batching = enabled;
 }
 
+// assemble.hpp QuadSplit: which diagonal llvmpipe would split this draw's
+// quads along.
+static QuadSplit quad_split_for(const DrawContext& draw,
+                                std::span<const ClipSpaceVertex> vertices) {
+  if (draw.state.from_display_list || draw.outlines || draw.state.polygon_stipple.enabled)
+    return QuadSplit::kDiagonal13;
+  for (const ClipSpaceVertex& v : vertices)
+    if (raster::clip_outcode(v.position, draw.planes.span()) != 0) return QuadSplit::kDiagonal13;
+  return QuadSplit::kDiagonal02;
+}
+
 void Pipeline::Impl::draw_triangles(const DrawContext& draw, Primitive primitive) {
   triangles.clear();
-  assemble_triangles(primitive, vertices, triangles);
+  const QuadSplit split =
+      primitive == Primitive::kQuads ? quad_split_for(draw, vertices) : QuadSplit::kDiagonal02;
+  assemble_triangles(primitive, vertices, triangles, split);
   for (const AssembledTriangle& triangle : triangles) draw_triangle(draw, triangle);
 }
 

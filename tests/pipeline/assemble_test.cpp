@@ -65,6 +65,25 @@ TEST(AssembleTest, QuadsSplitAlongFirstToThirdDiagonal) {
   EXPECT_EQ(t[1].boundary_edges, 0b110);
 }
 
+TEST(AssembleTest, QuadsSplitAlongSecondToFourthDiagonalWhenAsked) {
+  std::vector<AssembledTriangle> t;
+  const std::vector<ClipSpaceVertex> v =
+      vertices(9, {true, false, true, true, true, true, true, false});
+  assemble_triangles(Primitive::kQuads, v, t, QuadSplit::kDiagonal13);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0].vertices, (Indices{0, 1, 3}));
+  EXPECT_EQ(t[1].vertices, (Indices{1, 2, 3}));
+  EXPECT_EQ(t[2].vertices, (Indices{4, 5, 7}));
+  EXPECT_EQ(t[3].vertices, (Indices{5, 6, 7}));
+  for (const auto& tri : t) EXPECT_EQ(tri.provoking, tri.vertices[2]);
+  // Edges 0→1 (flag of 0) and 3→0 (flag of 3); 1→2 (flag of 1, off) and 2→3.
+  EXPECT_EQ(t[0].boundary_edges, 0b101);
+  EXPECT_EQ(t[1].boundary_edges, 0b010);
+  // Second quad: vertex 7's flag is off, so its edge 7→4 is no boundary.
+  EXPECT_EQ(t[2].boundary_edges, 0b001);
+  EXPECT_EQ(t[3].boundary_edges, 0b011);
+}
+
 TEST(AssembleTest, QuadStripQuadsAndProvokingVertex) {
   const auto t = triangles(Primitive::kQuadStrip, 7);
   ASSERT_EQ(t.size(), 4u);
