@@ -44,15 +44,18 @@ void edge_flag(bool flag) {
   gl::submit([flag](gl::Context& c) { c.state.current.edge_flag = flag; });
 }
 
-// glRect is glBegin(GL_POLYGON) with the four corners counter-clockwise
-// from (x1, y1), then glEnd (§2.10); inside glBegin/glEnd it is an error.
+// glRect is the four corners counter-clockwise from (x1, y1) between
+// glBegin and glEnd (§2.10); inside glBegin/glEnd it is an error. The spec
+// says GL_POLYGON; Mesa begins GL_QUADS (vbo_exec_Rectf), which differs in
+// the diagonal and in the outline's stipple phase (OSMesa probe), and the
+// colours are the same either way (every corner has the current colour).
 template <class T>
 void rect(T x1, T y1, T x2, T y2) {
   const float left = gl::component_to_float(x1), bottom = gl::component_to_float(y1);
   const float right = gl::component_to_float(x2), top = gl::component_to_float(y2);
   gl::submit([=](gl::Context& c) {
     if (gl::reject_inside_begin_end(c)) return;
-    gl::begin_primitive(c, GL_POLYGON);
+    gl::begin_primitive(c, GL_QUADS);
     gl::emit_vertex(c, {left, bottom, 0, 1});
     gl::emit_vertex(c, {right, bottom, 0, 1});
     gl::emit_vertex(c, {right, top, 0, 1});

@@ -17,14 +17,16 @@ void assemble_quads(std::span<const ClipSpaceVertex> v, QuadSplit split,
                      static_cast<uint8_t>(flag_bit(v[i], 0) | flag_bit(v[i + 1], 1))});
       out.push_back({{i, i + 2, i + 3},
                      last,
-                     static_cast<uint8_t>(flag_bit(v[i + 2], 1) | flag_bit(v[i + 3], 2))});
+                     static_cast<uint8_t>(flag_bit(v[i + 2], 1) | flag_bit(v[i + 3], 2)),
+                     false});
     } else {
       out.push_back({{i, i + 1, i + 3},
                      last,
                      static_cast<uint8_t>(flag_bit(v[i], 0) | flag_bit(v[i + 3], 2))});
       out.push_back({{i + 1, i + 2, i + 3},
                      last,
-                     static_cast<uint8_t>(flag_bit(v[i + 1], 0) | flag_bit(v[i + 2], 1))});
+                     static_cast<uint8_t>(flag_bit(v[i + 1], 0) | flag_bit(v[i + 2], 1)),
+                     false});
     }
   }
 }
@@ -36,7 +38,7 @@ void assemble_polygon(std::span<const ClipSpaceVertex> v, std::vector<AssembledT
     uint8_t edges = flag_bit(v[i + 1], 1);
     if (i == 0) edges |= flag_bit(v[0], 0);
     if (i + 3 == n) edges |= flag_bit(v[n - 1], 2);
-    out.push_back({{0, i + 1, i + 2}, 0, edges});
+    out.push_back({{0, i + 1, i + 2}, 0, edges, i == 0});
   }
 }
 

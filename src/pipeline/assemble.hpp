@@ -46,6 +46,10 @@ struct AssembledTriangle {
   // edge of the GL primitive (drawn in polygon mode LINE); in polygon mode
   // POINT, vertex i is drawn when bit i is set.
   uint8_t boundary_edges = 0b111;
+  // The line stipple restarts at this triangle's outline (polygon mode LINE):
+  // false only for the later triangles of one quad or polygon, as Mesa's
+  // draw_pt_decompose sets DRAW_PIPE_RESET_STIPPLE.
+  bool restart_stipple = true;
 };
 
 struct AssembledLine {

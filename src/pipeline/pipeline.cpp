@@ -64,7 +64,8 @@ struct DrawContext {
   const FragmentState& fragment;
   raster::PixelRect clip;
   LineSetupOptions line;
-  bool outlines = false;  // some polygon mode is LINE or POINT: track edge flags
+  bool outlines = false;                 // some polygon mode is LINE or POINT: track edge flags
+  bool outline_in_vertex_order = false;  // GL_POLYGON: see outline_polygon
 };
 
 Vec4 color_of(const ClipSpaceVertex& v) {
@@ -235,7 +236,15 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
         static_cast<float>(std::max(std::abs(z.dx), std::abs(z.dy)) * offset.factor + offset.units);
   }
   std::array<SetupTriangle, 2> quad;
-  for (size_t i = 0; i < polygon.size(); ++i) {
+  // The edge order decides the stipple phase, which continues from edge to
+  // edge and from triangle to triangle of one GL primitive (draw_triangle
+  // resets it). llvmpipe (OSMesa probe of a stippled outline) goes around a
+  // GL_POLYGON in vertex order, 0 → 1, 1 → 2 …; every other primitive's
+  // triangles go through draw_unfilled, which takes edge 2 → 0 first.
+  const size_t n = polygon.size();
+  const size_t first = draw.outline_in_vertex_order ? 0 : n - 1;
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = (first + k) % n;
     if (!boundary[i]) continue;
     WindowVertex from = polygon[i];
     from.z += z_offset;
@@ -243,16 +252,14 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
     if (mode == PolygonMode::kPoint) {
       quads = setup_window_point(from, draw.state.point_size, draw.clip, {}, quad);
     } else {
-      WindowVertex to = polygon[(i + 1) % polygon.size()];
+      WindowVertex to = polygon[(i + 1) % n];
       to.z += z_offset;
-      // The stipple restarts per polygon edge, as in Mesa's draw module.
-      LineStippleCounter counter;
       auto emit = [&](const WindowVertex& p, const WindowVertex& q) {
-        const int n = setup_window_line(p, q, draw.line, draw.clip, {}, quad);
-        add(draw, {quad.data(), static_cast<size_t>(n)});
+        const int count = setup_window_line(p, q, draw.line, draw.clip, {}, quad);
+        add(draw, {quad.data(), static_cast<size_t>(count)});
       };
       if (draw.state.line_stipple.enabled)
-        stipple_segment(draw.state.line_stipple, counter, from, to, emit);
+        stipple_segment(draw.state.line_stipple, stipple, from, to, emit);
       else
         emit(from, to);
     }
@@ -296,10 +303,12 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   }
   const PolygonMode mode =
       facing.front ? draw.state.polygon_mode_front : draw.state.polygon_mode_back;
-  if (mode == PolygonMode::kFill)
+  if (mode == PolygonMode::kFill) {
     fill_polygon(draw, polygon, mode);
-  else
+  } else {
+    if (triangle.restart_stipple) stipple = {};
     outline_polygon(draw, polygon, {boundary.data(), count}, mode);
+  }
 }
 
 Pipeline::Pipeline(int thread_count) : impl_(std::make_unique<Impl>(thread_count)) {}
@@ -367,7 +376,8 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
                    fragment,
                    fragment.clip,
                    line_options,
-                   outlines};
+                   outlines,
+                   primitive == Primitive::kPolygon};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);

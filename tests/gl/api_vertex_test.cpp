@@ -265,11 +265,11 @@ TEST_F(VertexTest, AttributeCommandsAreLegalInsideBeginEnd) {
   ASSERT_EQ(draws.size(), 1u);
 }
 
-TEST_F(VertexTest, RectIsAPolygonOfFourCorners) {
+TEST_F(VertexTest, RectIsAQuadOfFourCornersAsInMesa) {
   glColor3f(0, 0, 1);
   glRectf(1, 2, 3, 4);
   ASSERT_EQ(draws.size(), 1u);
-  EXPECT_EQ(draws[0].primitive, pipeline::Primitive::kPolygon);
+  EXPECT_EQ(draws[0].primitive, pipeline::Primitive::kQuads);
   const auto& v = draws[0].vertices;
   ASSERT_EQ(v.size(), 4u);
   EXPECT_EQ(v[0].position, Vec4(1, 2, 0, 1));

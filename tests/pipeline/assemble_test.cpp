@@ -84,6 +84,21 @@ TEST(AssembleTest, QuadsSplitAlongSecondToFourthDiagonalWhenAsked) {
   EXPECT_EQ(t[3].boundary_edges, 0b011);
 }
 
+TEST(AssembleTest, StippleRestartsOncePerQuadAndPolygon) {
+  const auto quads = triangles(Primitive::kQuads, 8);
+  ASSERT_EQ(quads.size(), 4u);
+  EXPECT_TRUE(quads[0].restart_stipple);
+  EXPECT_FALSE(quads[1].restart_stipple);
+  EXPECT_TRUE(quads[2].restart_stipple);
+  EXPECT_FALSE(quads[3].restart_stipple);
+  const auto polygon = triangles(Primitive::kPolygon, 5);
+  ASSERT_EQ(polygon.size(), 3u);
+  EXPECT_TRUE(polygon[0].restart_stipple);
+  EXPECT_FALSE(polygon[1].restart_stipple);
+  EXPECT_FALSE(polygon[2].restart_stipple);
+  for (const auto& t : triangles(Primitive::kTriangles, 6)) EXPECT_TRUE(t.restart_stipple);
+}
+
 TEST(AssembleTest, QuadStripQuadsAndProvokingVertex) {
   const auto t = triangles(Primitive::kQuadStrip, 7);
   ASSERT_EQ(t.size(), 4u);
