@@ -59,15 +59,17 @@ unsigned char* pixel_address(const ColorTarget& target, int x, int y) {
   return static_cast<unsigned char*>(target.pixels) + offset;
 }
 
-// RGB565 as Mesa's OSMesa stores it: each channel rounded to 8 bits, then
-// truncated to 5 or 6 (Mesa renders into an 8-bit buffer and packs it;
-// round(c·255) >> 3 matched 1001 of 1001 probed values, round(c·31) 787).
-uint16_t pack_565(float r, float g, float b) {
+// RGB565 as Mesa's OSMesa stores it, which differs between two paths: a
+// rendered fragment is rounded to 8 bits per channel and then truncated to
+// 5 or 6 (round(c·255) >> 3 matched 1001 of 1001 probed values), while a
+// clear rounds the clear colour straight to 5 or 6 bits.
+uint16_t pack_565_fragment(float r, float g, float b) {
   return static_cast<uint16_t>(((float_to_unorm(r, 8) >> 3) << 11) |
                                ((float_to_unorm(g, 8) >> 2) << 5) | (float_to_unorm(b, 8) >> 3));
 }
 uint16_t pack_565(Vec4 c) {
-  return pack_565(c.x, c.y, c.z);
+  return static_cast<uint16_t>((float_to_unorm(c.x, 5) << 11) | (float_to_unorm(c.y, 6) << 5) |
+                               float_to_unorm(c.z, 5));
 }
 
 void write_color(const ColorTarget& target, int x, int y, Vec4 c, const std::array<bool, 4>& mask) {
@@ -147,7 +149,7 @@ void store_pixel(unsigned char* p, const SpanColors& c, int i, const std::array<
     for (int k = 0; k < 4; ++k)
       if (kAllChannels || mask[static_cast<size_t>(k)]) std::memcpy(p + 4 * k, &values[k], 4);
   } else if constexpr (kFormat == ColorFormat::kRgb565) {
-    const uint16_t value = pack_565(c.r[i], c.g[i], c.b[i]);
+    const uint16_t value = pack_565_fragment(c.r[i], c.g[i], c.b[i]);
     if constexpr (kAllChannels) {
       std::memcpy(p, &value, 2);
     } else {
