@@ -123,3 +123,6 @@ add_test(NAME conformance.self_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/self_check.cmake)
 set_tests_properties(conformance.self_check PROPERTIES
   ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1" LABELS conformance)
+
+# Known differences from Mesa, expected to fail until fixed.
+include(${CMAKE_CURRENT_SOURCE_DIR}/known_differences.cmake)
