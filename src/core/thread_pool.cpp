@@ -25,7 +25,10 @@ ThreadPool::ThreadPool(int thread_count) {
 ThreadPool::~ThreadPool() {
   for (auto& worker : workers_) worker.request_stop();
   wake_.notify_all();
-  // std::jthread joins on destruction.
+  // Join here, not in the members' destructors: workers_ is declared before
+  // the mutex and condition variables, so it would be destroyed after them
+  // while a worker could still be inside wake_.wait().
+  for (auto& worker : workers_) worker.join();
 }
 
 void ThreadPool::run_items() {

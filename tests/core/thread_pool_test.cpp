@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
@@ -64,6 +65,19 @@ TEST(ThreadPool, DefaultThreadCountReadsEnvironment) {
   EXPECT_GE(default_thread_count(), 1);
   ::unsetenv("CANDELA_THREADS");
   EXPECT_GE(default_thread_count(), 1);
+}
+
+// Workers still waiting for their first job when the pool goes away must be
+// joined before the condition variables they wait on are destroyed (the
+// sanitizer build reports a use-after-free otherwise).
+TEST(ThreadPool, DestroyingRightAfterCreationOrUseIsSafe) {
+  for (int round = 0; round < 2000; ++round) {
+    ThreadPool idle(3);
+    ThreadPool used(3);
+    std::atomic<int> sum{0};
+    used.parallel_for(8, [&](int64_t i) { sum += static_cast<int>(i); });
+    EXPECT_EQ(sum.load(), 28);
+  }
 }
 
 TEST(Progress, CountsFromManyThreads) {
