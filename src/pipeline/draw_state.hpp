@@ -19,7 +19,10 @@ namespace candela::pipeline {
 // do we, so programs written against Mesa find the planes they use.
 inline constexpr int kMaxClipPlanes = 8;
 
-enum class ShadeModel : uint8_t { kFlat, kSmooth };         // glShadeModel
+// glShadeModel. kPhong is Candela's GL_WIN_phong_shading (docs/extensions.md):
+// with lighting on, the normal and eye position are interpolated and lit per
+// fragment (fragment_phong.hpp); with lighting off it is kSmooth.
+enum class ShadeModel : uint8_t { kFlat, kSmooth, kPhong };
 enum class PolygonMode : uint8_t { kPoint, kLine, kFill };  // glPolygonMode
 
 // The ten glBegin modes, with GL's enum values (GL_POINTS = 0 … GL_POLYGON = 9).
@@ -63,6 +66,15 @@ struct ColorMaterial {
   bool ambient = false, diffuse = false, specular = false, emission = false;
   bool front = false, back = false;  // the faces it applies to
 };
+
+// The material with the terms colour material tracks replaced by `color`.
+inline shade::Material with_color_material(const ColorMaterial& cm, shade::Material m, Vec4 color) {
+  if (cm.ambient) m.ambient = color;
+  if (cm.diffuse) m.diffuse = color;
+  if (cm.specular) m.specular = color;
+  if (cm.emission) m.emission = color;
+  return m;
+}
 
 // GL_LIGHTING on: the vertex stage lights every vertex (spec §2.14) with the
 // prepared lights (eye space) and replaces its colour; with two-sided

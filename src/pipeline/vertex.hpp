@@ -26,8 +26,8 @@ struct VertexInput {
 };
 
 // Interpolated attributes, flat for the rasterizer: colour (4), then texture
-// coordinates of each unit (4 each). Later stages (fog, secondary colour,
-// per-fragment lighting) extend the list.
+// coordinates of each unit (4 each). Later stages (fog, secondary colour)
+// extend the list.
 inline constexpr int kVaryingColor = 0;
 inline constexpr int kVaryingTexcoord0 = 4;
 // The back-face colour of two-sided lighting (spec §2.14.1), clipped with
@@ -41,5 +41,20 @@ struct ClipSpaceVertex {
   std::array<float, kVaryingCount> varyings{};
   bool edge_flag = true;
 };
+
+// The varyings of per-fragment (Phong) shading, GL_WIN_phong_shading with
+// GL_LIGHTING: the eye-space position (xyz / w), the eye-space normal (after
+// GL_NORMALIZE / GL_RESCALE_NORMAL) and the current colour (for
+// GL_COLOR_MATERIAL), lit per fragment (fragment_phong.hpp). Only lit Phong
+// draws have them, in an array beside their ClipSpaceVertex array, so every
+// other draw's vertices stay as small as they were (the vertex arrays of
+// small-triangle draws are memory-bound: 40 more bytes per vertex cost ~6 %).
+// Clipping gives them to new vertices by the same interpolation as
+// lerp_vertex (fragment_phong.hpp phong_varyings_at).
+inline constexpr int kPhongEyePosition = 0;
+inline constexpr int kPhongEyeNormal = 3;
+inline constexpr int kPhongColor = 6;
+inline constexpr int kPhongVaryingCount = 10;
+using PhongVertex = std::array<float, kPhongVaryingCount>;
 
 }  // namespace candela::pipeline

@@ -25,14 +25,6 @@ Vec3 eye_normal(const VertexTransform& transform, Vec3 normal) {
   return n;
 }
 
-shade::Material with_color_material(const ColorMaterial& cm, shade::Material m, Vec4 color) {
-  if (cm.ambient) m.ambient = color;
-  if (cm.diffuse) m.diffuse = color;
-  if (cm.specular) m.specular = color;
-  if (cm.emission) m.emission = color;
-  return m;
-}
-
 // The lit colour into the colour varyings. With separate specular the
 // secondary colour is added back here (the colour sum of §3.9, exact while
 // no texture environment runs between them) and NOT clamped: Mesa
@@ -52,9 +44,12 @@ void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit,
 }
 
 // Front colour (and back colour under two-sided lighting) of one vertex,
-// through the one lighting equation of shade/lighting.hpp.
-void light_vertex(const VertexTransform& transform, const VertexInput& input,
-                  ClipSpaceVertex& out) {
+// through the one lighting equation of shade/lighting.hpp. Kept out of line:
+// inlined into transform_vertex, its register needs make the unlit path
+// save and spill registers on every vertex (+25 % instructions there).
+[[gnu::noinline]] void light_vertex(const VertexTransform& transform, const VertexInput& input,
+                                    ClipSpaceVertex& out) {
+  if (!transform.vertex_colors) return;  // Phong shading lights the fragments instead
   const VertexLighting& l = *transform.lighting;
   const shade::PreparedLighting& p = l.prepared;
   const float w = out.eye.w;
@@ -73,7 +68,7 @@ void light_vertex(const VertexTransform& transform, const VertexInput& input,
 
 }  // namespace
 
-VertexTransform make_vertex_transform(const DrawState& state) {
+VertexTransform make_vertex_transform(const DrawState& state, bool phong_fills_only) {
   VertexTransform t{state.modelview, state.projection * state.modelview};
   if (state.lighting.enabled) {
     t.lighting = &state.lighting;
@@ -83,6 +78,8 @@ VertexTransform make_vertex_transform(const DrawState& state) {
     const Vec3 row3 = t.normal_matrix.column(2);
     const float len = length(row3);
     t.rescale = len > 0.0f ? 1.0f / len : 1.0f;
+    t.phong = state.shade_model == ShadeModel::kPhong;
+    t.vertex_colors = !(t.phong && phong_fills_only);
   }
   return t;
 }
@@ -108,6 +105,29 @@ void run_vertex_stage(const VertexTransform& transform, std::span<const VertexIn
                       std::vector<ClipSpaceVertex>& output) {
   output.resize(vertices.size());
   for (size_t i = 0; i < vertices.size(); ++i) output[i] = transform_vertex(transform, vertices[i]);
+}
+
+// What the fragment stage lights (fragment_phong.hpp). The colour is the
+// current one, unclamped, as colour material reads it.
+PhongVertex phong_vertex(const VertexTransform& transform, const VertexInput& input) {
+  const Vec4 eye = transform.modelview * input.position;
+  const float inverse_w = eye.w != 0.0f && eye.w != 1.0f ? 1.0f / eye.w : 1.0f;
+  const Vec3 n = eye_normal(transform, input.normal);
+  PhongVertex v;
+  v[kPhongEyePosition] = eye.x * inverse_w;
+  v[kPhongEyePosition + 1] = eye.y * inverse_w;
+  v[kPhongEyePosition + 2] = eye.z * inverse_w;
+  v[kPhongEyeNormal] = n.x;
+  v[kPhongEyeNormal + 1] = n.y;
+  v[kPhongEyeNormal + 2] = n.z;
+  for (int c = 0; c < 4; ++c) v[static_cast<size_t>(kPhongColor + c)] = input.color[c];
+  return v;
+}
+
+void run_phong_vertex_stage(const VertexTransform& transform, std::span<const VertexInput> vertices,
+                            std::vector<PhongVertex>& output) {
+  output.resize(vertices.size());
+  for (size_t i = 0; i < vertices.size(); ++i) output[i] = phong_vertex(transform, vertices[i]);
 }
 
 }  // namespace candela::pipeline

@@ -11,6 +11,11 @@
 // vertex (shade/lighting.hpp, the one lighting equation; spec §2.14) — front,
 // and back in kVaryingBackColor under two-sided lighting — instead of the
 // current colour (which colour material substitutes for material terms).
+// Under Phong shading (ShadeModel::kPhong with GL_LIGHTING) each vertex also
+// gets a PhongVertex (vertex.hpp: eye position, eye normal, current colour)
+// for per-fragment lighting, from run_phong_vertex_stage; its lit colours are
+// then computed only when lines, points or polygon outlines of the draw need
+// them (they are Gouraud-shaded, docs/extensions.md).
 //
 // Source: OpenGL 2.1 spec §2.11 (coordinate transformations). Like Mesa's
 // fixed-function vertex program, clip coordinates come from the combined
@@ -37,9 +42,15 @@ struct VertexTransform {
   const VertexLighting* lighting = nullptr;
   Mat3 normal_matrix = Mat3::identity();
   float rescale = 1.0f;
+  // Phong shading (GL_LIGHTING and ShadeModel::kPhong); `vertex_colors`
+  // false skips the per-vertex lighting (a draw of filled polygons only).
+  bool phong = false;
+  bool vertex_colors = true;
 };
 
-VertexTransform make_vertex_transform(const DrawState& state);
+// `phong_fills_only`: the draw rasterizes filled polygons only (no lines,
+// points or outlines), so Phong shading needs no per-vertex colours.
+VertexTransform make_vertex_transform(const DrawState& state, bool phong_fills_only = false);
 
 ClipSpaceVertex transform_vertex(const VertexTransform& transform, const VertexInput& input);
 
@@ -47,5 +58,11 @@ ClipSpaceVertex transform_vertex(const VertexTransform& transform, const VertexI
 // reused from draw to draw).
 void run_vertex_stage(const VertexTransform& transform, std::span<const VertexInput> vertices,
                       std::vector<ClipSpaceVertex>& output);
+
+// Phong shading: the per-fragment lighting varyings of one vertex, and of
+// every vertex of a draw (output[i] for vertices[i]; `transform.phong`).
+PhongVertex phong_vertex(const VertexTransform& transform, const VertexInput& input);
+void run_phong_vertex_stage(const VertexTransform& transform, std::span<const VertexInput> vertices,
+                            std::vector<PhongVertex>& output);
 
 }  // namespace candela::pipeline
