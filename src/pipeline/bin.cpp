@@ -14,6 +14,16 @@ uint32_t Scene::add_state(const FragmentState& state) {
   return static_cast<uint32_t>(states_.size() - 1);
 }
 
+uint32_t Scene::add_phong_lighting(const PhongLighting& lighting) {
+  phong_lightings_.push_back(lighting);
+  return static_cast<uint32_t>(phong_lightings_.size() - 1);
+}
+
+uint32_t Scene::add_phong_triangle(const PhongTriangle& triangle) {
+  phong_triangles_.push_back(triangle);
+  return static_cast<uint32_t>(phong_triangles_.size() - 1);
+}
+
 void Scene::add_triangle(const SetupTriangle& triangle) {
   const auto index = static_cast<uint32_t>(triangles_.size());
   triangles_.push_back(triangle);
@@ -38,6 +48,8 @@ void Scene::clear() {
   occupied_.clear();
   triangles_.clear();
   states_.clear();
+  phong_triangles_.clear();
+  phong_lightings_.clear();
 }
 
 }  // namespace candela::pipeline

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pipeline/fragment.hpp"
+#include "pipeline/fragment_phong.hpp"
 #include "pipeline/setup.hpp"
 #include "raster/triangle_traverse.hpp"
 
@@ -26,6 +27,10 @@ class Scene {
   void reset(int width, int height);
   uint32_t add_state(const FragmentState& state);
   void add_triangle(const SetupTriangle& triangle);
+  // Phong shading: the draw's lighting (once per draw) and a triangle's planes,
+  // kept beside the triangles so that the others stay small.
+  uint32_t add_phong_lighting(const PhongLighting& lighting);
+  uint32_t add_phong_triangle(const PhongTriangle& triangle);
   void clear();
 
   bool empty() const { return triangles_.empty(); }
@@ -38,6 +43,8 @@ class Scene {
   const std::vector<int>& occupied_tiles() const { return occupied_; }
   const SetupTriangle& triangle(uint32_t index) const { return triangles_[index]; }
   const FragmentState& state(uint32_t index) const { return states_[index]; }
+  const PhongTriangle& phong_triangle(uint32_t index) const { return phong_triangles_[index]; }
+  const PhongLighting& phong_lighting(uint32_t index) const { return phong_lightings_[index]; }
 
  private:
   int tiles_x_ = 0, tiles_y_ = 0;
@@ -45,6 +52,8 @@ class Scene {
   std::vector<int> occupied_;  // tiles with a non-empty bin, in first-use order
   std::vector<SetupTriangle> triangles_;
   std::vector<FragmentState> states_;
+  std::vector<PhongTriangle> phong_triangles_;
+  std::vector<PhongLighting> phong_lightings_;
 };
 
 }  // namespace candela::pipeline

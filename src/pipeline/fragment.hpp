@@ -20,7 +20,10 @@
 //   [blending §4.1.8, dithering §4.1.9, logic op §4.1.10 — later issue]
 //   5. colour mask and the write in the target's format (framebuffer.hpp).
 // One span function is chosen per draw from {flat, smooth} × {no depth
-// test, each of the 8 depth functions}: no per-pixel state branches.
+// test, each of the 8 depth functions}: no per-pixel state branches. Lit
+// draws under Phong shading (GL_PHONG_WIN) also get a per-fragment lighting
+// span function (fragment_phong.hpp) for their filled triangles, which the
+// rasterizer calls for triangles that carry Phong planes.
 #pragma once
 
 #include <array>
@@ -33,9 +36,14 @@
 namespace candela::pipeline {
 
 struct FragmentState;
+struct PhongTriangle;
+struct PhongLighting;
 
 using SpanFunction = void (*)(const SetupTriangle& triangle, const FragmentState& state,
                               Framebuffer& framebuffer, int y, int x0, int x1);
+using PhongSpanFunction = void (*)(const SetupTriangle& triangle, const PhongTriangle& phong,
+                                   const PhongLighting& lighting, const FragmentState& state,
+                                   Framebuffer& framebuffer, int y, int x0, int x1);
 
 struct FragmentState {
   raster::PixelRect clip;  // framebuffer ∩ scissor
@@ -48,6 +56,7 @@ struct FragmentState {
   std::array<bool, 4> color_mask{true, true, true, true};
   ColorSpanWriter write_color = nullptr;
   SpanFunction triangle_span = nullptr;
+  PhongSpanFunction phong_span = nullptr;  // lit draws under GL_PHONG_WIN only
 };
 
 FragmentState make_fragment_state(const DrawState& state, const Framebuffer& framebuffer);

@@ -12,6 +12,7 @@
 #include "pipeline/clip.hpp"
 #include "pipeline/cull.hpp"
 #include "pipeline/fragment.hpp"
+#include "pipeline/fragment_phong.hpp"
 #include "pipeline/raster.hpp"
 #include "pipeline/setup.hpp"
 #include "pipeline/setup_line.hpp"
@@ -66,6 +67,7 @@ struct DrawContext {
   LineSetupOptions line;
   bool outlines = false;                 // some polygon mode is LINE or POINT: track edge flags
   bool outline_in_vertex_order = false;  // GL_POLYGON: see outline_polygon
+  bool phong = false;                    // filled polygons are lit per fragment
 };
 
 Vec4 color_of(const ClipSpaceVertex& v, int first = kVaryingColor) {
@@ -134,6 +136,7 @@ struct Pipeline::Impl {
 
   void flush() {
     state_in_scene = kNoState;
+    phong_lighting_in_scene = kNoState;
     if (scene.empty()) return;
     // A framebuffer that changed under a queued scene (which the contract
     // forbids) is not drawn into: its memory may be gone.
@@ -144,7 +147,7 @@ struct Pipeline::Impl {
 
   void draw_triangle(const DrawContext& draw, const AssembledTriangle& triangle);
   void fill_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
-                    PolygonMode mode);
+                    PolygonMode mode, const PhongVertex* phong, bool back_material);
   void outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
                        std::span<const bool> boundary, PolygonMode mode);
   void draw_line(const DrawContext& draw, const ClipSpaceVertex& a, const ClipSpaceVertex& b,
@@ -152,6 +155,15 @@ struct Pipeline::Impl {
   void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
 
   void draw_triangles(const DrawContext& draw, Primitive primitive);
+
+  // Phong shading: the varyings of a vertex clipping made from `triangle`.
+  PhongVertex clipped_phong_vertex(const ClipSpaceVertex& v, const AssembledTriangle& triangle) {
+    const std::array<uint32_t, 3>& index = triangle.vertices;
+    return phong_varyings_at(
+        v.position,
+        {vertices[index[0]].position, vertices[index[1]].position, vertices[index[2]].position},
+        {&phong_vertices[index[0]], &phong_vertices[index[1]], &phong_vertices[index[2]]});
+  }
   void draw_lines(const DrawContext& draw, Primitive primitive);
 
   // Queues set-up triangles with the draw's fragment state, which enters the
@@ -166,27 +178,50 @@ struct Pipeline::Impl {
     }
   }
 
+  // The same for a triangle lit per fragment, with its planes; the draw's
+  // lighting enters the scene with its first such triangle.
+  void add_phong(const DrawContext& draw, SetupTriangle setup, PhongTriangle phong) {
+    if (scene.triangle_count() >= kSceneTriangleLimit) flush();
+    if (state_in_scene == kNoState) state_in_scene = scene.add_state(draw.fragment);
+    if (phong_lighting_in_scene == kNoState)
+      phong_lighting_in_scene = scene.add_phong_lighting(phong_lighting);
+    phong.lighting = phong_lighting_in_scene;
+    setup.state = state_in_scene;
+    setup.phong = scene.add_phong_triangle(phong);
+    scene.add_triangle(setup);
+  }
+
   static constexpr uint32_t kNoState = ~uint32_t{0};
   ThreadPool pool;
   Scene scene;
-  uint32_t state_in_scene = kNoState;  // the current draw's state in the scene
+  uint32_t state_in_scene = kNoState;           // the current draw's state in the scene
+  uint32_t phong_lighting_in_scene = kNoState;  // and its Phong lighting
+  PhongLighting phong_lighting;                 // the current draw's, when Phong
   LineStippleCounter stipple;
   Framebuffer* target = nullptr;
   FramebufferLayout target_layout;
   bool batching = true;
   std::vector<ClipSpaceVertex> vertices;
+  std::vector<PhongVertex> phong_vertices;  // Phong draws: vertices[i]'s varyings
   std::vector<AssembledTriangle> triangles;
   std::vector<AssembledLine> lines;
 };
 
+// `phong` (null unless draw.phong): the Phong varyings of each polygon vertex.
 void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
-                                  PolygonMode mode) {
+                                  PolygonMode mode, const PhongVertex* phong, bool back_material) {
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   for (size_t k = 1; k + 1 < polygon.size(); ++k) {
     std::optional<SetupTriangle> setup =
         setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset,
                               draw.state.shade_model == ShadeModel::kFlat);
-    if (setup) add(draw, {&*setup, 1});
+    if (!setup) continue;
+    if (phong)
+      add_phong(draw, *setup,
+                setup_phong_triangle({&polygon[0], &polygon[k], &polygon[k + 1]},
+                                     {&phong[0], &phong[k], &phong[k + 1]}, back_material));
+    else
+      add(draw, {&*setup, 1});
   }
 }
 
@@ -280,6 +315,8 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   // Two-sided lighting: each vertex's back colour, selected after facing.
   const bool two_sided = two_sided_lighting(draw.state);
   std::array<Vec4, ClippedPolygon::kCapacity> back{};
+  // Phong shading: each vertex's per-fragment lighting varyings.
+  std::array<PhongVertex, ClippedPolygon::kCapacity> phong;
   size_t count = 0;
   if (triangle_inside(a, b, c, draw.planes)) {
     window[0] = to_window(draw.window, a);
@@ -289,6 +326,11 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       back[0] = color_of(a, kVaryingBackColor);
       back[1] = color_of(b, kVaryingBackColor);
       back[2] = color_of(c, kVaryingBackColor);
+    }
+    if (draw.phong) {
+      phong[0] = phong_vertices[triangle.vertices[0]];
+      phong[1] = phong_vertices[triangle.vertices[1]];
+      phong[2] = phong_vertices[triangle.vertices[2]];
     }
     for (size_t i = 0; i < 3; ++i) boundary[i] = (triangle.boundary_edges >> i) & 1u;
     count = 3;
@@ -300,6 +342,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
     for (const ClipSpaceVertex& v : clipped.vertices()) {
       boundary[count] = v.edge_flag;
       back[count] = color_of(v, kVaryingBackColor);
+      if (draw.phong) phong[count] = clipped_phong_vertex(v, triangle);
       window[count++] = to_window(draw.window, v);
     }
   } else {
@@ -307,6 +350,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
     if (!clip_triangle(a, b, c, draw.planes, clipped)) return;
     for (const ClipSpaceVertex& v : clipped.vertices()) {
       back[count] = color_of(v, kVaryingBackColor);
+      if (draw.phong) phong[count] = clipped_phong_vertex(v, triangle);
       window[count++] = to_window(draw.window, v);
     }
   }
@@ -326,7 +370,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const PolygonMode mode =
       facing.front ? draw.state.polygon_mode_front : draw.state.polygon_mode_back;
   if (mode == PolygonMode::kFill) {
-    fill_polygon(draw, polygon, mode);
+    fill_polygon(draw, polygon, mode, draw.phong ? phong.data() : nullptr, use_back);
   } else {
     if (triangle.restart_stipple) stipple = {};
     outline_polygon(draw, polygon, {boundary.data(), count}, mode);
@@ -385,12 +429,18 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
   impl.bind(framebuffer);
   const FragmentState fragment = make_fragment_state(state, framebuffer);
   if (fragment.clip.empty()) return;
-  run_vertex_stage(make_vertex_transform(state), vertices, impl.vertices);
+  const bool outlines = state.polygon_mode_front != PolygonMode::kFill ||
+                        state.polygon_mode_back != PolygonMode::kFill;
+  const bool triangles = is_triangle_primitive(primitive);
+  const VertexTransform transform = make_vertex_transform(state, triangles && !outlines);
+  run_vertex_stage(transform, vertices, impl.vertices);
+  if (transform.phong && triangles) {
+    run_phong_vertex_stage(transform, vertices, impl.phong_vertices);
+    impl.phong_lighting = make_phong_lighting(state.lighting);
+  }
 
   const LineSetupOptions line_options{state.line_width, state.shade_model == ShadeModel::kFlat,
                                       kLineSpaceYDown, framebuffer.height()};
-  const bool outlines = state.polygon_mode_front != PolygonMode::kFill ||
-                        state.polygon_mode_back != PolygonMode::kFill;
   DrawContext draw{state,
                    make_window_transform(state.viewport),
                    make_clip_planes(state),
@@ -399,13 +449,15 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
                    fragment.clip,
                    line_options,
                    outlines,
-                   primitive == Primitive::kPolygon};
+                   primitive == Primitive::kPolygon,
+                   transform.phong && triangles};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);
 
   impl.state_in_scene = Impl::kNoState;  // the state enters with the first triangle
-  if (is_triangle_primitive(primitive)) {
+  impl.phong_lighting_in_scene = Impl::kNoState;
+  if (triangles) {
     impl.draw_triangles(draw, primitive);
   } else if (primitive == Primitive::kPoints) {
     for (const ClipSpaceVertex& v : impl.vertices) impl.draw_point(draw, v, 0.0f);

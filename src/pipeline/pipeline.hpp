@@ -2,7 +2,8 @@
 // assemble ► clip ► cull ► setup ► bin ► raster ► fragment ► framebuffer).
 // The stages, one file each, in order: vertex_stage.hpp, assemble.hpp,
 // clip.hpp, cull.hpp, setup.hpp (with setup_line.hpp: lines and points as
-// triangles), bin.hpp, raster.hpp, fragment.hpp, framebuffer.hpp;
+// triangles), bin.hpp, raster.hpp, fragment.hpp (with fragment_depth.hpp
+// and fragment_phong.hpp: per-fragment Phong shading), framebuffer.hpp;
 // pipeline.cpp runs them. Points, lines and polygons in polygon mode
 // POINT / LINE all end as set-up triangles, so there is one rasterizer.
 //

@@ -1,12 +1,31 @@
 #include "pipeline/raster.hpp"
 
 namespace candela::pipeline {
+namespace {
+
+// A triangle lit per fragment (fragment_phong.hpp). Out of line, so that the
+// loop of rasterize_tile compiles as it does without Phong shading.
+[[gnu::noinline]] void rasterize_phong_triangle(const Scene& scene, const SetupTriangle& triangle,
+                                                const FragmentState& state, raster::TileCoord tile,
+                                                Framebuffer& framebuffer) {
+  const PhongTriangle& phong = scene.phong_triangle(triangle.phong);
+  const PhongLighting& lighting = scene.phong_lighting(phong.lighting);
+  raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
+    state.phong_span(triangle, phong, lighting, state, framebuffer, y, x0, x1);
+  });
+}
+
+}  // namespace
 
 void rasterize_tile(const Scene& scene, int tile_index, Framebuffer& framebuffer) {
   const raster::TileCoord tile{tile_index % scene.tiles_x(), tile_index / scene.tiles_x()};
   for (uint32_t index : scene.bin(tile_index)) {
     const SetupTriangle& triangle = scene.triangle(index);
     const FragmentState& state = scene.state(triangle.state);
+    if (triangle.phong != kNoPhong) [[unlikely]] {
+      rasterize_phong_triangle(scene, triangle, state, tile, framebuffer);
+      continue;
+    }
     raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
       state.triangle_span(triangle, state, framebuffer, y, x0, x1);
     });

@@ -60,6 +60,8 @@ struct Plane {
   }
 };
 
+inline constexpr uint32_t kNoPhong = ~uint32_t{0};
+
 // What the rasterizer and the fragment stage need of one triangle: coverage
 // (edges) and the interpolants. Lines and points are set up as triangles too
 // (setup_line.hpp, setup_point.hpp), with their own interpolants, as in
@@ -73,6 +75,9 @@ struct SetupTriangle {
   Plane inverse_w;
   std::array<Plane, 4> color_over_w;
   uint32_t state = 0;  // the draw's FragmentState in the scene
+  // Phong shading: the triangle's PhongTriangle in the scene (per-fragment
+  // lighting, fragment_phong.hpp), or kNoPhong for every other triangle.
+  uint32_t phong = kNoPhong;
   // A filled polygon's (§3.5.2: the polygon stipple masks polygons only, not
   // the lines and points of polygon mode LINE / POINT or of line primitives).
   bool filled_polygon = false;
