@@ -141,7 +141,8 @@ const GLubyte* glGetString(GLenum name) {
         result = as_gl_string("1.5 Candela " CANDELA_VERSION_STRING);
         break;
       case GL_EXTENSIONS:
-        result = as_gl_string("");  // only what is implemented: nothing beyond GL 1.5 yet
+        // Only what is implemented (docs/extensions.md).
+        result = as_gl_string("GL_WIN_phong_shading");
         break;
       default:
         record_error(c, GL_INVALID_ENUM);

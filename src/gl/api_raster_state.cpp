@@ -13,7 +13,9 @@ using StipplePattern = std::array<uint32_t, 32>;
 
 void shade_model(Context& c, GLenum mode) {
   if (reject_inside_begin_end(c)) return;
-  if (mode != GL_FLAT && mode != GL_SMOOTH) return record_error(c, GL_INVALID_ENUM);
+  // GL_PHONG_WIN: GL_WIN_phong_shading, per-fragment lighting (docs/extensions.md).
+  if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_WIN)
+    return record_error(c, GL_INVALID_ENUM);
   c.state.lighting.shade_model = mode;
 }
 
@@ -94,6 +96,9 @@ void hint(Context& c, GLenum target, GLenum mode) {
       break;
     case GL_TEXTURE_COMPRESSION_HINT:
       h.texture_compression = mode;
+      break;
+    case GL_PHONG_HINT_WIN:  // accepted and queryable; every mode lights per fragment
+      h.phong = mode;
       break;
     default:
       record_error(c, GL_INVALID_ENUM);

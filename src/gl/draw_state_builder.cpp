@@ -63,8 +63,9 @@ pipeline::DrawState make_draw_state(const Context& context) {
 
   d.viewport = {s.viewport.x,      s.viewport.y,          s.viewport.width,
                 s.viewport.height, s.viewport.depth_near, s.viewport.depth_far};
-  d.shade_model = s.lighting.shade_model == GL_FLAT ? pipeline::ShadeModel::kFlat
-                                                    : pipeline::ShadeModel::kSmooth;
+  d.shade_model = s.lighting.shade_model == GL_FLAT        ? pipeline::ShadeModel::kFlat
+                  : s.lighting.shade_model == GL_PHONG_WIN ? pipeline::ShadeModel::kPhong
+                                                           : pipeline::ShadeModel::kSmooth;
   d.polygon_mode_front = to_polygon_mode(s.polygon.mode_front);
   d.polygon_mode_back = to_polygon_mode(s.polygon.mode_back);
   d.cull.enabled = s.polygon.cull_face;

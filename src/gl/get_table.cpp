@@ -205,6 +205,7 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_GENERATE_MIPMAP_HINT, K::kInteger, 1, v[0] = c.state.hints.generate_mipmap),
       CANDELA_GET(GL_TEXTURE_COMPRESSION_HINT, K::kInteger, 1,
                   v[0] = c.state.hints.texture_compression),
+      CANDELA_GET(GL_PHONG_HINT_WIN, K::kInteger, 1, v[0] = c.state.hints.phong),
 
       // Implementation limits (tables 6.31–6.34).
       CANDELA_CONSTANT(GL_MAX_LIGHTS, K::kInteger, kMaxLights),

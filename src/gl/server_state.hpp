@@ -179,6 +179,7 @@ struct HintState {
   GLenum fog = GL_DONT_CARE;
   GLenum generate_mipmap = GL_DONT_CARE;
   GLenum texture_compression = GL_DONT_CARE;
+  GLenum phong = GL_DONT_CARE;  // GL_PHONG_HINT_WIN (GL_WIN_phong_shading)
 };
 
 // GL_PIXEL_MODE_BIT (read buffer) and the client pixel-store state.

@@ -235,7 +235,7 @@ TEST_F(GetTest, PointersAndStrings) {
   };
   EXPECT_EQ(str(GL_VENDOR), "Candela");
   EXPECT_EQ(str(GL_VERSION).rfind("1.5 Candela ", 0), 0u) << str(GL_VERSION);
-  EXPECT_EQ(str(GL_EXTENSIONS), "");
+  EXPECT_EQ(str(GL_EXTENSIONS), "GL_WIN_phong_shading");
   EXPECT_NE(str(GL_RENDERER), "(null)");
   EXPECT_EQ(str(0x1234), "(null)");
   EXPECT_EQ(error(), GL_INVALID_ENUM);
