@@ -102,6 +102,42 @@ void triangle_args(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_Triangles)->Apply(triangle_args);
 
+// Lit triangles, Gouraud (lighting per vertex) against Phong (GL_PHONG_WIN:
+// lighting per fragment), one positional light with a specular term, one
+// thread. args: triangle size, shading (0 Gouraud, 1 Phong).
+void BM_LitTriangles(benchmark::State& state) {
+  const auto size = static_cast<float>(state.range(0));
+  const int count = size >= 200 ? 8 : 20000;
+  std::vector<VertexInput> vertices = random_triangles(count, size, 3);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> tilt(-0.5f, 0.5f);
+  for (VertexInput& v : vertices) v.normal = normalize(Vec3{tilt(rng), tilt(rng), 1.0f});
+  Target target;
+  Pipeline pipeline(1);
+  DrawState draw_state = window_state();
+  draw_state.shade_model = state.range(1) != 0 ? ShadeModel::kPhong : ShadeModel::kSmooth;
+  shade::LightingParameters lighting;
+  lighting.lights[0].enabled = true;
+  lighting.lights[0].position = {256.0f, 256.0f, 300.0f, 1.0f};
+  lighting.front.specular = {1, 1, 1, 1};
+  lighting.front.shininess = 30;
+  draw_state.lighting.enabled = true;
+  draw_state.lighting.prepared = shade::prepare_lighting(lighting);
+  for (auto _ : state) {
+    pipeline.draw(draw_state, Primitive::kTriangles, vertices, target.framebuffer);
+    pipeline.finish();
+    benchmark::ClobberMemory();
+  }
+  report(state, count, count * size * size * 0.5);
+}
+BENCHMARK(BM_LitTriangles)
+    ->ArgNames({"size", "phong"})
+    ->Args({6, 0})
+    ->Args({6, 1})
+    ->Args({400, 0})
+    ->Args({400, 1})
+    ->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
