@@ -16,6 +16,7 @@ option(CANDELA_WERROR "Treat compiler warnings as errors" ON)
 option(CANDELA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CANDELA_BUILD_TESTS "Build the unit tests" ON)
 option(CANDELA_BUILD_BENCH "Build the benchmarks" ON)
+option(CANDELA_BUILD_EXAMPLES "Build the example programs (examples/, the gallery)" ON)
 
 include(GNUInstallDirs)
 include(cmake/CandelaOptions.cmake)
@@ -26,6 +27,9 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/candela)
+if(CANDELA_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 if(CANDELA_BUILD_TESTS)
   enable_testing()

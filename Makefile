@@ -8,7 +8,7 @@ CMAKE_FLAGS  ?=
 
 CANDELA := $(BUILD_DIR)/apps/candela/candela
 
-.PHONY: all deps configure build demo test test-sanitize bench bench-compare install format tidy clean
+.PHONY: all deps configure build demo gallery test test-sanitize bench bench-compare install format tidy clean
 
 all: build
 
@@ -27,6 +27,18 @@ demo: build
 	@mkdir -p out
 	$(CANDELA) render -o out/demo.png
 	@echo "demo image: $(CURDIR)/out/demo.png"
+
+# The example programs (examples/, listed in examples/CMakeLists.txt) each
+# write one image of the gallery (docs/gallery.md).
+GALLERY_DIR ?= out/gallery
+
+gallery: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target candela_examples
+	@mkdir -p $(GALLERY_DIR)
+	@for program in $$(cat $(BUILD_DIR)/examples/gallery_programs.txt); do \
+	  $(BUILD_DIR)/examples/$$program $(GALLERY_DIR)/$$program.png > /dev/null || exit 1; \
+	  echo "gallery image: $(CURDIR)/$(GALLERY_DIR)/$$program.png"; \
+	done
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

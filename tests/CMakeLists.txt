@@ -25,6 +25,9 @@ if(TARGET gl_tests)
   target_link_libraries(gl_tests PRIVATE candela-gl-objects)
 endif()
 add_subdirectory(apps)
+if(TARGET sphere_shading)
+  add_subdirectory(examples)
+endif()
 add_subdirectory(conformance)
 
 # The installed package works for an outside program. Not in the sanitizer
