@@ -61,7 +61,7 @@ void clear(Context& c, GLbitfield mask) {
   // Mesa keeps the clear colour as given and clamps it for fixed-point
   // buffers only: a float buffer is cleared to (2, −1, …) if asked.
   Vec4 value = c.state.color_buffer.clear_value;
-  if (c.framebuffer.color.format != pipeline::ColorFormat::kRgbaFloat)
+  if (!pipeline::is_float_format(c.framebuffer.color.format))
     value = {clamp_unit(value.x), clamp_unit(value.y), clamp_unit(value.z), clamp_unit(value.w)};
   request.color_value = value;
   request.depth_value = c.state.depth.clear_value;

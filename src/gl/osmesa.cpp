@@ -4,8 +4,7 @@
 // depth buffer, accum to 16; the first MakeCurrent of a context sets the
 // viewport and scissor box to the buffer), except that Candela refuses what
 // it cannot give: colour-index contexts, core profiles, versions above 1.5,
-// formats/types other than the seven layouts of pipeline::ColorFormat, and
-// buffers larger than OSMESA_MAX_WIDTH × OSMESA_MAX_HEIGHT.
+// and buffers larger than OSMESA_MAX_WIDTH × OSMESA_MAX_HEIGHT.
 #include <algorithm>
 #include <cstring>
 #include <optional>
@@ -56,9 +55,17 @@ OSMesaContext create_context(GLenum format, int depth_bits, int stencil_bits, in
   return new osmesa_context(config);
 }
 
-// The pipeline layout of (OSMesa format, GL type), or nothing if unsupported.
+// The pipeline layout of (OSMesa format, GL type), or nothing if
+// unsupported: exactly the pairs Mesa 22.3's Gallium OSMesa accepts
+// (osmesa_choose_format, and an OSMesa probe of the 7 formats × 16 types),
+// except OSMESA_BGR with GL_UNSIGNED_BYTE, which Mesa refuses only for want
+// of a Gallium format and Candela keeps (osmesa.h documents it). As in
+// Mesa, 16-bit and float buffers store R, G, B, A in that order whatever
+// the format (BGRA and ARGB with GL_UNSIGNED_SHORT or GL_FLOAT are RGBA).
 std::optional<pipeline::ColorFormat> color_format(GLenum format, GLenum type) {
   using pipeline::ColorFormat;
+  const bool four_channels =
+      format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB;
   if (type == GL_UNSIGNED_BYTE) {
     switch (format) {
       case OSMESA_RGBA:
@@ -76,16 +83,28 @@ std::optional<pipeline::ColorFormat> color_format(GLenum format, GLenum type) {
     }
   }
   if (type == GL_UNSIGNED_SHORT_5_6_5 && format == OSMESA_RGB_565) return ColorFormat::kRgb565;
-  if (type == GL_FLOAT && format == OSMESA_RGBA) return ColorFormat::kRgbaFloat;
+  if (type == GL_UNSIGNED_SHORT) {
+    if (four_channels) return ColorFormat::kRgba16;
+    if (format == OSMESA_RGB) return ColorFormat::kRgb16;
+  }
+  if (type == GL_FLOAT) {
+    if (four_channels) return ColorFormat::kRgbaFloat;
+    if (format == OSMESA_RGB) return ColorFormat::kRgbFloat;
+  }
   return std::nullopt;
 }
 
+// The type OSMESA_TYPE reports: the one the buffer was bound with.
 GLenum gl_type_of(pipeline::ColorFormat format) {
   switch (format) {
     case pipeline::ColorFormat::kRgb565:
       return GL_UNSIGNED_SHORT_5_6_5;
     case pipeline::ColorFormat::kRgbaFloat:
+    case pipeline::ColorFormat::kRgbFloat:
       return GL_FLOAT;
+    case pipeline::ColorFormat::kRgba16:
+    case pipeline::ColorFormat::kRgb16:
+      return GL_UNSIGNED_SHORT;
     default:
       return GL_UNSIGNED_BYTE;
   }

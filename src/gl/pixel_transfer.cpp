@@ -80,28 +80,66 @@ int component_count(GLenum format) {
   }
 }
 
-// Bits per channel of the buffer's integer layout (0: float, or absent).
-std::array<int, 4> integer_channel_bits(pipeline::ColorFormat format) {
-  if (format == pipeline::ColorFormat::kRgbaFloat) return {0, 0, 0, 0};
-  return pipeline::color_channel_bits(format);
+// Whether Mesa converts this buffer's pixels to `type` through float
+// values (then Candela reads float samples) or from the stored integers
+// (then integer samples, with exact unorm conversions). Found by OSMesa
+// probes of 300 pixels × every type per buffer format: float buffers
+// always; RGB565 except into bytes (GL_UNSIGNED_BYTE and the 8_8_8_8
+// types replicate its bits, every other type gets the float conversion of
+// c / 31); the 8-bit layouts other than RGBA into the 10_10_10_2 types.
+bool reads_through_float(pipeline::ColorFormat format, GLenum type) {
+  using pipeline::ColorFormat;
+  const bool byte_type = type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_INT_8_8_8_8 ||
+                         type == GL_UNSIGNED_INT_8_8_8_8_REV;
+  const bool ten_bit_type =
+      type == GL_UNSIGNED_INT_10_10_10_2 || type == GL_UNSIGNED_INT_2_10_10_10_REV;
+  switch (format) {
+    case ColorFormat::kRgbaFloat:
+    case ColorFormat::kRgbFloat:
+      return true;
+    case ColorFormat::kRgb565:
+      return !byte_type;
+    case ColorFormat::kBgra8:
+    case ColorFormat::kArgb8:
+    case ColorFormat::kRgb8:
+    case ColorFormat::kBgr8:
+      return ten_bit_type;
+    default:
+      return false;
+  }
 }
 
-// One component as read: its value and, from an integer buffer, the
-// stored integer and its width, so that integer types get Mesa's exact
-// unorm → unorm conversion rather than a float round trip.
+// One component as read: its value and, from an integer colour buffer or
+// the depth buffer, the stored integer and its width, so that integer types
+// get Mesa's exact unorm → unorm conversion rather than a float round trip.
 struct Sample {
   float value = 0.0f;
-  int bits = 0;  // 0: a float value only
+  int bits = 0;  // 0: a float value only (a float buffer, luminance)
   uint32_t raw = 0;
+  bool depth = false;
 };
 
-// Float → integer component (spec §2.14.9 / table 2.9 inverted; unsigned
-// types map [0,1] to [0, 2^b − 1], signed types [−1,1] to [−(2^(b−1) − 1),
-// 2^(b−1) − 1]), rounding to nearest as Mesa does.
+// Float → integer component of a depth sample (spec §2.14.9 / table 2.9
+// inverted; signed types map [−1,1] to [−(2^(b−1) − 1), 2^(b−1) − 1]),
+// rounding to nearest.
 double quantise(float value, double max, bool is_signed) {
   double v = std::isnan(value) ? 0.0 : static_cast<double>(value);
   v = std::clamp(v, is_signed ? -1.0 : 0.0, 1.0);
   return std::round(v * max);
+}
+
+// A float colour component in [0, 1] as an m-bit integer, as Mesa packs
+// it: _mesa_float_to_unorm, round to nearest even of v · (2^m − 1) in
+// float, the result cut to m bits (so 1.0 as GL_UNSIGNED_INT is 2^32 and
+// reads 0, as Mesa's does); the packed types (table 3.8) instead add 0.5
+// in float and truncate (OSMesa probe from a float buffer, 300 pixels ×
+// every type: identical).
+uint32_t float_to_integer(float value, int m, bool packed) {
+  const auto max = static_cast<float>((uint64_t{1} << m) - 1);
+  const float scaled = value * max;
+  const auto rounded =
+      packed ? static_cast<int64_t>(scaled + 0.5f) : static_cast<int64_t>(std::nearbyint(scaled));
+  return static_cast<uint32_t>(static_cast<uint64_t>(rounded) & ((uint64_t{1} << m) - 1));
 }
 
 // An n-bit unorm value as an m-bit one, as Mesa's _mesa_unorm_to_unorm:
@@ -118,10 +156,25 @@ uint32_t unorm_to_unorm(uint32_t x, int n, int m) {
   return static_cast<uint32_t>(result & ((uint64_t{1} << m) - 1));
 }
 
-uint32_t to_unsigned(const Sample& s, int m) {
+uint32_t to_unsigned(const Sample& s, int m, bool packed = false) {
   if (s.bits > 0) return unorm_to_unorm(s.raw, s.bits, m);
+  return float_to_integer(s.value, m, packed);
+}
+
+// A component as a signed integer of m bits: a colour's unorm value
+// becomes snorm as Mesa's _mesa_unorm_to_snorm (the m − 1 bit unorm, bits
+// replicated: 0xD9 as GL_INT is 0x6CECECEC); a float colour, already in
+// [0, 1], as _mesa_float_to_snorm (round to nearest even in float).
+// The m-bit two's complement pattern, as an unsigned value (the caller
+// stores its low m bits).
+uint32_t to_signed(const Sample& s, int m) {
+  const auto max = static_cast<uint64_t>((uint64_t{1} << (m - 1)) - 1);
+  if (s.depth)
+    return static_cast<uint32_t>(static_cast<int64_t>(quantise(s.value, double(max), true)));
+  if (s.bits > 0) return unorm_to_unorm(s.raw, s.bits, m - 1);
+  // 1.0 as GL_INT is 2^31 in float, stored as 0x80000000, as Mesa's.
   return static_cast<uint32_t>(
-      quantise(s.value, static_cast<double>((uint64_t{1} << m) - 1), false));
+      static_cast<int64_t>(std::nearbyint(s.value * static_cast<float>(max))));
 }
 
 // The components of `format`, in memory order, from the pixel's RGBA
@@ -167,16 +220,27 @@ int components_of(GLenum format, const std::array<Sample, 4>& c, std::array<Samp
   }
 }
 
-std::array<Sample, 4> read_samples(const pipeline::ColorTarget& target, int x, int y) {
+// A float buffer is read clamped to [0, 1] (NaN as 0), as Mesa's OSMesa
+// does (its visual is not a float one, so GL_FIXED_ONLY read clamping
+// clamps). A channel the buffer lacks reads as 1: the largest integer of
+// an integer buffer (GL_UNSIGNED_INT 0xFFFFFFFF), the float 1.0 of a float
+// one (which GL_UNSIGNED_INT turns into 0, as Mesa).
+std::array<Sample, 4> read_samples(const pipeline::ColorTarget& target, int x, int y,
+                                   bool through_float) {
   Vec4 color = pipeline::read_color(target, x, y);
-  std::array<int, 4> bits = integer_channel_bits(target.format);
+  const std::array<int, 4> bits =
+      through_float ? std::array<int, 4>{0, 0, 0, 0} : pipeline::color_channel_bits(target.format);
   std::array<Sample, 4> samples;
-  for (int i = 0; i < 4; ++i) {
-    Sample& s = samples[static_cast<size_t>(i)];
-    s.value = color[i];
-    s.bits = bits[static_cast<size_t>(i)];
+  for (size_t i = 0; i < 4; ++i) {
+    Sample& s = samples[i];
+    const float value = color[static_cast<int>(i)];
+    s.value = value > 0.0f ? std::min(value, 1.0f) : 0.0f;
+    s.bits = bits[i] > 0 ? bits[i] : bits[0];
     if (s.bits > 0)
-      s.raw = static_cast<uint32_t>(std::lround(color[i] * static_cast<float>((1u << s.bits) - 1)));
+      s.raw =
+          bits[i] > 0
+              ? static_cast<uint32_t>(std::lround(value * static_cast<float>((1u << s.bits) - 1)))
+              : (1u << s.bits) - 1;
   }
   return samples;
 }
@@ -185,6 +249,7 @@ Sample read_depth_sample(const pipeline::DepthTarget& depth, int x, int y) {
   Sample s;
   s.value = pipeline::read_depth(depth, x, y);
   s.bits = depth.bits;
+  s.depth = true;
   s.raw = depth.values[static_cast<size_t>(y) * static_cast<size_t>(depth.width) +
                        static_cast<size_t>(x)];
   return s;
@@ -199,7 +264,7 @@ void store_scalar(unsigned char* p, GLenum type, const Sample& sample, bool swap
       bytes[0] = static_cast<uint8_t>(to_unsigned(sample, 8));
       break;
     case GL_BYTE:
-      bytes[0] = static_cast<uint8_t>(static_cast<int8_t>(quantise(value, 127.0, true)));
+      bytes[0] = static_cast<uint8_t>(to_signed(sample, 8));
       break;
     case GL_UNSIGNED_SHORT: {
       auto v = static_cast<uint16_t>(to_unsigned(sample, 16));
@@ -207,7 +272,7 @@ void store_scalar(unsigned char* p, GLenum type, const Sample& sample, bool swap
       break;
     }
     case GL_SHORT: {
-      auto v = static_cast<int16_t>(quantise(value, 32767.0, true));
+      auto v = static_cast<uint16_t>(to_signed(sample, 16));
       std::memcpy(bytes, &v, 2);
       break;
     }
@@ -217,7 +282,7 @@ void store_scalar(unsigned char* p, GLenum type, const Sample& sample, bool swap
       break;
     }
     case GL_INT: {
-      auto v = static_cast<int32_t>(quantise(value, 2147483647.0, true));
+      uint32_t v = to_signed(sample, 32);
       std::memcpy(bytes, &v, 4);
       break;
     }
@@ -238,7 +303,8 @@ void store_packed(unsigned char* p, const PackedType& packed, const std::array<S
   for (int f = packed.fields - 1; f >= 0; --f) {
     int width = packed.widths[static_cast<size_t>(f)];
     int component = packed.reversed ? packed.fields - 1 - f : f;
-    uint32_t q = to_unsigned(values[static_cast<size_t>(component)], width);
+    // GL_UNSIGNED_INT_8_8_8_8[_REV] are bytes to Mesa: rounded as GL_UNSIGNED_BYTE.
+    uint32_t q = to_unsigned(values[static_cast<size_t>(component)], width, width != 8);
     word |= q << shift;
     shift += width;
   }
@@ -312,6 +378,7 @@ void pack_pixels(const pipeline::Framebuffer& framebuffer, const ReadRequest& r,
   int64_t j_begin = std::max<int64_t>(0, int64_t{bounds.y_begin} - r.y);
   int64_t j_end = std::min<int64_t>(r.height, int64_t{bounds.y_end} - r.y);
   bool swap = modes.swap_bytes;
+  const bool through_float = reads_through_float(framebuffer.color.format, r.type);
   auto* base = static_cast<unsigned char*>(pixels) + layout.first_pixel;
   for (int64_t j = j_begin; j < j_end; ++j) {
     unsigned char* row = base + static_cast<size_t>(j) * layout.row_stride;
@@ -324,7 +391,7 @@ void pack_pixels(const pipeline::Framebuffer& framebuffer, const ReadRequest& r,
       if (r.format == GL_DEPTH_COMPONENT)
         values[0] = read_depth_sample(framebuffer.depth, x, y);
       else
-        n = components_of(r.format, read_samples(framebuffer.color, x, y), values);
+        n = components_of(r.format, read_samples(framebuffer.color, x, y, through_float), values);
       if (packed) {
         store_packed(p, *packed, values, swap);
         continue;

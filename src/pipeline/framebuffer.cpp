@@ -13,7 +13,9 @@
 
 namespace candela::pipeline {
 
-int bytes_per_pixel(ColorFormat format) {
+namespace {
+
+constexpr int pixel_size(ColorFormat format) {
   switch (format) {
     case ColorFormat::kRgba8:
     case ColorFormat::kBgra8:
@@ -26,8 +28,26 @@ int bytes_per_pixel(ColorFormat format) {
       return 2;
     case ColorFormat::kRgbaFloat:
       return 16;
+    case ColorFormat::kRgba16:
+      return 8;
+    case ColorFormat::kRgb16:
+      return 6;
+    case ColorFormat::kRgbFloat:
+      return 12;
   }
   return 4;
+}
+
+constexpr bool stores_alpha(ColorFormat format) {
+  return format == ColorFormat::kRgba8 || format == ColorFormat::kBgra8 ||
+         format == ColorFormat::kArgb8 || format == ColorFormat::kRgbaFloat ||
+         format == ColorFormat::kRgba16;
+}
+
+}  // namespace
+
+int bytes_per_pixel(ColorFormat format) {
+  return pixel_size(format);
 }
 
 std::array<int, 4> color_channel_bits(ColorFormat format) {
@@ -39,6 +59,12 @@ std::array<int, 4> color_channel_bits(ColorFormat format) {
       return {5, 6, 5, 0};
     case ColorFormat::kRgbaFloat:
       return {32, 32, 32, 32};
+    case ColorFormat::kRgbFloat:
+      return {32, 32, 32, 0};
+    case ColorFormat::kRgba16:
+      return {16, 16, 16, 16};
+    case ColorFormat::kRgb16:
+      return {16, 16, 16, 0};
     case ColorFormat::kRgba8:
     case ColorFormat::kBgra8:
     case ColorFormat::kArgb8:
@@ -72,49 +98,6 @@ uint16_t pack_565(Vec4 c) {
                                float_to_unorm(c.z, 5));
 }
 
-void write_color(const ColorTarget& target, int x, int y, Vec4 c, const std::array<bool, 4>& mask) {
-  unsigned char* p = pixel_address(target, x, y);
-  const Rgba8 v{
-      static_cast<uint8_t>(float_to_unorm(c.x, 8)), static_cast<uint8_t>(float_to_unorm(c.y, 8)),
-      static_cast<uint8_t>(float_to_unorm(c.z, 8)), static_cast<uint8_t>(float_to_unorm(c.w, 8))};
-  auto put = [&](int byte, uint8_t value, int channel) {
-    if (mask[static_cast<size_t>(channel)]) p[byte] = value;
-  };
-  switch (target.format) {
-    case ColorFormat::kRgba8:
-      put(0, v.r, 0), put(1, v.g, 1), put(2, v.b, 2), put(3, v.a, 3);
-      break;
-    case ColorFormat::kBgra8:
-      put(0, v.b, 2), put(1, v.g, 1), put(2, v.r, 0), put(3, v.a, 3);
-      break;
-    case ColorFormat::kArgb8:
-      put(0, v.a, 3), put(1, v.r, 0), put(2, v.g, 1), put(3, v.b, 2);
-      break;
-    case ColorFormat::kRgb8:
-      put(0, v.r, 0), put(1, v.g, 1), put(2, v.b, 2);
-      break;
-    case ColorFormat::kBgr8:
-      put(0, v.b, 2), put(1, v.g, 1), put(2, v.r, 0);
-      break;
-    case ColorFormat::kRgb565: {
-      uint16_t old_value;
-      std::memcpy(&old_value, p, 2);
-      uint16_t new_value = pack_565(c);
-      uint16_t keep = static_cast<uint16_t>((mask[0] ? 0 : 0xF800) | (mask[1] ? 0 : 0x07E0) |
-                                            (mask[2] ? 0 : 0x001F));
-      uint16_t merged = static_cast<uint16_t>((old_value & keep) | (new_value & ~keep));
-      std::memcpy(p, &merged, 2);
-      break;
-    }
-    case ColorFormat::kRgbaFloat: {
-      float values[4] = {c.x, c.y, c.z, c.w};
-      for (int i = 0; i < 4; ++i)
-        if (mask[static_cast<size_t>(i)]) std::memcpy(p + 4 * i, &values[i], 4);
-      break;
-    }
-  }
-}
-
 uint32_t depth_max(int bits) {
   return bits >= 32 ? 0xFFFFFFFFu : (1u << bits) - 1u;
 }
@@ -142,12 +125,59 @@ constexpr ByteLayout byte_layout(ColorFormat format) {
   }
 }
 
+// A clear colour (already clamped for fixed-point layouts) as one pixel of
+// the layout, written by a clear of the whole buffer with every stored
+// channel unmasked: llvmpipe's own clear, whose conversion is not the
+// fragments' (float_to_ubyte for 8 bits, 5/6-bit rounding for 565, and
+// (int)(c · 65535 + 0.5) in float for 16 bits: OSMesa probes of 2000
+// random and tie values, all identical; the fragment rounding differed on
+// a third of them).
+void store_clear_value(unsigned char* p, ColorFormat format, Vec4 c) {
+  const float channel[4] = {c.x, c.y, c.z, c.w};
+  switch (format) {
+    case ColorFormat::kRgb565: {
+      const uint16_t value = pack_565(c);
+      std::memcpy(p, &value, 2);
+      return;
+    }
+    case ColorFormat::kRgbaFloat:
+    case ColorFormat::kRgbFloat:
+      std::memcpy(p, channel, static_cast<size_t>(pixel_size(format)));
+      return;
+    case ColorFormat::kRgba16:
+    case ColorFormat::kRgb16:
+      for (int k = 0; k < pixel_size(format) / 2; ++k) {
+        const float clamped = channel[k] > 0.0f ? std::min(channel[k], 1.0f) : 0.0f;  // NaN: 0
+        const auto value = static_cast<uint16_t>(clamped * 65535.0f + 0.5f);
+        std::memcpy(p + 2 * k, &value, 2);
+      }
+      return;
+    default: {
+      const ByteLayout layout = byte_layout(format);
+      const int offset[4] = {layout.r, layout.g, layout.b, layout.a};
+      for (int k = 0; k < 4; ++k)
+        if (offset[k] >= 0)
+          p[offset[k]] = static_cast<unsigned char>(float_to_unorm(channel[k], 8));
+      return;
+    }
+  }
+}
+
 template <ColorFormat kFormat, bool kAllChannels>
 void store_pixel(unsigned char* p, const SpanColors& c, int i, const std::array<bool, 4>& mask) {
-  if constexpr (kFormat == ColorFormat::kRgbaFloat) {
+  constexpr int kChannels = stores_alpha(kFormat) ? 4 : 3;
+  if constexpr (is_float_format(kFormat)) {
     const float values[4] = {c.r[i], c.g[i], c.b[i], c.a[i]};
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < kChannels; ++k)
       if (kAllChannels || mask[static_cast<size_t>(k)]) std::memcpy(p + 4 * k, &values[k], 4);
+  } else if constexpr (kFormat == ColorFormat::kRgba16 || kFormat == ColorFormat::kRgb16) {
+    // The fragments' conversion (float_to_unorm), not the clear's.
+    const float values[4] = {c.r[i], c.g[i], c.b[i], c.a[i]};
+    for (int k = 0; k < kChannels; ++k)
+      if (kAllChannels || mask[static_cast<size_t>(k)]) {
+        const auto value = static_cast<uint16_t>(float_to_unorm(values[k], 16));
+        std::memcpy(p + 2 * k, &value, 2);
+      }
   } else if constexpr (kFormat == ColorFormat::kRgb565) {
     const uint16_t value = pack_565_fragment(c.r[i], c.g[i], c.b[i]);
     if constexpr (kAllChannels) {
@@ -225,10 +255,7 @@ void write_span(const ColorTarget& target, int y, int x0, int count, uint64_t co
     write_span_packed32<kFormat>(row, count, coverage, colors);
     return;
   }
-  constexpr auto size =
-      static_cast<size_t>(kFormat == ColorFormat::kRgbaFloat
-                              ? 16
-                              : (kFormat == ColorFormat::kRgb565 ? 2 : byte_layout(kFormat).size));
+  constexpr auto size = static_cast<size_t>(pixel_size(kFormat));
   while (coverage != 0) {
     const int i = std::countr_zero(coverage);
     coverage &= coverage - 1;
@@ -265,6 +292,12 @@ ColorSpanWriter color_span_writer(ColorFormat format, const std::array<bool, 4>&
       return writer_for<ColorFormat::kRgb565>(mask);
     case ColorFormat::kRgbaFloat:
       return writer_for<ColorFormat::kRgbaFloat>(mask);
+    case ColorFormat::kRgba16:
+      return writer_for<ColorFormat::kRgba16>(mask);
+    case ColorFormat::kRgb16:
+      return writer_for<ColorFormat::kRgb16>(mask);
+    case ColorFormat::kRgbFloat:
+      return writer_for<ColorFormat::kRgbFloat>(mask);
   }
   return write_nothing;
 }
@@ -286,13 +319,24 @@ Vec4 read_color(const ColorTarget& target, int x, int y) {
     case ColorFormat::kRgb565: {
       uint16_t v;
       std::memcpy(&v, p, 2);
-      return {static_cast<float>(v >> 11) / 31.0f, static_cast<float>((v >> 5) & 63) / 63.0f,
-              static_cast<float>(v & 31) / 31.0f, 1.0f};
+      // Times the reciprocal, as Mesa's unpacking (not a division: the
+      // float read back differs in the last bit for some values).
+      constexpr float k5 = 1.0f / 31.0f, k6 = 1.0f / 63.0f;
+      return {static_cast<float>(v >> 11) * k5, static_cast<float>((v >> 5) & 63) * k6,
+              static_cast<float>(v & 31) * k5, 1.0f};
     }
-    case ColorFormat::kRgbaFloat: {
-      float values[4];
-      std::memcpy(values, p, 16);
+    case ColorFormat::kRgbaFloat:
+    case ColorFormat::kRgbFloat: {
+      float values[4] = {0, 0, 0, 1};
+      std::memcpy(values, p, static_cast<size_t>(pixel_size(target.format)));
       return {values[0], values[1], values[2], values[3]};
+    }
+    case ColorFormat::kRgba16:
+    case ColorFormat::kRgb16: {
+      uint16_t values[4] = {0, 0, 0, 65535};
+      std::memcpy(values, p, static_cast<size_t>(pixel_size(target.format)));
+      constexpr float k16 = 1.0f / 65535.0f;
+      return {values[0] * k16, values[1] * k16, values[2] * k16, values[3] * k16};
     }
   }
   return {};
@@ -305,27 +349,59 @@ float read_depth(const DepthTarget& target, int x, int y) {
   return static_cast<float>(static_cast<double>(v) / static_cast<double>(depth_max(target.bits)));
 }
 
+namespace {
+
+// Whether llvmpipe clears with its own clear (the whole buffer, no stored
+// channel masked) or, as Mesa's state tracker does for a scissored or
+// masked clear, by drawing a quad whose fragments convert the colour as
+// any fragment (OSMesa probes: 565 and 16-bit buffers round differently
+// on the two paths; a scissor box covering the buffer counts as whole).
+bool clears_whole_buffer(const ColorTarget& target, const raster::PixelRect& rect,
+                         const std::array<bool, 4>& mask) {
+  const std::array<int, 4> bits = color_channel_bits(target.format);
+  for (size_t k = 0; k < 4; ++k)
+    if (bits[k] > 0 && !mask[k]) return false;
+  return rect.x_begin == 0 && rect.y_begin == 0 && rect.x_end == target.width &&
+         rect.y_end == target.height;
+}
+
+void clear_color_whole(const ColorTarget& target, Vec4 value) {
+  // One pixel converted, then copied along the first row, then that row
+  // copied to the others.
+  store_clear_value(pixel_address(target, 0, 0), target.format, value);
+  const auto size = static_cast<size_t>(bytes_per_pixel(target.format));
+  const auto width = static_cast<size_t>(target.width);
+  unsigned char* first = pixel_address(target, 0, 0);
+  for (size_t i = 1; i < width; ++i) std::memcpy(first + i * size, first, size);
+  for (int y = 1; y < target.height; ++y)
+    std::memcpy(pixel_address(target, 0, y), first, width * size);
+}
+
+// The quad path: the fragment stage's span writer over the rectangle.
+void clear_color_as_fragments(const ColorTarget& target, const raster::PixelRect& rect, Vec4 value,
+                              const std::array<bool, 4>& mask) {
+  const ColorSpanWriter write = color_span_writer(target.format, mask);
+  SpanColors colors;
+  colors.r.fill(value.x), colors.g.fill(value.y), colors.b.fill(value.z), colors.a.fill(value.w);
+  for (int y = rect.y_begin; y < rect.y_end; ++y)
+    for (int x0 = rect.x_begin; x0 < rect.x_end; x0 += kMaxSpanPixels) {
+      const int count = std::min(kMaxSpanPixels, rect.x_end - x0);
+      const uint64_t coverage = count >= 64 ? ~uint64_t{0} : (uint64_t{1} << count) - 1;
+      write(target, y, x0, count, coverage, colors, mask);
+    }
+}
+
+}  // namespace
+
 void clear_framebuffer(Framebuffer& framebuffer, const ClearRequest& request) {
   raster::PixelRect rect = raster::intersect(request.rect, framebuffer.bounds());
   if (rect.empty()) return;
   if (request.color && framebuffer.color.pixels) {
     const ColorTarget& target = framebuffer.color;
-    const std::array<bool, 4>& mask = request.color_mask;
-    if (mask[0] && mask[1] && mask[2] && mask[3]) {
-      // Every channel written: one pixel converted, then copied along the
-      // first row of the rectangle, then that row copied to the others.
-      write_color(target, rect.x_begin, rect.y_begin, request.color_value, mask);
-      const auto size = static_cast<size_t>(bytes_per_pixel(target.format));
-      const auto width = static_cast<size_t>(rect.x_end - rect.x_begin);
-      unsigned char* first = pixel_address(target, rect.x_begin, rect.y_begin);
-      for (size_t i = 1; i < width; ++i) std::memcpy(first + i * size, first, size);
-      for (int y = rect.y_begin + 1; y < rect.y_end; ++y)
-        std::memcpy(pixel_address(target, rect.x_begin, y), first, width * size);
-    } else {
-      for (int y = rect.y_begin; y < rect.y_end; ++y)
-        for (int x = rect.x_begin; x < rect.x_end; ++x)
-          write_color(target, x, y, request.color_value, mask);
-    }
+    if (clears_whole_buffer(target, rect, request.color_mask))
+      clear_color_whole(target, request.color_value);
+    else
+      clear_color_as_fragments(target, rect, request.color_value, request.color_mask);
   }
   DepthTarget& depth = framebuffer.depth;
   if (request.depth && request.depth_mask && depth.bits > 0 && !depth.values.empty()) {

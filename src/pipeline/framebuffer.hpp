@@ -22,15 +22,34 @@
 
 namespace candela::pipeline {
 
-// The colour layouts OSMesa offers (OSMESA_RGBA … OSMESA_RGB_565, with
-// GL_UNSIGNED_BYTE, or RGBA with GL_FLOAT).
-enum class ColorFormat : uint8_t { kRgba8, kBgra8, kArgb8, kRgb8, kBgr8, kRgb565, kRgbaFloat };
+// The colour layouts OSMesa offers: OSMESA_RGBA … OSMESA_RGB_565 with
+// GL_UNSIGNED_BYTE; 16-bit unsigned normalised channels (GL_UNSIGNED_SHORT)
+// and 32-bit float channels (GL_FLOAT), four (R, G, B, A in memory order,
+// whatever the OSMesa format asked, as Mesa's Gallium OSMesa stores them)
+// or three (R, G, B).
+enum class ColorFormat : uint8_t {
+  kRgba8,
+  kBgra8,
+  kArgb8,
+  kRgb8,
+  kBgr8,
+  kRgb565,
+  kRgbaFloat,
+  kRgba16,
+  kRgb16,
+  kRgbFloat,
+};
 
 int bytes_per_pixel(ColorFormat format);
 
 // Bits of each channel (R, G, B, A) a layout stores: 0 for a channel it
 // lacks, 32 for float (what glGet(GL_RED_BITS …) reports).
 std::array<int, 4> color_channel_bits(ColorFormat format);
+
+// Float channels: stored as given (not clamped, not quantised).
+constexpr bool is_float_format(ColorFormat format) {
+  return format == ColorFormat::kRgbaFloat || format == ColorFormat::kRgbFloat;
+}
 
 struct ColorTarget {
   void* pixels = nullptr;  // not owned

@@ -111,7 +111,8 @@ TEST(OsmesaMakeCurrent, ValidatesFormatTypeAndSize) {
   EXPECT_TRUE(OSMesaMakeCurrent(rgba, p, GL_UNSIGNED_BYTE, 4, 4));
   EXPECT_TRUE(OSMesaMakeCurrent(rgba, p, GL_FLOAT, 4, 4));
   EXPECT_FALSE(OSMesaMakeCurrent(rgba, p, GL_UNSIGNED_SHORT_5_6_5, 4, 4));
-  EXPECT_FALSE(OSMesaMakeCurrent(rgba, p, GL_UNSIGNED_SHORT, 4, 4));
+  EXPECT_TRUE(OSMesaMakeCurrent(rgba, p, GL_UNSIGNED_SHORT, 4, 4));
+  EXPECT_FALSE(OSMesaMakeCurrent(rgba, p, GL_UNSIGNED_INT, 4, 4));
   EXPECT_TRUE(OSMesaMakeCurrent(rgb565, p, GL_UNSIGNED_SHORT_5_6_5, 4, 4));
   EXPECT_FALSE(OSMesaMakeCurrent(rgb565, p, GL_UNSIGNED_BYTE, 4, 4));
   EXPECT_TRUE(OSMesaMakeCurrent(bgr, p, GL_UNSIGNED_BYTE, 4, 4));
@@ -128,6 +129,134 @@ TEST(OsmesaMakeCurrent, ValidatesFormatTypeAndSize) {
   OSMesaDestroyContext(rgba);
   OSMesaDestroyContext(rgb565);
   OSMesaDestroyContext(bgr);
+}
+
+// Every OSMesa format × 13 types: accepted exactly where Mesa 22.3 accepts
+// (OSMesa probe), with its channel bits and OSMESA_TYPE; the one deliberate
+// difference is OSMESA_BGR with GL_UNSIGNED_BYTE (Mesa lacks the layout).
+TEST(OsmesaMakeCurrent, AcceptsTheFormatTypePairsMesaAccepts) {
+  const GLenum formats[] = {OSMESA_RGBA, OSMESA_BGRA,    OSMESA_ARGB,       OSMESA_RGB,
+                            OSMESA_BGR,  OSMESA_RGB_565, OSMESA_COLOR_INDEX};
+  const GLenum types[] = {GL_UNSIGNED_BYTE,
+                          GL_BYTE,
+                          GL_UNSIGNED_SHORT,
+                          GL_SHORT,
+                          GL_UNSIGNED_INT,
+                          GL_INT,
+                          GL_FLOAT,
+                          GL_DOUBLE,
+                          GL_UNSIGNED_SHORT_5_6_5,
+                          GL_UNSIGNED_SHORT_5_6_5_REV,
+                          GL_UNSIGNED_INT_8_8_8_8,
+                          GL_UNSIGNED_SHORT_4_4_4_4,
+                          0};
+  std::vector<float> buffer(16 * 16 * 4);
+  for (GLenum format : formats)
+    for (GLenum type : types) {
+      const bool four = format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB;
+      const bool rgb = format == OSMESA_RGB;
+      const bool expected = (type == GL_UNSIGNED_BYTE && (four || rgb || format == OSMESA_BGR)) ||
+                            ((type == GL_UNSIGNED_SHORT || type == GL_FLOAT) && (four || rgb)) ||
+                            (type == GL_UNSIGNED_SHORT_5_6_5 && format == OSMESA_RGB_565);
+      OSMesaContext c = OSMesaCreateContextExt(format, 16, 0, 0, nullptr);
+      if (format == OSMESA_COLOR_INDEX) {
+        EXPECT_EQ(c, nullptr);  // Candela refuses colour index at creation
+        continue;
+      }
+      ASSERT_NE(c, nullptr);
+      const bool bound = OSMesaMakeCurrent(c, buffer.data(), type, 16, 16);
+      EXPECT_EQ(bound, expected) << std::hex << format << " " << type;
+      if (bound) {
+        GLint bits[4] = {-1, -1, -1, -1}, reported_type = -1;
+        glGetIntegerv(GL_RED_BITS, &bits[0]);
+        glGetIntegerv(GL_GREEN_BITS, &bits[1]);
+        glGetIntegerv(GL_BLUE_BITS, &bits[2]);
+        glGetIntegerv(GL_ALPHA_BITS, &bits[3]);
+        OSMesaGetIntegerv(OSMESA_TYPE, &reported_type);
+        const int channel = type == GL_UNSIGNED_SHORT ? 16 : type == GL_FLOAT ? 32 : 8;
+        if (type != GL_UNSIGNED_SHORT_5_6_5) {
+          EXPECT_EQ(bits[0], channel);
+          EXPECT_EQ(bits[2], channel);
+          EXPECT_EQ(bits[3], four ? channel : 0);
+        }
+        EXPECT_EQ(reported_type, static_cast<GLint>(type));
+        GLint w = 0, h = 0, f = 0;
+        void* memory = nullptr;
+        EXPECT_TRUE(OSMesaGetColorBuffer(c, &w, &h, &f, &memory));
+        EXPECT_EQ(f, static_cast<GLint>(format));
+        EXPECT_EQ(memory, buffer.data());
+      }
+      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+      OSMesaDestroyContext(c);
+    }
+}
+
+// BGRA with GL_UNSIGNED_SHORT is R, G, B, A in memory as in Mesa; the
+// whole-buffer clear and the fragments round as llvmpipe's two paths
+// (probed: 0.3 clears to 19661 and draws as 19660), and glReadPixels
+// reads the 16-bit values back as Mesa does.
+TEST(OsmesaMakeCurrent, SixteenBitBufferMatchesMesasValues) {
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_BGRA, 0, 0, 0, nullptr);
+  std::vector<uint16_t> memory(8 * 4 * 4, 0x5A5A);
+  ASSERT_TRUE(OSMesaMakeCurrent(c, memory.data(), GL_UNSIGNED_SHORT, 8, 4));
+  glClearColor(0.1f, 0.2f, 0.3f, 0.4f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glBegin(GL_POINTS);
+  glColor4f(0.3f, 0.6f, 0.9f, 0.7f);
+  glVertex2f(-1 + 0.25f * 3 + 0.125f, -1 + 0.25f);  // pixel (3, 0)
+  glEnd();
+  glFinish();
+  const uint16_t* cleared = &memory[4 * (1 * 8 + 5)];
+  EXPECT_EQ(std::vector<uint16_t>(cleared, cleared + 4),
+            (std::vector<uint16_t>{6554, 13107, 19661, 26214}));
+  const uint16_t* drawn = &memory[4 * 3];
+  EXPECT_EQ(std::vector<uint16_t>(drawn, drawn + 4),
+            (std::vector<uint16_t>{19660, 39321, 58982, 45874}));
+  float f[4];
+  glReadPixels(3, 1, 1, 1, GL_RGBA, GL_FLOAT, f);
+  EXPECT_EQ(f[2], 19661.0f * (1.0f / 65535.0f));
+  uint8_t b[4];
+  glReadPixels(3, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, b);
+  EXPECT_EQ(std::vector<int>(b, b + 4), (std::vector<int>{26, 51, 77, 102}));
+  uint16_t s[4];
+  glReadPixels(3, 0, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT, s);
+  EXPECT_EQ(std::vector<uint16_t>(s, s + 4), (std::vector<uint16_t>{19660, 39321, 58982, 45874}));
+  GLint v[4];
+  glReadPixels(3, 0, 1, 1, GL_RGBA, GL_INT, v);
+  EXPECT_EQ(v[0], (19660 << 15) | (19660 >> 1));  // unorm16 → snorm32 replicates bits
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  OSMesaDestroyContext(c);
+}
+
+// An RGB float buffer: three floats a pixel, the clear not clamped,
+// reads clamped to [0, 1] with alpha 1, integer types rounded as Mesa's
+// _mesa_float_to_unorm (round to nearest even in float: 0.3 is 76).
+TEST(OsmesaMakeCurrent, RgbFloatBufferMatchesMesasValues) {
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGB, 0, 0, 0, nullptr);
+  std::vector<float> memory(4 * 2 * 3, -7.0f);
+  ASSERT_TRUE(OSMesaMakeCurrent(c, memory.data(), GL_FLOAT, 4, 2));
+  glClearColor(1.7f, -0.5f, 0.3f, 3.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glFinish();
+  EXPECT_EQ(std::vector<float>(memory.begin() + 21, memory.end()),
+            (std::vector<float>{1.7f, -0.5f, 0.3f}));
+  float f[4];
+  glReadPixels(3, 1, 1, 1, GL_RGBA, GL_FLOAT, f);
+  EXPECT_EQ(std::vector<float>(f, f + 4), (std::vector<float>{1.0f, 0.0f, 0.3f, 1.0f}));
+  uint8_t b[4];
+  glReadPixels(3, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, b);
+  EXPECT_EQ(std::vector<int>(b, b + 4), (std::vector<int>{255, 0, 76, 255}));
+  GLuint u[4];
+  glReadPixels(3, 1, 1, 1, GL_RGBA, GL_UNSIGNED_INT, u);
+  EXPECT_EQ(u[0], 0u);  // 1.0 · (2^32 − 1) is 2^32 in float: Mesa stores 0
+  EXPECT_EQ(u[2], 0x4CCCCD00u);
+  uint16_t packed;
+  glClearColor(0.0743577406f, 0.460784316f, 0.833333313f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, &packed);
+  EXPECT_EQ(packed, 0x17DF);  // blue 12.5 rounds up in the packed types
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  OSMesaDestroyContext(c);
 }
 
 TEST(OsmesaMakeCurrent, FirstBindingSetsViewportAndScissorOnly) {

@@ -224,7 +224,8 @@ TEST(FragmentTest, ColorMaskKeepsChannels) {
 TEST(FragmentTest, EveryFormatLayoutAndRowLength) {
   for (ColorFormat format :
        {ColorFormat::kRgba8, ColorFormat::kBgra8, ColorFormat::kArgb8, ColorFormat::kRgb8,
-        ColorFormat::kBgr8, ColorFormat::kRgb565, ColorFormat::kRgbaFloat})
+        ColorFormat::kBgr8, ColorFormat::kRgb565, ColorFormat::kRgbaFloat, ColorFormat::kRgba16,
+        ColorFormat::kRgb16, ColorFormat::kRgbFloat})
     for (bool y_up : {true, false}) {
       TestTarget target(10, 6, 0, format, 13, y_up);
       DrawState state = window_state(10, 6);
