@@ -8,8 +8,3 @@
 # a pixel's diamond edge and llvmpipe's float rounding (possibly FMA in its
 # JIT code) lights the neighbour. The stipple phase itself matches.
 set_tests_properties(conformance.line_stipple.96x96.outline PROPERTIES WILL_FAIL TRUE)
-
-# OSMesaMakeCurrent: Mesa also accepts RGBA with GL_UNSIGNED_SHORT and RGB
-# with GL_FLOAT colour buffers; Candela has no 16-bit or 3-channel float
-# layout yet and refuses them (two lines of the text output differ).
-set_tests_properties(conformance.osmesa_api.24x16 PROPERTIES WILL_FAIL TRUE)
