@@ -81,6 +81,7 @@ WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) 
   WindowVertex r;
   r.x = a.x + (b.x - a.x) * t;
   r.y = a.y + (b.y - a.y) * t;
+  r.line_y = a.line_y + (b.line_y - a.line_y) * t;
   r.z = a.z + (b.z - a.z) * t;
   r.inverse_w = a.inverse_w + (b.inverse_w - a.inverse_w) * t;
   r.color = lerp(a.color, b.color, t);
@@ -93,7 +94,9 @@ WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) 
 template <class Emit>
 void stipple_segment(const LineStipple& stipple, LineStippleCounter& counter, const WindowVertex& a,
                      const WindowVertex& b, Emit&& emit) {
-  const float length = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+  // In the line set-up's space, as Mesa's draw module (draw_pipe_stipple)
+  // splits the line after its y-flipped viewport transformation.
+  const float length = std::max(std::abs(b.x - a.x), std::abs(b.line_y - a.line_y));
   if (!(length < 65536.0f)) return;  // NaN or beyond the guard band
   const int factor = std::clamp(stipple.factor, 1, 256);
   auto on = [&](int i) {
@@ -391,15 +394,14 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
                                       kLineSpaceYDown, framebuffer.height()};
   const bool outlines = state.polygon_mode_front != PolygonMode::kFill ||
                         state.polygon_mode_back != PolygonMode::kFill;
-  DrawContext draw{state,
-                   make_window_transform(state.viewport),
-                   make_clip_planes(state),
-                   {},
-                   fragment,
-                   fragment.clip,
-                   line_options,
-                   outlines,
-                   primitive == Primitive::kPolygon};
+  WindowTransform window = make_window_transform(state.viewport);
+  if (kLineSpaceYDown) {
+    window.line_scale_y = -window.scale_y;
+    window.line_offset_y = static_cast<float>(framebuffer.height()) - window.offset_y;
+  }
+  DrawContext draw{state,        window,   make_clip_planes(state),
+                   {},           fragment, fragment.clip,
+                   line_options, outlines, primitive == Primitive::kPolygon};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);

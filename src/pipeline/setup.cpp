@@ -13,6 +13,8 @@ WindowTransform make_window_transform(const Viewport& viewport) {
   t.offset_y = static_cast<float>(viewport.y) + t.scale_y;
   t.scale_z = static_cast<float>((viewport.depth_far - viewport.depth_near) * 0.5);
   t.offset_z = static_cast<float>((viewport.depth_far + viewport.depth_near) * 0.5);
+  t.line_scale_y = t.scale_y;
+  t.line_offset_y = t.offset_y;
   return t;
 }
 
@@ -20,8 +22,10 @@ WindowVertex to_window(const WindowTransform& t, const ClipSpaceVertex& v) {
   // Clipping guarantees w >= raster::kMinClipW > 0.
   const float inverse_w = 1.0f / v.position.w;
   WindowVertex out;
-  out.x = v.position.x * inverse_w * t.scale_x + t.offset_x;
-  out.y = v.position.y * inverse_w * t.scale_y + t.offset_y;
+  const float ndc_y = v.position.y * inverse_w;
+  out.x = std::fma(v.position.x * inverse_w, t.scale_x, t.offset_x);
+  out.y = std::fma(ndc_y, t.scale_y, t.offset_y);
+  out.line_y = std::fma(ndc_y, t.line_scale_y, t.line_offset_y);
   out.z = v.position.z * inverse_w * t.scale_z + t.offset_z;
   out.inverse_w = inverse_w;
   out.color = {v.varyings[kVaryingColor], v.varyings[kVaryingColor + 1],

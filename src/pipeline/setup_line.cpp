@@ -161,15 +161,14 @@ int emit_quad(const std::array<Vec2, 4>& q, raster::PixelRect clip, const SetupT
 int setup_window_line(const WindowVertex& v1, const WindowVertex& v2,
                       const LineSetupOptions& options, raster::PixelRect clip,
                       const DepthOffset& offset, std::span<SetupTriangle, 2> output) {
-  // Rasterizer space: y possibly counted from the top.
-  const auto to_space = [&](float y) {
-    return options.y_down ? static_cast<float>(options.height) - y : y;
-  };
   const auto in_band = [](float v) {
     return v <= raster::kGuardBandPixels && v >= -raster::kGuardBandPixels;  // NaN fails
   };
   if (!in_band(v1.x) || !in_band(v1.y) || !in_band(v2.x) || !in_band(v2.y)) return 0;
-  const float x1 = v1.x, y1 = to_space(v1.y), x2 = v2.x, y2 = to_space(v2.y);
+  // The vertices' own line-space y (computed from NDC as llvmpipe does),
+  // not height − y: the two round differently.
+  const float y1 = options.y_down ? v1.line_y : v1.y, y2 = options.y_down ? v2.line_y : v2.y;
+  const float x1 = v1.x, x2 = v2.x;
   const float dx = x1 - x2, dy = y1 - y2;
   if (!(dx * dx + dy * dy > 0.0f) || !std::isfinite(dx * dx + dy * dy)) return 0;
   const bool x_major = std::abs(dx) >= std::abs(dy);

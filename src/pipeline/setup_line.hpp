@@ -36,13 +36,13 @@ struct LineSetupOptions {
   bool flat = false;  // colour of v2 (the provoking vertex) everywhere
   // The coordinate system the diamond tests run in: GL window coordinates
   // (false) or rows counted from the top of a framebuffer of `height` rows
-  // (true), which is what llvmpipe sees under OSMesa: with true, 2983 of 3000
-  // random width-1 lines and 2983 of 3000 width-3 lines (vertices on a 1/8
-  // pixel lattice, many on centres) match Mesa 22.3 pixel for pixel; with
-  // false, 2808. The rest differ by one pixel where a centre lies exactly on
-  // a long side of the parallelogram (llvmpipe owns it on the other side; a
-  // literal model of lp_setup_line.c gives our answer, so the difference is
-  // in a part of llvmpipe we do not model).
+  // (true), which is what llvmpipe sees under OSMesa. With true, each
+  // vertex's line_y (WindowVertex: computed from NDC by the y-flipped
+  // viewport with a fused multiply-add, as llvmpipe's draw module does, not
+  // as height − y) is used. An OSMesa probe of 3000 random width-1 lines
+  // (vertices on a 1/8 pixel lattice) matched Mesa 22.3 pixel for pixel
+  // 2999 times at 45 × 45 and 2997 at 96 × 96 (2838 and 2852 with height −
+  // y and unfused viewport arithmetic); stippled lines 2997 and 2995.
   bool y_down = false;
   int height = 0;
 };

@@ -3,8 +3,3 @@
 # so the day the difference is fixed the case reports a failure and must be
 # taken off this list. Every entry names its cause; none hides a regression
 # elsewhere (the case's other checks are separate tests).
-
-# One pixel of a stippled polygon outline: the stipple run starts exactly on
-# a pixel's diamond edge and llvmpipe's float rounding (possibly FMA in its
-# JIT code) lights the neighbour. The stipple phase itself matches.
-set_tests_properties(conformance.line_stipple.96x96.outline PROPERTIES WILL_FAIL TRUE)
