@@ -303,8 +303,17 @@ void store_packed(unsigned char* p, const PackedType& packed, const std::array<S
   for (int f = packed.fields - 1; f >= 0; --f) {
     int width = packed.widths[static_cast<size_t>(f)];
     int component = packed.reversed ? packed.fields - 1 - f : f;
+    Sample sample = values[static_cast<size_t>(component)];
+    // Mesa packs the types of fields up to 8 bits from bytes: a 16-bit
+    // value is first rounded to 8 bits (OSMesa probe: GL_UNSIGNED_SHORT_5_5_5_1
+    // from a 16-bit buffer, 7 of 384 channels differ otherwise).
+    const int widest = *std::max_element(packed.widths.begin(), packed.widths.end());
+    if (widest <= 8 && sample.bits > 8) {
+      sample.raw = unorm_to_unorm(sample.raw, sample.bits, 8);
+      sample.bits = 8;
+    }
     // GL_UNSIGNED_INT_8_8_8_8[_REV] are bytes to Mesa: rounded as GL_UNSIGNED_BYTE.
-    uint32_t q = to_unsigned(values[static_cast<size_t>(component)], width, width != 8);
+    uint32_t q = to_unsigned(sample, width, width != 8);
     word |= q << shift;
     shift += width;
   }

@@ -224,6 +224,13 @@ TEST(OsmesaMakeCurrent, SixteenBitBufferMatchesMesasValues) {
   GLint v[4];
   glReadPixels(3, 0, 1, 1, GL_RGBA, GL_INT, v);
   EXPECT_EQ(v[0], (19660 << 15) | (19660 >> 1));  // unorm16 → snorm32 replicates bits
+  // The 5_5_5_1 type packs from bytes: 45440 → 177 → 22 (21 straight from 16 bits).
+  glClearColor(45440.0f / 65535.0f, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  uint16_t packed = 0;
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_5_5_1, &packed);
+  EXPECT_EQ(memory[0], 45440);
+  EXPECT_EQ(packed >> 11, 22);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   OSMesaDestroyContext(c);
 }
