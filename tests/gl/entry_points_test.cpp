@@ -1,5 +1,5 @@
 // The entry-point table is the one list of exported functions: every
-// gl*/OSMesa* symbol libcandela-gl exports is in it, and every row names
+// gl*/OSMesa* symbol libcandela-gl exports (glu* excepted) is in it, and every row names
 // a distinct function.
 #include "gl/entry_points.hpp"
 
@@ -38,7 +38,10 @@ TEST(EntryPoints, TableListsEveryExportedFunction) {
     EXPECT_EQ(find_entry_point(entry.name), entry.address);
   }
   for (const std::string& name : exported) {
-    if (name.rfind("gl", 0) == 0 || name.rfind("OSMesa", 0) == 0) {
+    // GLU functions are exported too, but they are a library over GL, not
+    // GL entry points: OSMesaGetProcAddress does not hand them out.
+    const bool glu = name.rfind("glu", 0) == 0;
+    if ((name.rfind("gl", 0) == 0 && !glu) || name.rfind("OSMesa", 0) == 0) {
       EXPECT_TRUE(listed.count(name)) << name << " is exported but not in entry_points.cpp";
     }
   }
