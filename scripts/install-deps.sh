@@ -10,6 +10,7 @@ packages=(
   libcli11-dev                            # the candela command line
   libgl-dev                               # Khronos GL/gl.h, the API libcandela-gl implements
   libosmesa6-dev                          # GL/osmesa.h; Mesa is the test oracle, never linked into Candela
+  libglu1-mesa-dev                        # GL/glu.h, the API of Candela's GLU; Mesa's libGLU is the tests' oracle
 )
 
 missing=()

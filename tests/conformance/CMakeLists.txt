@@ -48,7 +48,14 @@ foreach(side mesa candela)
   target_link_libraries(conformance_harness_${side} PUBLIC PNG::PNG Threads::Threads
                         PRIVATE conformance_c_warnings)
 endforeach()
-target_link_libraries(conformance_harness_mesa PUBLIC ${conformance_osmesa})
+# Mesa's GLU is the oracle of the glu_* programs; Candela's GLU is part of
+# libcandela-gl.
+find_library(CONFORMANCE_GLU_LIBRARY NAMES GLU)
+if(NOT CONFORMANCE_GLU_LIBRARY)
+  message(FATAL_ERROR "tests/conformance needs Mesa's libGLU as the oracle of the GLU programs. "
+                      "Install it with scripts/install-deps.sh (Debian: libglu1-mesa-dev).")
+endif()
+target_link_libraries(conformance_harness_mesa PUBLIC ${conformance_osmesa} ${CONFORMANCE_GLU_LIBRARY})
 
 # Candela's side: see README.md for why the stubs come after candela-gl.
 find_path(CONFORMANCE_GL_INCLUDE_DIR GL/gl.h REQUIRED)
