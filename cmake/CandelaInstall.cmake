@@ -3,7 +3,7 @@
 # `find_package(Candela)` work (DESIGN.md, "Build and install").
 include(CMakePackageConfigHelpers)
 
-install(TARGETS candela candela-gl EXPORT CandelaTargets
+install(TARGETS candela candela-gl candela-glut EXPORT CandelaTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -31,3 +31,5 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/candela.pc.in ${PROJECT_BINARY_DIR}/c
 install(FILES ${PROJECT_BINARY_DIR}/candela.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/candela-gl.pc.in ${PROJECT_BINARY_DIR}/candela-gl.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/candela-gl.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/candela-glut.pc.in ${PROJECT_BINARY_DIR}/candela-glut.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/candela-glut.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -11,6 +11,7 @@ packages=(
   libgl-dev                               # Khronos GL/gl.h, the API libcandela-gl implements
   libosmesa6-dev                          # GL/osmesa.h; Mesa is the test oracle, never linked into Candela
   libglu1-mesa-dev                        # GL/glu.h, the API of Candela's GLU; Mesa's libGLU is the tests' oracle
+  libglut-dev                             # GL/glut.h (freeglut's API), which libcandela-glut implements
 )
 
 missing=()

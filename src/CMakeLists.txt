@@ -40,3 +40,19 @@ target_link_libraries(candela-gl PUBLIC candela PRIVATE candela_build_flags)
 set_target_properties(candela-gl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # glGetString(GL_VERSION) names the release.
 target_compile_definitions(candela-gl-objects PRIVATE CANDELA_VERSION_STRING="${PROJECT_VERSION}")
+
+# libcandela-glut: the headless GLUT (DESIGN.md, "Headless GLUT"). It is
+# written over the public OSMesa/GL API only, so tests also build it over
+# Mesa's OSMesa as the reference GLUT; libcandela provides the PNG writer.
+file(GLOB CANDELA_GLUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/*.cpp)
+# As with GL, one object library makes both the shared library and the
+# white-box tests.
+add_library(candela-glut-objects OBJECT ${CANDELA_GLUT_SOURCES})
+target_link_libraries(candela-glut-objects PUBLIC candela PRIVATE candela_build_flags)
+set_target_properties(candela-glut-objects PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_library(candela-glut SHARED $<TARGET_OBJECTS:candela-glut-objects>)
+add_library(Candela::candela-glut ALIAS candela-glut)
+target_link_libraries(candela-glut PUBLIC candela-gl PRIVATE candela candela_build_flags)
+set_target_properties(candela-glut PROPERTIES VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR})

@@ -24,6 +24,23 @@ if(TARGET gl_tests)
   # internals, which the shared library hides.
   target_link_libraries(gl_tests PRIVATE candela-gl-objects)
 endif()
+candela_add_test_binary(glut_tests glut)
+if(TARGET glut_tests)
+  target_link_libraries(glut_tests PRIVATE candela-glut-objects candela-gl)
+  # tests/glut/glut_programs_test.cpp runs the GLUT programs of
+  # tests/glut/programs/ as a user would: built against libcandela-glut.
+  file(GLOB glut_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/programs/*.c)
+  foreach(source ${glut_programs})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(glut_program_${name} ${source})
+    set_target_properties(glut_program_${name} PROPERTIES OUTPUT_NAME ${name}
+      RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/glut_programs)
+    target_link_libraries(glut_program_${name} PRIVATE candela-glut candela_sanitize m)
+    add_dependencies(glut_tests glut_program_${name})
+  endforeach()
+  target_compile_definitions(glut_tests PRIVATE
+    CANDELA_GLUT_PROGRAMS="${CMAKE_CURRENT_BINARY_DIR}/glut_programs")
+endif()
 add_subdirectory(apps)
 add_subdirectory(conformance)
 

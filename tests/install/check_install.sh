@@ -19,9 +19,14 @@ test -s "$scratch/pc.png"
 cc "$source_dir/consumer/osmesa_main.c" -o "$scratch/osmesa_pc" $(pkg-config --cflags --libs candela-gl)
 "$scratch/osmesa_pc"
 
+# A GLUT program, built with candela-glut, renders its window to PNG.
+cc "$source_dir/consumer/glut_main.c" -o "$scratch/glut_pc" $(pkg-config --cflags --libs candela-glut)
+(cd "$scratch" && CANDELA_GLUT_OUTPUT="$scratch/glut.png" ./glut_pc)
+test -s "$scratch/glut.png"
+
 cmake -S "$source_dir/consumer" -B "$scratch/consumer_build" -G Ninja \
   -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
 cmake --build "$scratch/consumer_build" >/dev/null
 "$scratch/consumer_build/consumer" "$scratch/cmake.png"
 test -s "$scratch/cmake.png"
-echo "install check: pkg-config (candela, candela-gl) and find_package consumers built and ran"
+echo "install check: pkg-config (candela, candela-gl, candela-glut) and find_package consumers built and ran"
