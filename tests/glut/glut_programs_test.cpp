@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -128,6 +129,35 @@ TEST_F(GlutProgramTest, SubWindowsAreCompositedAndReshapesApplyNextFrame) {
   EXPECT_TRUE(is(picture.at(23, 23), 255, 0, 0));
   EXPECT_TRUE(is(picture.at(24, 24), 0, 0, 255));
   EXPECT_TRUE(is(picture.at(7, 10), 0, 0, 255));
+}
+
+// Each of the 24 cells (12 objects, solid and wire) holds its object: a
+// good share of the cell differs from the background, and solid objects
+// are shaded (their lit pixels are not all one colour).
+TEST_F(GlutProgramTest, EveryGeometricObjectIsDrawn) {
+  const ProgramRun r = run("shapes", "");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const ImageRgba8 picture = image("shapes.png");
+  ASSERT_EQ(picture.width(), 480);
+  const Rgba8 background = picture.at(0, 0);
+  for (int cell = 0; cell < 24; ++cell) {
+    const int x0 = (cell % 6) * 80, y0 = (cell / 6) * 80;
+    int covered = 0, lowest = 255, highest = 0;
+    for (int y = y0; y < y0 + 80; ++y)
+      for (int x = x0; x < x0 + 80; ++x) {
+        const Rgba8 p = picture.at(x, y);
+        if (p.r == background.r && p.g == background.g && p.b == background.b) continue;
+        ++covered;
+        lowest = std::min<int>(lowest, p.r);
+        highest = std::max<int>(highest, p.r);
+      }
+    // Wire objects are a few lines: the sparsest, the tetrahedron, covers
+    // about 190 pixels of a cell; the smallest solid about 900.
+    EXPECT_GT(covered, cell < 12 ? 600 : 120) << "cell " << cell;
+    if (cell < 12) {
+      EXPECT_GT(highest - lowest, 40) << "solid cell " << cell << " is flat";
+    }
+  }
 }
 
 TEST_F(GlutProgramTest, GlutFlagsAreRemovedAndGeometryApplied) {
