@@ -152,7 +152,7 @@ TEST_F(GlutProgramTest, EveryGeometricObjectIsDrawn) {
         highest = std::max<int>(highest, p.r);
       }
     // Wire objects are a few lines: the sparsest, the tetrahedron, covers
-    // about 190 pixels of a cell; the smallest solid about 900.
+    // 190 pixels of its cell; the smallest solid, the tetrahedron, 1124.
     EXPECT_GT(covered, cell < 12 ? 600 : 120) << "cell " << cell;
     if (cell < 12) {
       EXPECT_GT(highest - lowest, 40) << "solid cell " << cell << " is flat";
