@@ -143,14 +143,16 @@ void display_windows() {
 }
 
 // The window's image, top row first, with its sub-windows drawn over it at
-// their positions (GLUT places sub-windows from the parent's top-left).
+// their positions (GLUT places sub-windows from the parent's top-left). A
+// window on a screen is opaque whatever its alpha channel holds, so the
+// image is too.
 ImageRgba8 window_image(const Window& window) {
   ImageRgba8 image(window.width, window.height);
   const std::vector<uint8_t>& source = window.shown_once ? window.front : window.pixels;
   for (int y = 0; y < window.height; ++y)
     for (int x = 0; x < window.width; ++x) {
       const size_t at = (static_cast<size_t>(window.height - 1 - y) * window.width + x) * 4;
-      image.at(x, y) = Rgba8{source[at], source[at + 1], source[at + 2], source[at + 3]};
+      image.at(x, y) = Rgba8{source[at], source[at + 1], source[at + 2], 255};
     }
   for (const auto& [id, child] : state().windows) {
     if (child->parent != window.id || !child->visible) continue;

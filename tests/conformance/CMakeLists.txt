@@ -133,3 +133,59 @@ set_tests_properties(conformance.self_check PROPERTIES
 
 # Known differences from Mesa, expected to fail until fixed.
 include(${CMAKE_CURRENT_SOURCE_DIR}/known_differences.cmake)
+
+# ---- GLUT programs (issue 5) ----------------------------------------------
+# Each glut/NAME.c is a textbook GLUT program, built twice: against
+# libcandela-glut, and against the same GLUT sources compiled over Mesa's
+# OSMesa and libGLU (glut_over_mesa; the GLUT layer is written on the public
+# OSMesa/GL API only, so it is the same on both sides and the comparison is
+# of the GL underneath). A program declares
+#   // conformance-class: filled|lines|points|exact
+#   // glut-case: NAME FRAMES [KEYS]        (one line per case)
+# and each case runs both builds with CANDELA_GLUT_FRAMES / _KEYS /
+# _OUTPUT set, then compares the last frames. Tests are
+# conformance.glut.PROGRAM.NAME.
+file(GLOB glut_adapter_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/glut/*.cpp)
+add_library(glut_over_mesa STATIC ${glut_adapter_sources}
+  ${PROJECT_SOURCE_DIR}/src/core/png_io.cpp ${PROJECT_SOURCE_DIR}/src/core/file_io.cpp)
+target_include_directories(glut_over_mesa PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# Never instrumented, like the rest of Mesa's side: it is the oracle.
+target_link_libraries(glut_over_mesa PUBLIC ${conformance_osmesa} ${CONFORMANCE_GLU_LIBRARY}
+  PNG::PNG Threads::Threads)
+
+file(GLOB conformance_glut_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/*.c)
+foreach(source ${conformance_glut_programs})
+  get_filename_component(name ${source} NAME_WE)
+  file(STRINGS ${source} class_lines REGEX "^// conformance-class: ")
+  file(STRINGS ${source} case_lines REGEX "^// glut-case: ")
+  if(NOT class_lines OR NOT case_lines)
+    message(FATAL_ERROR "${source}: declare '// conformance-class:' and at least one '// glut-case:'")
+  endif()
+  string(REGEX REPLACE "^// conformance-class: *([a-z]+).*" "\\1" class "${class_lines}")
+  add_executable(glut_${name}_mesa ${source})
+  target_link_libraries(glut_${name}_mesa PRIVATE glut_over_mesa conformance_c_warnings m)
+  add_executable(glut_${name}_candela ${source})
+  target_link_libraries(glut_${name}_candela PRIVATE candela-glut conformance_c_warnings
+                        candela_sanitize m)
+  foreach(case_line ${case_lines})
+    string(REGEX REPLACE "^// glut-case: *" "" case "${case_line}")
+    string(REPLACE " " ";" case_args "${case}")
+    list(GET case_args 0 case_name)
+    list(GET case_args 1 frames)
+    set(keys "")
+    list(LENGTH case_args n_args)
+    if(n_args GREATER 2)
+      list(GET case_args 2 keys)
+    endif()
+    add_test(NAME conformance.glut.${name}.${case_name}
+             COMMAND ${CMAKE_COMMAND}
+                     -DMESA_EXE=$<TARGET_FILE:glut_${name}_mesa>
+                     -DCANDELA_EXE=$<TARGET_FILE:glut_${name}_candela>
+                     -DCOMPARE_EXE=$<TARGET_FILE:compare_images>
+                     -DOUT_DIR=${conformance_out} -DCASE=glut.${name}.${case_name}
+                     -DFRAMES=${frames} -DKEYS=${keys} -DCLASS=${class}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_glut_case.cmake)
+    set_tests_properties(conformance.glut.${name}.${case_name} PROPERTIES
+      ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1" TIMEOUT 60 LABELS conformance)
+  endforeach()
+endforeach()

@@ -164,7 +164,10 @@ TEST_F(GlutProgramTest, GlutFlagsAreRemovedAndGeometryApplied) {
   const ProgramRun r = run("arguments", "", "-display :0 -geometry 30x20+5+6 -iconic keep -x");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, "argc=3 keep -x size=30x20\n");
-  EXPECT_EQ(image("arguments.png").width(), 30);
+  const ImageRgba8 picture = image("arguments.png");
+  EXPECT_EQ(picture.width(), 30);
+  // Cleared with the default clear colour (0, 0, 0, 0): a window is opaque.
+  EXPECT_EQ(picture.at(3, 3).a, 255);
 }
 
 TEST_F(GlutProgramTest, MissingDisplayCallbackIsGlutsFatalError) {
