@@ -57,7 +57,7 @@ void process_phong_span(const SetupTriangle& triangle, const PhongTriangle& phon
   if constexpr (kKey != DepthKey::kNoDepthTest)
     mask = depth_test_span<kKey>(triangle, state, framebuffer.depth, y, x0, count, mask);
   if (mask == 0) return;
-  SpanColors colors;
+  SpanColors colors{};  // the writer reads every lane, covered or not
   const ColorMaterial& cm = lighting.color_material;
   const bool track = lighting.color_material_enabled && (phong.back_material ? cm.back : cm.front);
   if (track)
