@@ -42,6 +42,9 @@ if(TARGET glut_tests)
     CANDELA_GLUT_PROGRAMS="${CMAKE_CURRENT_BINARY_DIR}/glut_programs")
 endif()
 add_subdirectory(apps)
+if(TARGET sphere_shading)
+  add_subdirectory(examples)
+endif()
 add_subdirectory(conformance)
 
 # The installed package works for an outside program. Not in the sanitizer
