@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 
 #include "core/mat.hpp"
 #include "core/vec.hpp"
@@ -64,6 +65,12 @@ struct ColorMaterial {
   bool front = false, back = false;  // the faces it applies to
 };
 
+// The front and back materials one vertex is lit with.
+struct VertexMaterial {
+  shade::Material front;
+  shade::Material back;
+};
+
 // GL_LIGHTING on: the vertex stage lights every vertex (spec §2.14) with the
 // prepared lights (eye space) and replaces its colour; with two-sided
 // lighting it also computes the back colour, chosen after facing (§2.14.1).
@@ -73,6 +80,17 @@ struct VertexLighting {
   bool normalize = false;       // GL_NORMALIZE
   bool rescale_normal = false;  // GL_RESCALE_NORMAL
   ColorMaterial color_material;
+  // glMaterial between glBegin and glEnd (spec §2.6.3, §2.14.2) makes the
+  // material a per-vertex attribute. Design: rather than split the draw at
+  // each change (impossible inside a strip or fan without duplicating
+  // vertices) or carry a whole Material in every VertexInput (a 4× larger
+  // vertex for every draw), each VertexInput carries a 16-bit index into
+  // this list of the materials the primitive used. Empty on the common path:
+  // every vertex then uses prepared.front / prepared.back and the vertex
+  // stage tests one size per vertex. Colour material still applies on top.
+  // The list is owned by the GL front end and valid for the duration of
+  // Pipeline::draw (the vertex stage runs inside it).
+  std::span<const VertexMaterial> vertex_materials;
 };
 
 struct DrawState {

@@ -23,6 +23,11 @@ struct VertexInput {
   Vec3 normal{0, 0, 1};
   std::array<Vec4, kMaxTextureUnits> texcoords{};  // (s, t, r, q); q defaults to 1 in GL
   bool edge_flag = true;                           // glEdgeFlag: edges starting here are boundary
+  // glMaterial between glBegin and glEnd: the index of this vertex's
+  // materials in VertexLighting::vertex_materials (draw_state.hpp); unused
+  // (0) when that list is empty, the common case. It fits in the struct's
+  // tail padding, so VertexInput does not grow.
+  uint16_t material = 0;
 };
 
 // Interpolated attributes, flat for the rasterizer: colour (4), then texture

@@ -63,10 +63,16 @@ void light_vertex(const VertexTransform& transform, const VertexInput& input,
   const Vec3 n = eye_normal(transform, input.normal);
   const ColorMaterial& cm = l.color_material;
   const bool separate = p.model.separate_specular;
-  const shade::Material front = cm.front ? with_color_material(cm, p.front, input.color) : p.front;
+  // Per-vertex materials (glMaterial inside glBegin/glEnd), else the draw's.
+  const bool own = input.material < l.vertex_materials.size();
+  const shade::Material& base_front = own ? l.vertex_materials[input.material].front : p.front;
+  const shade::Material& base_back = own ? l.vertex_materials[input.material].back : p.back;
+  const shade::Material front =
+      cm.front ? with_color_material(cm, base_front, input.color) : base_front;
   store_lit(out, kVaryingColor, shade::evaluate_lighting(p, front, position, n), separate);
   if (!p.model.two_sided) return;
-  const shade::Material back = cm.back ? with_color_material(cm, p.back, input.color) : p.back;
+  const shade::Material back =
+      cm.back ? with_color_material(cm, base_back, input.color) : base_back;
   store_lit(out, kVaryingBackColor,
             shade::evaluate_lighting(p, back, position, Vec3{-n.x, -n.y, -n.z}), separate);
 }
