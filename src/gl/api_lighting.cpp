@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "gl/begin_end.hpp"
 #include "gl/dispatch.hpp"
 #include "gl/lighting_state.hpp"
 
@@ -173,13 +174,22 @@ void set_material_terms(shade::Material& m, MaterialTerms terms, Vec4 v) {
   if (terms.emission) m.emission = v;
 }
 
-// glMaterial is legal between glBegin and glEnd (§2.6.3); it changes the
-// material of the whole primitive being specified (see the report: no
-// per-vertex materials yet).
+void set_material(Context& c, GLenum face, GLenum pname, Params p);
+
+// glMaterial is legal between glBegin and glEnd (§2.6.3); there it changes
+// the material of the vertices that follow (begin_end.hpp records it per
+// vertex, as Mesa's vbo module does).
 void material(Context& c, GLenum face, GLenum pname, Params p) {
   if (!is_face(face) || material_param_count(pname) == 0) return record_error(c, GL_INVALID_ENUM);
   if (pname == GL_SHININESS && !in_range(p[0], 0.0f, kMaxShininess))
     return record_error(c, GL_INVALID_VALUE);
+  const bool inside = c.begin_end.active;
+  if (inside) vertex_material_before_change(c);
+  set_material(c, face, pname, p);
+  if (inside) vertex_material_after_change(c);
+}
+
+void set_material(Context& c, GLenum face, GLenum pname, Params p) {
   LightingState& s = c.state.lighting;
   const bool front = face != GL_BACK, back = face != GL_FRONT;
   if (pname == GL_COLOR_INDEXES) {  // colour-index mode only: stored, no RGBA effect

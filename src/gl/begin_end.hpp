@@ -25,8 +25,11 @@ void end_primitive(Context& context);
 
 // Draws `vertices` as `primitive` with the context's current state (glEnd,
 // glDrawArrays, glDrawElements all end here).
+// `materials`: the per-vertex materials of a glBegin/glEnd primitive (empty
+// otherwise).
 void draw_vertices(Context& context, pipeline::Primitive primitive,
-                   std::span<const pipeline::VertexInput> vertices);
+                   std::span<const pipeline::VertexInput> vertices,
+                   std::span<const pipeline::VertexMaterial> materials = {});
 
 // glVertex: a vertex at `position` (object coordinates) with the current
 // attributes. Outside glBegin/glEnd it does nothing (the spec leaves it
@@ -36,7 +39,17 @@ inline void emit_vertex(Context& context, const Vec4& position) {
   if (!begin_end.active) return;
   const CurrentState& current = context.state.current;
   begin_end.vertices.push_back(pipeline::VertexInput{position, current.color, current.normal,
-                                                     current.texcoords, current.edge_flag});
+                                                     current.texcoords, current.edge_flag,
+                                                     begin_end.material});
 }
+
+// glMaterial between glBegin and glEnd changes the material of the vertices
+// that follow only (§2.14.2). Called around the change of the context's
+// material: `before` snapshots the material the earlier vertices use (once
+// per primitive), `after` gives the following vertices the new one.
+// Consecutive changes with no vertex between them share one entry; past
+// 65536 entries in one primitive the last entry is updated in place.
+void vertex_material_before_change(Context& context);
+void vertex_material_after_change(Context& context);
 
 }  // namespace candela::gl

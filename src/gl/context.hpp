@@ -29,6 +29,12 @@ struct BeginEndState {
   bool active = false;  // inside glBegin … glEnd
   pipeline::Primitive primitive = pipeline::Primitive::kPoints;
   std::vector<pipeline::VertexInput> vertices;
+  // glMaterial between glBegin and glEnd (begin_end.hpp): the materials the
+  // primitive's vertices index (VertexInput::material); empty until the
+  // first such call, so the common path carries no list.
+  std::vector<pipeline::VertexMaterial> materials;
+  uint16_t material = 0;            // the index the next vertex gets
+  size_t vertices_at_material = 0;  // vertices.size() when `material` was set
 };
 
 // The attribute stacks (glPushAttrib / glPushClientAttrib).
