@@ -4,6 +4,7 @@
 // of gl/capabilities.hpp (for every texture unit), wherever they live.
 #include "gl/capabilities.hpp"
 #include "gl/dispatch.hpp"
+#include "gl/lighting_state.hpp"
 
 namespace candela::gl {
 namespace {
@@ -12,6 +13,10 @@ void push_attrib(Context& c, GLbitfield mask) {
   if (reject_inside_begin_end(c)) return;
   if (static_cast<int>(c.attrib_stack.size()) >= kMaxAttribStackDepth)
     return record_error(c, GL_STACK_OVERFLOW);
+  // While GL_COLOR_MATERIAL is on, the tracked material terms are the
+  // current colour (read lazily): write them in, so the saved material is
+  // what the spec's (and Mesa's) material holds at the push.
+  latch_color_material(c);
   c.attrib_stack.push_back({mask, c.state, c.lists.list_base, c.active_texture});
 }
 
@@ -43,6 +48,11 @@ void pop_attrib(Context& c) {
   c.attrib_stack.pop_back();
   const ServerState& saved = entry.saved;
   ServerState& s = c.state;
+  // A pop that ends colour-material tracking (GL_ENABLE_BIT or
+  // GL_LIGHTING_BIT turning it off or changing its mode) leaves the last
+  // tracked colour in the material, as glDisable does (§2.14.3). Groups the
+  // pop restores overwrite it.
+  latch_color_material(c);
   GLbitfield m = entry.mask;
   restore(m, GL_CURRENT_BIT, s.current, saved.current);
   restore(m, GL_POINT_BIT, s.point, saved.point);
