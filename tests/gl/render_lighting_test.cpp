@@ -127,5 +127,80 @@ TEST_F(LightingRenderTest, SpecularAtTheHalfVector) {
   EXPECT_NEAR(pixel().x, 0.9f, 1e-5f);
 }
 
+// glMaterial between glBegin and glEnd (§2.14.2): each point takes the
+// material current at its glVertex; the first uses the material at glBegin.
+TEST_F(LightingRenderTest, MaterialBetweenBeginAndEndChangesTheFollowingVerticesOnly) {
+  material(GL_FRONT, GL_DIFFUSE, {0.25f, 0, 0, 1});
+  glBegin(GL_POINTS);
+  glNormal3f(0, 0, 1);
+  glVertex2f(-0.875f, 0);  // pixel (1, 4): the material at glBegin
+  material(GL_FRONT, GL_DIFFUSE, {0, 0.5f, 0, 1});
+  material(GL_FRONT, GL_EMISSION, {0, 0, 0.25f, 1});  // no vertex between: one entry
+  glVertex2f(-0.625f, 0);                             // pixel (3, 4)
+  glVertex2f(-0.375f, 0);                             // pixel (5, 4): the same
+  material(GL_FRONT_AND_BACK, GL_DIFFUSE, {1, 1, 1, 0.5f});
+  glVertex2f(-0.125f, 0);  // pixel (7, 4)
+  glEnd();
+  expect_color(pixel(1, 4), {0.25f, 0, 0, 1});
+  expect_color(pixel(3, 4), {0, 0.5f, 0.25f, 1});
+  expect_color(pixel(5, 4), {0, 0.5f, 0.25f, 1});
+  expect_color(pixel(7, 4), {1, 1, 1, 0.5f});
+  // After glEnd the material is the last one set.
+  quad({0, 0, 1});
+  expect_color(pixel(), {1, 1, 1, 0.5f});
+  std::array<float, 4> diffuse{};
+  glGetMaterialfv(GL_BACK, GL_DIFFUSE, diffuse.data());
+  EXPECT_EQ(diffuse, (std::array<float, 4>{1, 1, 1, 0.5f}));
+}
+
+// Per-vertex GL_BACK materials under two-sided lighting: the back colour of
+// the provoking vertex (flat) uses all of the back diffuse (Mesa 22.3 keeps
+// only its red channel: see tests/conformance/programs/material_begin_end.c).
+TEST_F(LightingRenderTest, PerVertexBackMaterialLightsBackFaces) {
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+  glShadeModel(GL_FLAT);
+  material(GL_BACK, GL_AMBIENT, {0, 0, 0, 1});
+  glBegin(GL_TRIANGLES);  // clockwise: back-facing, provoking vertex last
+  glNormal3f(0, 0, -1);
+  glVertex2f(-1, -1);
+  glVertex2f(-1, 1);
+  material(GL_BACK, GL_DIFFUSE, {0.5f, 0.25f, 0.125f, 1});
+  glVertex2f(1, -1);
+  material(GL_BACK, GL_DIFFUSE, {1, 1, 1, 1});  // after the last vertex: no effect on it
+  glEnd();
+  expect_color(pixel(2, 2), {0.5f, 0.25f, 0.125f, 1});
+}
+
+// Colour material "tracks the current color at all times" (§2.14.3): a pop
+// that ends tracking keeps the last tracked colour (as glDisable), and a pop
+// of GL_CURRENT_BIT while tracking makes the material follow the restored
+// colour. (Mesa 22.3 keeps the last glColor's material there until the next
+// glColor: light_push_attrib.c leaves that case out.)
+TEST_F(LightingRenderTest, ColorMaterialThroughPushAndPopAttrib) {
+  glColorMaterial(GL_FRONT, GL_DIFFUSE);
+  glPushAttrib(GL_ENABLE_BIT);
+  glEnable(GL_COLOR_MATERIAL);
+  glColor4f(0, 0.5f, 0, 1);
+  glPopAttrib();
+  glColor4f(1, 0, 0, 1);  // not tracked any more
+  quad({0, 0, 1});
+  expect_color(pixel(), {0, 0.5f, 0, 1});
+  glEnable(GL_COLOR_MATERIAL);
+  glColor4f(0.25f, 0, 0, 1);
+  glPushAttrib(GL_CURRENT_BIT);
+  glColor4f(0, 0, 0.75f, 1);
+  glPopAttrib();
+  quad({0, 0, 1});
+  expect_color(pixel(), {0.25f, 0, 0, 1});
+  glPushAttrib(GL_LIGHTING_BIT);  // saves the tracked diffuse (0.25, 0, 0)
+  glDisable(GL_COLOR_MATERIAL);
+  material(GL_FRONT, GL_DIFFUSE, {0, 0, 1, 1});
+  glPopAttrib();
+  glDisable(GL_COLOR_MATERIAL);
+  glColor4f(1, 1, 1, 1);
+  quad({0, 0, 1});
+  expect_color(pixel(), {0.25f, 0, 0, 1});
+}
+
 }  // namespace
 }  // namespace candela::gl
