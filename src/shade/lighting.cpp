@@ -31,6 +31,10 @@ PreparedLight prepare_light(const Light& light) {
   prepared.constant_attenuation = light.constant_attenuation;
   prepared.linear_attenuation = light.linear_attenuation;
   prepared.quadratic_attenuation = light.quadratic_attenuation;
+  // The initial coefficients (1, 0, 0) give exactly 1: skipped, as Mesa's
+  // fixed-function program does, so an infinite distance cannot make NaN.
+  prepared.attenuated = !(light.constant_attenuation == 1.0f && light.linear_attenuation == 0.0f &&
+                          light.quadratic_attenuation == 0.0f);
   return prepared;
 }
 
@@ -71,11 +75,20 @@ bool light_direction(const PreparedLight& light, Vec3 point, Vec3& vp, float& fa
   factor = 1.0f;
   if (light.positional) {
     const Vec3 to_light = light.position - point;
+    // In float, as Mesa: a light beyond ~1e19 (legal, but past the 2^32 the
+    // spec's §2.1.1 asks floats to hold) overflows d² to infinity and VP to
+    // zero, so it adds its ambient term only.
     const float distance = length(to_light);
     vp = distance > 0.0f ? to_light / distance : Vec3{};
-    const float denominator = light.constant_attenuation + light.linear_attenuation * distance +
-                              light.quadratic_attenuation * distance * distance;
-    factor = 1.0f / std::max(denominator, FLT_MIN);
+    if (light.attenuated) {
+      // A zero coefficient contributes nothing even when d or d² is infinite
+      // (0 · ∞ would be NaN).
+      float denominator = light.constant_attenuation;
+      if (light.linear_attenuation != 0.0f) denominator += light.linear_attenuation * distance;
+      if (light.quadratic_attenuation != 0.0f)
+        denominator += light.quadratic_attenuation * distance * distance;
+      factor = 1.0f / std::max(denominator, FLT_MIN);
+    }
   } else {
     vp = light.position;
   }

@@ -62,6 +62,7 @@ struct PreparedLight {
   float constant_attenuation = 1.0f, linear_attenuation = 0.0f, quadratic_attenuation = 0.0f;
   bool positional = false;
   bool spot = false;
+  bool attenuated = false;  // coefficients other than (1, 0, 0)
 };
 
 // The enabled lights, packed in light order, with the model and materials.

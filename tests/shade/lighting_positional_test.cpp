@@ -129,5 +129,22 @@ TEST(LightingRobustness, DegenerateGeometryGivesFiniteColours) {
   }
 }
 
+TEST(LightingRobustness, AFarLightWithoutAttenuationAddsItsAmbientTermOnly) {
+  // A light at 1e30: d² overflows float, so VP is zero (no diffuse), as in
+  // Mesa; the unattenuated (1, 0, 0) coefficients are skipped, so 0 · ∞ never
+  // makes the colour NaN: ambient 0.5 · 1 remains.
+  LightingParameters p = point_light_scene(1, 0, 0);
+  p.lights[0].position = {1e30f, 1e30f, 1e30f, 1.0f};
+  EXPECT_NEAR(primary(p).x, 0.5f, kTolerance);
+  // Attenuated by k2 alone: 1 / (1 + k2·∞) = 0, still not NaN.
+  p.lights[0].quadratic_attenuation = 1.0f;
+  EXPECT_NEAR(primary(p).x, 0.0f, kTolerance);
+  // k0 = 2 alone: the zero k1 and k2 add nothing even though d = ∞
+  // (0 · ∞ would be NaN): ambient 0.5 / 2.
+  p.lights[0].quadratic_attenuation = 0.0f;
+  p.lights[0].constant_attenuation = 2.0f;
+  EXPECT_NEAR(primary(p).x, 0.25f, kTolerance);
+}
+
 }  // namespace
 }  // namespace candela::shade
