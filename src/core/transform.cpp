@@ -20,14 +20,45 @@ Mat4 scale(Vec3 factors) {
   return m;
 }
 
+namespace {
+
+// A rotation about a coordinate axis keeps exact 0s and 1s off the rotated
+// plane (the general formula gives u_z²(1 − c) + c = 0.99999994 for 90° about
+// z in float). Mesa special-cases these axes the same way, so lit normals
+// and light positions under glRotatef(a, 0, 0, 1) match it to the bit.
+bool rotate_about_coordinate_axis(float c, float s, Vec3 axis, Mat4& m) {
+  int i = 0;  // the plane (i, j) that rotates about the remaining axis
+  int j = 0;
+  float sign = 0.0f;
+  if (axis.y == 0.0f && axis.z == 0.0f && axis.x != 0.0f) {
+    i = 1, j = 2, sign = axis.x;
+  } else if (axis.x == 0.0f && axis.z == 0.0f && axis.y != 0.0f) {
+    i = 2, j = 0, sign = axis.y;
+  } else if (axis.x == 0.0f && axis.y == 0.0f && axis.z != 0.0f) {
+    i = 0, j = 1, sign = axis.z;
+  } else {
+    return false;
+  }
+  if (std::isnan(sign)) return false;  // the general path decides
+  const float signed_s = sign < 0.0f ? -s : s;
+  m(i, i) = c;
+  m(j, j) = c;
+  m(i, j) = -signed_s;
+  m(j, i) = signed_s;
+  return true;
+}
+
+}  // namespace
+
 Mat4 rotate(float angle_degrees, Vec3 axis) {
+  float c = std::cos(radians(angle_degrees));
+  float s = std::sin(radians(angle_degrees));
+  Mat4 m = Mat4::identity();
+  if (rotate_about_coordinate_axis(c, s, axis, m)) return m;
   float len = length(axis);
   if (!(len > 0.0f)) return Mat4::identity();
   Vec3 u = axis / len;
-  float c = std::cos(radians(angle_degrees));
-  float s = std::sin(radians(angle_degrees));
   float t = 1.0f - c;
-  Mat4 m = Mat4::identity();
   // R = uuᵀ(1 − c) + I c + S s, with S the cross-product matrix of u.
   m(0, 0) = u.x * u.x * t + c;
   m(0, 1) = u.x * u.y * t - u.z * s;

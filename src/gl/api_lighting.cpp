@@ -339,7 +339,7 @@ void ints_from_floats(GLenum pname, const float* values, int count, GLint* out) 
   for (int i = 0; i < count; ++i) {
     if (is_color_pname(pname))
       out[i] = normalized_to_int(values[i]);
-    else if (pname == GL_SHININESS)
+    else if (pname == GL_SHININESS || pname == GL_COLOR_INDEXES)
       out[i] = static_cast<GLint>(std::lround(values[i]));  // Mesa: IROUND
     else
       out[i] = float_to_int_truncated(values[i]);

@@ -23,6 +23,23 @@ TEST(Transform, RotateIsCounterClockwiseAboutAxis) {
   EXPECT_EQ(rotate(45, {0, 0, 0}), Mat4::identity());
 }
 
+TEST(Transform, RotateAboutACoordinateAxisKeepsThatAxisExact) {
+  // The general formula gives u²(1 − c) + c = 0.99999994 for 90° in float;
+  // an axis-aligned rotation leaves the axis row and column exactly 0 and 1
+  // (as Mesa's glRotate), with the sign of the axis choosing the direction.
+  for (const Vec3 axis : {Vec3{0, 0, 1}, Vec3{0, 0, -3}, Vec3{2, 0, 0}, Vec3{0, -1, 0}}) {
+    const Mat4 m = rotate(90, axis);
+    const int k = axis.x != 0 ? 0 : axis.y != 0 ? 1 : 2;
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_EQ(m(k, i), i == k ? 1.0f : 0.0f) << "axis " << k;
+      EXPECT_EQ(m(i, k), i == k ? 1.0f : 0.0f) << "axis " << k;
+    }
+  }
+  expect_near(rotate(90, {0, 0, -3}) * Vec4(1, 0, 0, 1), {0, -1, 0, 1});
+  expect_near(rotate(90, {0, -1, 0}) * Vec4(0, 0, 1, 1), {-1, 0, 0, 1});
+  expect_near(rotate(90, {2, 0, 0}) * Vec4(0, 1, 0, 1), {0, 0, 1, 1});
+}
+
 TEST(Transform, TranslateAndScale) {
   EXPECT_EQ(transform_point(translate({1, 2, 3}), {1, 1, 1}), Vec4(2, 3, 4, 1));
   EXPECT_EQ(transform_vector(translate({1, 2, 3}), {1, 1, 1}), Vec3(1, 1, 1));
