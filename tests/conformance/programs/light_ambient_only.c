@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
       glEnable(l);
       lit_light4(l, GL_DIFFUSE, 0, 0, 0, 1);
       lit_light4(l, GL_SPECULAR, 0, 0, 0, 1);
-      lit_light4(l, GL_AMBIENT, i == 0 ? 0.5f : 0.1f, i == 1 ? 0.5f : 0.1f, i == 2 ? 0.5f : 0.1f, 1);
+      lit_light4(l, GL_AMBIENT, i == 0 ? 0.5f : 0.1f, i == 1 ? 0.5f : 0.1f, i == 2 ? 0.5f : 0.1f,
+                 1);
       if (harness_variant(&h, "attenuated")) {
         lit_light4(l, GL_POSITION, -1.0f + i, 0.5f, -3, 1);
         glLightf(l, GL_QUADRATIC_ATTENUATION, 0.3f * (float)(i + 1));

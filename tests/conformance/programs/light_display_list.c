@@ -3,8 +3,8 @@
  * compiled): a list that sets up the lights and materials and draws, called
  * under different modelview matrices (a light position in the list is
  * transformed by the matrix at playback), glMaterial between glBegin and
- * glEnd inside a list (see the comment there for a Mesa bug avoided), glColorMaterial and glColor in a list, and
- * GL_COMPILE_AND_EXECUTE. */
+ * glEnd inside a list (see the comment there for a Mesa bug avoided), glColorMaterial and glColor
+ * in a list, and GL_COMPILE_AND_EXECUTE. */
 // conformance-class: filled
 // conformance-case: 64x64 setup
 // conformance-case: 128x128 setup
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     glEndList();
     glCallList(list);
     lit_sphere(0, -1.3f, -5, 0.4f, 16, 10); /* the list's last material */
-  } else { /* color_material */
+  } else {                                  /* color_material */
     glNewList(list, GL_COMPILE);
     glEnable(GL_LIGHTING);
     glEnable(GL_LIGHT0);

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     glPushAttrib(GL_ENABLE_BIT);
     glEnable(GL_COLOR_MATERIAL);
     glColor3f(0.1f, 0.9f, 0.1f);
-    ball(1); /* green */
+    ball(1);       /* green */
     glPopAttrib(); /* colour material off: diffuse stays green */
     glColor3f(0.1f, 0.1f, 0.9f);
     ball(2);
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     glPushAttrib(GL_ENABLE_BIT);
     glDisable(GL_COLOR_MATERIAL);
     glColor3f(0.1f, 0.9f, 0.1f);
-    ball(0); /* the default white colour was latched: white diffuse */
+    ball(0);       /* the default white colour was latched: white diffuse */
     glPopAttrib(); /* on again: green at once */
     ball(1);
   } else if (harness_variant(&h, "lighting")) {
@@ -103,15 +103,15 @@ int main(int argc, char** argv) {
     glColor3f(0.9f, 0.2f, 0.2f);
     glPushAttrib(GL_CURRENT_BIT);
     glColor3f(0.2f, 0.9f, 0.2f);
-    ball(0); /* tracking off: the default material */
-    glPopAttrib(); /* red again */
+    ball(0);                     /* tracking off: the default material */
+    glPopAttrib();               /* red again */
     glEnable(GL_COLOR_MATERIAL); /* diffuse red at once */
     ball(1);
     glPushAttrib(GL_CURRENT_BIT);
     glColor3f(0.2f, 0.2f, 0.9f);
-    ball(2); /* blue */
+    ball(2);                      /* blue */
     glDisable(GL_COLOR_MATERIAL); /* latched blue */
-    glPopAttrib(); /* current colour red, material stays blue */
+    glPopAttrib();                /* current colour red, material stays blue */
     ball(3);
   } else { /* transform */
     glPushAttrib(GL_TRANSFORM_BIT);

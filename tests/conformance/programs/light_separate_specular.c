@@ -24,8 +24,9 @@ int main(int argc, char** argv) {
   glEnable(GL_LIGHTING);
   glEnable(GL_LIGHT0);
   glEnable(GL_LIGHT1);
-  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL,
-                strncmp(h.variant, "separate", 8) == 0 ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, strncmp(h.variant, "separate", 8) == 0
+                                                  ? GL_SEPARATE_SPECULAR_COLOR
+                                                  : GL_SINGLE_COLOR);
   if (strstr(h.variant, "flat")) glShadeModel(GL_FLAT);
   const float bright = strstr(h.variant, "bright") ? 1.5f : 0.8f;
   lit_light4(GL_LIGHT0, GL_POSITION, -1, 1, 1, 0);

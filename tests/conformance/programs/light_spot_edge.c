@@ -2,8 +2,8 @@
  * when −VP·ŝ ≥ cos(cutoff), so one on the boundary is inside): the light
  * sits on the axis of a fan of vertices placed at angles just inside, on
  * and just outside the cutoff, for several cutoffs and with exponent 0 and
- * 2 (variant cNxE: cutoff N, exponent E), and a directional spot (w = 0: the same factor over the whole
- * object, as Mesa computes it) just inside and just outside its cone. */
+ * 2 (variant cNxE: cutoff N, exponent E), and a directional spot (w = 0: the same factor over the
+ * whole object, as Mesa computes it) just inside and just outside its cone. */
 // conformance-class: filled
 // conformance-case: 96x96 c10
 // conformance-case: 128x128 c25
@@ -26,7 +26,8 @@ static void rings(float cutoff) {
   const int count = (int)(sizeof offsets / sizeof offsets[0]);
   glNormal3f(0, 0, 1);
   for (int r = 0; r + 1 < count; ++r) {
-    const double a0 = (cutoff + offsets[r]) * LIT_PI / 180, a1 = (cutoff + offsets[r + 1]) * LIT_PI / 180;
+    const double a0 = (cutoff + offsets[r]) * LIT_PI / 180,
+                 a1 = (cutoff + offsets[r + 1]) * LIT_PI / 180;
     const double r0 = 5 * tan(a0 < 1.5 ? a0 : 1.5), r1 = 5 * tan(a1 < 1.5 ? a1 : 1.5);
     glBegin(GL_QUAD_STRIP);
     for (int i = 0; i <= 48; ++i) {
@@ -62,7 +63,9 @@ int main(int argc, char** argv) {
   glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, cutoff);
   if (x) glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, (float)atof(x + 1));
   /* The rings fill the view at every cutoff: scale them into it. */
-  const float s = (float)(2.0 / (5 * tan((cutoff + 3) * LIT_PI / 180 < 1.5 ? (cutoff + 3) * LIT_PI / 180 : 1.5)));
+  const float s =
+      (float)(2.0 /
+              (5 * tan((cutoff + 3) * LIT_PI / 180 < 1.5 ? (cutoff + 3) * LIT_PI / 180 : 1.5)));
   glScalef(s, s, 1);
   rings(cutoff);
   return harness_finish(&h);

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   const GLenum face = strncmp(h.variant, "front", 5) == 0  ? GL_FRONT
                       : strncmp(h.variant, "back", 4) == 0 ? GL_BACK
                                                            : GL_FRONT_AND_BACK;
-  const GLenum mode = strstr(h.variant, "emission") ? GL_EMISSION
+  const GLenum mode = strstr(h.variant, "emission")  ? GL_EMISSION
                       : strstr(h.variant, "ambient") ? GL_AMBIENT
                                                      : GL_DIFFUSE;
   int oracle_workaround = 0;

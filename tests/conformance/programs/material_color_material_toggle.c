@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     glColorMaterial(GL_FRONT, GL_DIFFUSE);
     glEnable(GL_COLOR_MATERIAL);
     glColor3f(0.9f, 0.6f, 0.1f);
-    lit_material4(GL_FRONT, GL_DIFFUSE, 0, 0, 1, 1);  /* ignored: tracked */
+    lit_material4(GL_FRONT, GL_DIFFUSE, 0, 0, 1, 1);    /* ignored: tracked */
     lit_material4(GL_FRONT, GL_AMBIENT, 0.5f, 0, 0, 1); /* applies */
     row_sphere(0);
     glDisable(GL_COLOR_MATERIAL);

@@ -37,12 +37,18 @@ int main(int argc, char** argv) {
   glPushMatrix();
   glTranslatef(-1.1f, 0.3f, -4.5f);
   glRotatef(30, 0, 0, 1);
-  if (uniform) glScalef(0.5f, 0.5f, 0.5f); else glScalef(1.6f, 0.5f, 0.9f);
+  if (uniform)
+    glScalef(0.5f, 0.5f, 0.5f);
+  else
+    glScalef(1.6f, 0.5f, 0.9f);
   lit_sphere(0, 0, 0, 1, 24, 16);
   glPopMatrix();
   glPushMatrix();
   glTranslatef(1.0f, 0.2f, -4);
-  if (uniform) glScalef(2.5f, 2.5f, 2.5f); else glScalef(0.4f, 1.8f, 0.3f);
+  if (uniform)
+    glScalef(2.5f, 2.5f, 2.5f);
+  else
+    glScalef(0.4f, 1.8f, 0.3f);
   glRotatef(60, 1, 0.5f, 0);
   lit_torus(0.25f, 0.1f, 24, 10);
   glPopMatrix();
