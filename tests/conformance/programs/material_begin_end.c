@@ -3,7 +3,9 @@
  * that follow, so a primitive can vary its material per vertex): a grid and
  * a sphere whose diffuse, specular, shininess or emission change at every
  * vertex, on the front, the back (two-sided) and both faces, with flat and
- * smooth shading; the material after glEnd is the last one set.
+ * smooth shading; the material after glEnd is the last one set; with
+ * GL_COLOR_MATERIAL tracking DIFFUSE, the per-vertex glMaterial of the
+ * diffuse is ignored while the ambient one applies (variant tracked).
  *
  * Mesa bug worked around on the oracle side only (see
  * material_color_material_faces.c): per-vertex GL_BACK materials lose their
@@ -18,6 +20,7 @@
 // conformance-case: 128x128 back
 // conformance-case: 96x96 flat
 // conformance-case: 96x96 after
+// conformance-case: 128x96 tracked
 #include <math.h>
 
 #include "harness.h"
@@ -25,10 +28,15 @@
 
 static GLenum pname = GL_DIFFUSE;
 static GLenum face = GL_FRONT;
+static int tracked = 0; /* GL_COLOR_MATERIAL tracks the diffuse */
 
 static void vertex_material(int k) {
   const float a = 0.5f + 0.5f * sinf(0.7f * (float)k), b = 0.5f + 0.5f * cosf(0.3f * (float)k);
-  if (pname == GL_SPECULAR) {
+  if (tracked) {
+    glColor3f(b, 0.3f, a);
+    lit_material4(face, GL_DIFFUSE, 1, 1, 1, 1); /* ignored: tracked */
+    lit_material4(face, GL_AMBIENT, a, 0.2f, 0.1f, 1);
+  } else if (pname == GL_SPECULAR) {
     lit_material4(face, GL_SPECULAR, a, b, 1 - a, 1);
     glMaterialf(face, GL_SHININESS, 2.0f + 60.0f * b);
   } else if (pname == GL_EMISSION) {
@@ -91,6 +99,12 @@ int main(int argc, char** argv) {
 #endif
   }
   if (harness_variant(&h, "after")) face = GL_FRONT_AND_BACK;
+  if (harness_variant(&h, "tracked")) {
+    tracked = 1;
+    lit_model_ambient(0.6f, 0.6f, 0.6f, 1);
+    glColorMaterial(GL_FRONT, GL_DIFFUSE);
+    glEnable(GL_COLOR_MATERIAL);
+  }
   glPushMatrix();
   glTranslatef(-1, 0, -4.5f);
   if (harness_variant(&h, "back")) glRotatef(150, 0, 1, 0);
