@@ -81,8 +81,17 @@ void assemble_triangles(Primitive primitive, std::span<const ClipSpaceVertex> v,
     case Primitive::kQuadStrip:
       for (uint32_t i = 0; i + 3 < n; i += 2) {
         const uint32_t a = i, b = i + 1, c = i + 3, d = i + 2;
-        out.push_back({{a, b, c}, c, 0b011});
-        out.push_back({{a, c, d}, c, 0b110});
+        if (quad_split == QuadSplit::kDiagonal13) {
+          // Mesa's draw pipeline (assemble.hpp): the quad (d, a, b, c), split
+          // (d, a, c) + (a, b, c): the same diagonal, but its outline edges
+          // come d → a after c → d, then a → b, b → c, and the stipple
+          // restarts once per quad.
+          out.push_back({{d, a, c}, c, 0b101});
+          out.push_back({{a, b, c}, c, 0b011, false});
+        } else {
+          out.push_back({{a, b, c}, c, 0b011});
+          out.push_back({{a, c, d}, c, 0b110});
+        }
       }
       break;
     case Primitive::kPolygon:

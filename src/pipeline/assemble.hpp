@@ -68,7 +68,10 @@ bool is_line_primitive(Primitive primitive);      // lines, strips, loops
 // clipping (every quad of that draw, inside or not), a polygon mode is not
 // FILL, or polygon stipple is on; and always for quads replayed from a
 // display list (Mesa compiles them into triangles split the same way).
-// Quad strips (diagonal 2i–2i+3) and polygons (fan) are the same in all paths.
+// Quad strips (diagonal 2i–2i+3) and polygons (fan) fill the same in all
+// paths; for quad strips kDiagonal13 selects the draw pipeline's vertex order
+// (quad (2i+2, 2i, 2i+1, 2i+3)), which decides the order of outline edges,
+// and so which edge wins where the edges of an edge-on quad overlap.
 enum class QuadSplit { kDiagonal02, kDiagonal13 };
 
 // Appends the triangles of `primitive` over vertices [0, vertices.size()).

@@ -361,8 +361,10 @@ static QuadSplit quad_split_for(const DrawContext& draw,
 
 void Pipeline::Impl::draw_triangles(const DrawContext& draw, Primitive primitive) {
   triangles.clear();
-  const QuadSplit split =
-      primitive == Primitive::kQuads ? quad_split_for(draw, vertices) : QuadSplit::kDiagonal02;
+  QuadSplit split = QuadSplit::kDiagonal02;
+  if (primitive == Primitive::kQuads) split = quad_split_for(draw, vertices);
+  // Outlined quad strips: llvmpipe's draw pipeline order (assemble.hpp).
+  if (primitive == Primitive::kQuadStrip && draw.outlines) split = QuadSplit::kDiagonal13;
   assemble_triangles(primitive, vertices, triangles, split);
   for (const AssembledTriangle& triangle : triangles) draw_triangle(draw, triangle);
 }

@@ -111,6 +111,27 @@ TEST(AssembleTest, QuadStripQuadsAndProvokingVertex) {
   EXPECT_TRUE(triangles(Primitive::kQuadStrip, 3).empty());
 }
 
+// kDiagonal13 for a quad strip: llvmpipe's draw-pipeline order, the quad
+// (2, 0, 1, 3) split (2, 0, 3) + (0, 1, 3): the same diagonal and provoking
+// vertex, outline edges 3 → 2, 2 → 0 (bits 2 and 0), then 0 → 1, 1 → 3, and
+// one stipple restart per quad.
+TEST(AssembleTest, QuadStripInDrawPipelineOrder) {
+  std::vector<AssembledTriangle> t;
+  assemble_triangles(Primitive::kQuadStrip, vertices(6, {}), t, QuadSplit::kDiagonal13);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0].vertices, (Indices{2, 0, 3}));
+  EXPECT_EQ(t[1].vertices, (Indices{0, 1, 3}));
+  EXPECT_EQ(t[2].vertices, (Indices{4, 2, 5}));
+  EXPECT_EQ(t[3].vertices, (Indices{2, 3, 5}));
+  EXPECT_EQ(t[0].boundary_edges, 0b101);
+  EXPECT_EQ(t[1].boundary_edges, 0b011);
+  EXPECT_EQ(t[0].provoking, 3u);
+  EXPECT_EQ(t[1].provoking, 3u);
+  EXPECT_EQ(t[3].provoking, 5u);
+  EXPECT_TRUE(t[0].restart_stipple);
+  EXPECT_FALSE(t[1].restart_stipple);
+}
+
 TEST(AssembleTest, PolygonIsAFanProvokedByTheFirstVertex) {
   const auto t = triangles(Primitive::kPolygon, 5);
   ASSERT_EQ(t.size(), 3u);

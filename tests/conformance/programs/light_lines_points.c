@@ -12,6 +12,7 @@
 // conformance-case: 96x96 wide
 // conformance-case: 128x96 points
 // conformance-case: 128x128 polygon_modes
+// conformance-case: 128x128 sphere_modes
 #include <math.h>
 
 #include "harness.h"
@@ -57,14 +58,34 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 10; ++i)
         lit_sphere_vertex(1.2f, 0, -4, 0.7f, -2 * LIT_PI * i / 10, -LIT_PI / 2 + LIT_PI * j / 6);
     glEnd();
+  } else if (harness_variant(&h, "sphere_modes")) {
+    /* Closed quad-strip meshes: at their silhouettes the edges of edge-on
+     * quads overlap, and the order llvmpipe draws them in decides. The
+     * sphere leaves out its polar caps: their quads have two coincident
+     * vertices, and at the poles (edge-on here) llvmpipe and Candela still
+     * disagree about three pixels (see the lighting report). */
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    lit_material4(GL_BACK, GL_DIFFUSE, 0.9f, 0.8f, 0.1f, 1);
+    glPolygonMode(GL_FRONT, GL_LINE);
+    glPolygonMode(GL_BACK, GL_POINT);
+    for (int j = 1; j < 7; ++j) {
+      glBegin(GL_QUAD_STRIP);
+      for (int i = 0; i <= 12; ++i) {
+        const double u = -2 * LIT_PI * i / 12;
+        lit_sphere_vertex(-0.8f, 0, -4, 1, u, -LIT_PI / 2 + LIT_PI * (j + 1) / 8);
+        lit_sphere_vertex(-0.8f, 0, -4, 1, u, -LIT_PI / 2 + LIT_PI * j / 8);
+      }
+      glEnd();
+    }
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glTranslatef(1.2f, 0, -4);
+    glRotatef(60, 1, 0, 0);
+    lit_torus(0.5f, 0.2f, 12, 6);
   } else if (harness_variant(&h, "polygon_modes")) {
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
     lit_material4(GL_BACK, GL_DIFFUSE, 0.9f, 0.8f, 0.1f, 1);
     glPolygonMode(GL_FRONT, GL_LINE);
     glPolygonMode(GL_BACK, GL_POINT);
-    /* Grids, not closed meshes: at a mesh's silhouette the edges of an
-     * edge-on quad overlap, and which of them llvmpipe draws last is the
-     * polygon-mode programs' business, not lighting's. */
     glPushMatrix();
     glTranslatef(-0.9f, 0, -4);
     glRotatef(-35, 0, 1, 0);
