@@ -9,8 +9,13 @@ target_compile_options(candela_warnings INTERFACE
 
 add_library(candela_sanitize INTERFACE)
 if(CANDELA_SANITIZE)
+  # -O1 -g1, after (and so instead of) the build type's -O2 -g: the
+  # optimisation level ASan recommends, with line tables for its reports.
+  # Compiling the whole suite at -O2 -g under both sanitizers took most of
+  # CI's time; -O1 -g1 compiles in about 60 % of it (measured on
+  # pipeline.cpp and render_lighting_test.cpp: 10.9 → 6.9 s, 12.9 → 7.0 s).
   target_compile_options(candela_sanitize INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
   target_link_options(candela_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
 
