@@ -70,14 +70,8 @@ template <bool kSmooth, DepthKey kKey>
 void process_span(const SetupTriangle& triangle, const FragmentState& state,
                   Framebuffer& framebuffer, int y, int x0, int x1) {
   const int count = x1 - x0;
-  uint64_t mask = count >= kMaxSpanPixels ? ~uint64_t{0} : (uint64_t{1} << count) - 1;
-  // 1. Ownership and scissor: the span lies inside state.clip already.
-  // 2. Polygon stipple.
-  if (state.stipple && triangle.filled_polygon)
-    mask &= stipple_mask(state.stipple_rows, x0, y, count);
-  // 3. Depth test.
-  if constexpr (kKey != DepthKey::kNoDepthTest)
-    mask = depth_test_span<kKey>(triangle, state, framebuffer.depth, y, x0, count, mask);
+  // 1–3. Ownership and scissor, polygon stipple, depth test.
+  const uint64_t mask = surviving_fragments<kKey>(triangle, state, framebuffer.depth, y, x0, count);
   if (mask == 0) return;
   // 4. Colour.
   SpanColors colors;

@@ -1,5 +1,6 @@
-// Stage 8, step 3 (spec §4.1.6): the depth test of a span, shared by the
-// fragment stage's span routines (fragment.cpp, fragment_phong.cpp).
+// Stage 8, steps 1–3 (spec §4.1.2–§4.1.6): the stipple and depth tests of a
+// span, shared by the fragment stage's span routines (fragment.cpp,
+// fragment_phong.cpp).
 //
 // Consumes: a covered span's mask, the triangle's depth plane, the depth
 //   buffer and the draw's FragmentState.
@@ -165,6 +166,21 @@ auto with_depth_key(DepthKey key, Make&& make) {
       return make.template operator()<DepthKey::kAlways>();
   }
   return make.template operator()<DepthKey::kNoDepthTest>();
+}
+
+// Steps 1–3 of §4.1 for the span [x0, x0 + count) of row y, shared by every
+// span routine: ownership and scissor (the span lies inside state.clip
+// already), polygon stipple, then the depth test (which writes the passing
+// depths). Returns the fragments that go on to colouring.
+template <DepthKey kKey>
+uint64_t surviving_fragments(const SetupTriangle& triangle, const FragmentState& state,
+                             DepthTarget& depth, int y, int x0, int count) {
+  uint64_t mask = count >= kMaxSpanPixels ? ~uint64_t{0} : (uint64_t{1} << count) - 1;
+  if (state.stipple && triangle.filled_polygon)
+    mask &= stipple_mask(state.stipple_rows, x0, y, count);
+  if constexpr (kKey != DepthKey::kNoDepthTest)
+    mask = depth_test_span<kKey>(triangle, state, depth, y, x0, count, mask);
+  return mask;
 }
 
 }  // namespace candela::pipeline

@@ -51,11 +51,7 @@ void process_phong_span(const SetupTriangle& triangle, const PhongTriangle& phon
                         const PhongLighting& lighting, const FragmentState& state,
                         Framebuffer& framebuffer, int y, int x0, int x1) {
   const int count = x1 - x0;
-  uint64_t mask = count >= kMaxSpanPixels ? ~uint64_t{0} : (uint64_t{1} << count) - 1;
-  if (state.stipple && triangle.filled_polygon)
-    mask &= stipple_mask(state.stipple_rows, x0, y, count);
-  if constexpr (kKey != DepthKey::kNoDepthTest)
-    mask = depth_test_span<kKey>(triangle, state, framebuffer.depth, y, x0, count, mask);
+  const uint64_t mask = surviving_fragments<kKey>(triangle, state, framebuffer.depth, y, x0, count);
   if (mask == 0) return;
   SpanColors colors{};  // the writer reads every lane, covered or not
   const ColorMaterial& cm = lighting.color_material;
