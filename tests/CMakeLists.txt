@@ -29,7 +29,10 @@ if(TARGET glut_tests)
   target_link_libraries(glut_tests PRIVATE candela-glut-objects candela-gl)
   # tests/glut/glut_programs_test.cpp runs the GLUT programs of
   # tests/glut/programs/ as a user would: built against libcandela-glut.
+  # Plus one conformance program, every GLUT object, whose image is checked
+  # here too (one source, not a copy).
   file(GLOB glut_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/programs/*.c)
+  list(APPEND glut_programs ${CMAKE_CURRENT_SOURCE_DIR}/conformance/glut/glut_objects.c)
   foreach(source ${glut_programs})
     get_filename_component(name ${source} NAME_WE)
     add_executable(glut_program_${name} ${source})

@@ -52,8 +52,9 @@ void parse_glut_flags(int* argc, char** argv) {
 }
 
 unsigned parse_display_string(const char* text) {
+  // "rgb" / "rgba" need no flag: RGBA is the only colour model.
   unsigned mode = 0;
-  bool single = true, has_colour = false;
+  bool single = true;
   std::string words = text ? text : "";
   for (size_t start = 0; start < words.size();) {
     size_t end = words.find_first_of(" \t", start);
@@ -61,7 +62,6 @@ unsigned parse_display_string(const char* text) {
     std::string word = words.substr(start, end - start);
     const size_t comparator = word.find_first_of("=<>!~");
     if (comparator != std::string::npos) word.resize(comparator);
-    if (word == "rgb" || word == "rgba") has_colour = true;
     if (word == "alpha") mode |= GLUT_ALPHA;
     if (word == "double") single = false;
     if (word == "depth") mode |= GLUT_DEPTH;
@@ -70,7 +70,6 @@ unsigned parse_display_string(const char* text) {
     if (word == "samples") mode |= GLUT_MULTISAMPLE;
     start = end + 1;
   }
-  (void)has_colour;  // RGBA is the only colour model
   return mode | (single ? GLUT_SINGLE : GLUT_DOUBLE) | GLUT_RGBA;
 }
 

@@ -212,8 +212,7 @@ void glutMainLoop(void) {
   if (s.windows.empty()) fatal("ERROR:  glutMainLoop called with no windows existing");
   check_display_callbacks();
   const LoopSettings settings = read_settings();
-  const bool every_frame =
-      has_frame_number(settings.output.empty() ? std::string() : settings.output);
+  const bool every_frame = has_frame_number(settings.output);
   s.leave_main_loop = false;
   for (int frame = 0; frame < settings.frames; ++frame) {
     run_frame(settings, frame);

@@ -135,7 +135,7 @@ TEST_F(GlutProgramTest, SubWindowsAreCompositedAndReshapesApplyNextFrame) {
 // good share of the cell differs from the background, and solid objects
 // are shaded (their lit pixels are not all one colour).
 TEST_F(GlutProgramTest, EveryGeometricObjectIsDrawn) {
-  const ProgramRun r = run("shapes", "");
+  const ProgramRun r = run("glut_objects", "");
   ASSERT_EQ(r.status, 0) << r.err;
   const ImageRgba8 picture = image("shapes.png");
   ASSERT_EQ(picture.width(), 480);
