@@ -5,6 +5,7 @@
 #include <array>
 
 #include "gl/dispatch.hpp"
+#include "gl/pixel_transfer.hpp"
 
 namespace candela::gl {
 namespace {
@@ -105,29 +106,12 @@ void hint(Context& c, GLenum target, GLenum mode) {
   }
 }
 
-// The byte and bit of pixel `column` of row `row` of a 32×32 bitmap in
-// client memory laid out by `modes` (spec §3.6.4, type GL_BITMAP).
-struct BitAddress {
-  size_t byte;
-  int bit;  // 0 = least significant
-};
-BitAddress bitmap_address(const PixelStoreModes& modes, int row, int column) {
-  int row_pixels = modes.row_length > 0 ? modes.row_length : 32;
-  int alignment_bits = 8 * modes.alignment;
-  size_t row_bytes = static_cast<size_t>((row_pixels + alignment_bits - 1) / alignment_bits) *
-                     static_cast<size_t>(modes.alignment);
-  size_t bit_index = static_cast<size_t>(modes.skip_pixels + column);
-  int bit_in_byte = static_cast<int>(bit_index % 8);
-  return {static_cast<size_t>(modes.skip_rows + row) * row_bytes + bit_index / 8,
-          modes.lsb_first ? bit_in_byte : 7 - bit_in_byte};
-}
-
 // Row r of the pattern holds pixel x of the row in bit 31 - x.
 StipplePattern unpack_stipple(const GLubyte* mask, const PixelStoreModes& modes) {
   StipplePattern pattern{};
   for (int row = 0; row < 32; ++row)
     for (int column = 0; column < 32; ++column) {
-      BitAddress a = bitmap_address(modes, row, column);
+      BitAddress a = bitmap_address(modes, 32, row, column);
       if ((mask[a.byte] >> a.bit) & 1) pattern[static_cast<size_t>(row)] |= 1u << (31 - column);
     }
   return pattern;
@@ -136,7 +120,7 @@ StipplePattern unpack_stipple(const GLubyte* mask, const PixelStoreModes& modes)
 void pack_stipple(const StipplePattern& pattern, GLubyte* mask, const PixelStoreModes& modes) {
   for (int row = 0; row < 32; ++row)
     for (int column = 0; column < 32; ++column) {
-      BitAddress a = bitmap_address(modes, row, column);
+      BitAddress a = bitmap_address(modes, 32, row, column);
       bool on = (pattern[static_cast<size_t>(row)] >> (31 - column)) & 1u;
       auto bit = static_cast<GLubyte>(1u << a.bit);
       mask[a.byte] = static_cast<GLubyte>(on ? mask[a.byte] | bit : mask[a.byte] & ~bit);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "core/transform.hpp"
+
 namespace candela::gl {
 namespace {
 
@@ -86,6 +88,24 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.color_mask = s.color_buffer.mask;
   // glDrawBuffer(GL_NONE): fragments reach no colour buffer (spec §4.2.1).
   if (s.color_buffer.draw_buffer == GL_NONE) d.color_mask = {false, false, false, false};
+  return d;
+}
+
+pipeline::DrawState make_window_space_draw_state(const Context& context) {
+  pipeline::DrawState d = make_draw_state(context);
+  const int width = context.framebuffer.width(), height = context.framebuffer.height();
+  d.modelview = Mat4::identity();
+  // glOrtho(0, W, 0, H, 0, −1): window x, y to NDC, and z to 2z − 1.
+  d.projection = ortho(0, static_cast<float>(width), 0, static_cast<float>(height), 0, -1);
+  d.clip_plane_enabled = 0;
+  d.lighting = {};
+  d.viewport = {0, 0, width, height, 0.0, 1.0};
+  d.shade_model = pipeline::ShadeModel::kFlat;
+  d.polygon_mode_front = d.polygon_mode_back = pipeline::PolygonMode::kFill;
+  d.cull.enabled = false;
+  d.polygon_offset = {};
+  d.polygon_stipple.enabled = false;
+  d.from_display_list = false;
   return d;
 }
 

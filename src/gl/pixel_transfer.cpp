@@ -353,6 +353,18 @@ GLenum validate_read(const Context& context, const ReadRequest& r) {
   return GL_NO_ERROR;
 }
 
+BitAddress bitmap_address(const PixelStoreModes& modes, int width, int row, int column) {
+  const size_t row_pixels = static_cast<size_t>(modes.row_length > 0 ? modes.row_length : width);
+  const size_t alignment_bits = 8 * static_cast<size_t>(modes.alignment);
+  const size_t row_bytes =
+      (row_pixels + alignment_bits - 1) / alignment_bits * static_cast<size_t>(modes.alignment);
+  const size_t bit_index = static_cast<size_t>(modes.skip_pixels) + static_cast<size_t>(column);
+  const int bit_in_byte = static_cast<int>(bit_index % 8);
+  return {
+      (static_cast<size_t>(modes.skip_rows) + static_cast<size_t>(row)) * row_bytes + bit_index / 8,
+      modes.lsb_first ? bit_in_byte : 7 - bit_in_byte};
+}
+
 PixelLayout pixel_layout(GLenum format, GLenum type, GLsizei width, const PixelStoreModes& modes) {
   PixelLayout layout;
   if (const PackedType* packed = find_packed(type)) {

@@ -34,4 +34,14 @@ struct PixelLayout {
 };
 PixelLayout pixel_layout(GLenum format, GLenum type, GLsizei width, const PixelStoreModes& modes);
 
+// The byte and bit of pixel `column` of row `row` of a bitmap `width`
+// pixels wide in client memory laid out by `modes` (spec §3.6.4, type
+// GL_BITMAP: rows of bits, MSB first unless GL_UNPACK_LSB_FIRST, each row
+// padded to the alignment): glBitmap and glPolygonStipple.
+struct BitAddress {
+  size_t byte;
+  int bit;  // 0 = least significant
+};
+BitAddress bitmap_address(const PixelStoreModes& modes, int width, int row, int column);
+
 }  // namespace candela::gl

@@ -37,10 +37,15 @@ struct CurrentState {
   std::array<Vec4, pipeline::kMaxTextureUnits> texcoords{
       {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
   bool edge_flag = true;
-  // Raster position (spec §2.13), for glRasterPos / glBitmap / glDrawPixels.
+  // Raster position (spec §2.13), for glRasterPos / glBitmap / glDrawPixels:
+  // window x, y, z and clip w; the colour and texture coordinates its
+  // fragments get; the eye distance fog uses.
   Vec4 raster_position{0, 0, 0, 1};
   bool raster_position_valid = true;
   Vec4 raster_color{1, 1, 1, 1};
+  std::array<Vec4, pipeline::kMaxTextureUnits> raster_texcoords{
+      {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
+  float raster_distance = 0;
 };
 
 struct MatrixStack {
