@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev                          # GL/osmesa.h; Mesa is the test oracle, never linked into Candela
   libglu1-mesa-dev                        # GL/glu.h, the API of Candela's GLU; Mesa's libGLU is the tests' oracle
   libglut-dev                             # GL/glut.h (freeglut's API), which libcandela-glut implements
+  libfreetype-dev xfonts-base xfonts-75dpi hershey-fonts-data  # GLUT's fonts, generated at build time
 )
 
 missing=()

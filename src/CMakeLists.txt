@@ -47,7 +47,48 @@ target_compile_definitions(candela-gl-objects PRIVATE CANDELA_VERSION_STRING="${
 file(GLOB CANDELA_GLUT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/*.cpp)
 # As with GL, one object library makes both the shared library and the
 # white-box tests.
-add_library(candela-glut-objects OBJECT ${CANDELA_GLUT_SOURCES})
+# GLUT's fonts (glut/glut_font.hpp) are generated at build time from the
+# Debian packages of the fonts themselves: X11's bitmap fonts through
+# FreeType, and the Hershey stroke font.
+find_package(Freetype REQUIRED)
+add_executable(generate_glut_fonts glut/font_generator/generate_glut_fonts.cpp)
+target_link_libraries(generate_glut_fonts PRIVATE Freetype::Freetype candela_build_flags)
+set(glut_font_arguments)
+foreach(font
+    "kBitmap9By15|-misc-fixed-medium-r-normal--15-140-75-75-C-90-iso8859-1|misc/9x15-ISO8859-1.pcf.gz|xfonts-base"
+    "kBitmap8By13|-misc-fixed-medium-r-normal--13-120-75-75-C-80-iso8859-1|misc/8x13-ISO8859-1.pcf.gz|xfonts-base"
+    "kBitmapTimesRoman10|-adobe-times-medium-r-normal--10-100-75-75-p-54-iso8859-1|75dpi/timR10-ISO8859-1.pcf.gz|xfonts-75dpi"
+    "kBitmapTimesRoman24|-adobe-times-medium-r-normal--24-240-75-75-p-124-iso8859-1|75dpi/timR24-ISO8859-1.pcf.gz|xfonts-75dpi"
+    "kBitmapHelvetica10|-adobe-helvetica-medium-r-normal--10-100-75-75-p-56-iso8859-1|75dpi/helvR10-ISO8859-1.pcf.gz|xfonts-75dpi"
+    "kBitmapHelvetica12|-adobe-helvetica-medium-r-normal--12-120-75-75-p-67-iso8859-1|75dpi/helvR12-ISO8859-1.pcf.gz|xfonts-75dpi"
+    "kBitmapHelvetica18|-adobe-helvetica-medium-r-normal--18-180-75-75-p-98-iso8859-1|75dpi/helvR18-ISO8859-1.pcf.gz|xfonts-75dpi")
+  string(REPLACE "|" ";" fields "${font}")
+  list(GET fields 0 variable)
+  list(GET fields 1 name)
+  list(GET fields 2 path)
+  list(GET fields 3 package)
+  set(file /usr/share/fonts/X11/${path})
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "GLUT font ${file} is missing: install ${package} (scripts/install-deps.sh)")
+  endif()
+  list(APPEND glut_font_arguments bitmap ${variable} ${name} ${file})
+  list(APPEND glut_font_files ${file})
+endforeach()
+set(hershey_roman /usr/share/hershey-fonts/futural.jhf)
+if(NOT EXISTS ${hershey_roman})
+  message(FATAL_ERROR "${hershey_roman} is missing: install hershey-fonts-data (scripts/install-deps.sh)")
+endif()
+list(APPEND glut_font_arguments stroke kStrokeRoman Roman ${hershey_roman} proportional
+                                stroke kStrokeMonoRoman "Monospace Roman" ${hershey_roman} mono)
+set(CANDELA_GLUT_FONT_DATA ${CMAKE_CURRENT_BINARY_DIR}/glut_font_data.cpp
+    CACHE INTERNAL "the generated GLUT font tables, also compiled into the tests' GLUT over Mesa")
+add_custom_command(OUTPUT ${CANDELA_GLUT_FONT_DATA}
+  COMMAND generate_glut_fonts ${CANDELA_GLUT_FONT_DATA} ${glut_font_arguments}
+  DEPENDS generate_glut_fonts ${glut_font_files} ${hershey_roman}
+  COMMENT "Generating GLUT's font tables" VERBATIM)
+add_custom_target(candela-glut-font-data DEPENDS ${CANDELA_GLUT_FONT_DATA})
+
+add_library(candela-glut-objects OBJECT ${CANDELA_GLUT_SOURCES} ${CANDELA_GLUT_FONT_DATA})
 target_link_libraries(candela-glut-objects PUBLIC candela PRIVATE candela_build_flags)
 set_target_properties(candela-glut-objects PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -146,8 +146,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/known_differences.cmake)
 # _OUTPUT set, then compares the last frames. Tests are
 # conformance.glut.PROGRAM.NAME.
 file(GLOB glut_adapter_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/glut/*.cpp)
-add_library(glut_over_mesa STATIC ${glut_adapter_sources}
+add_library(glut_over_mesa STATIC ${glut_adapter_sources} ${CANDELA_GLUT_FONT_DATA}
   ${PROJECT_SOURCE_DIR}/src/core/png_io.cpp ${PROJECT_SOURCE_DIR}/src/core/file_io.cpp)
+add_dependencies(glut_over_mesa candela-glut-font-data)
 target_include_directories(glut_over_mesa PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # Never instrumented, like the rest of Mesa's side: it is the oracle.
 target_link_libraries(glut_over_mesa PUBLIC ${conformance_osmesa} ${CONFORMANCE_GLU_LIBRARY}
