@@ -65,7 +65,7 @@ bool valid_index_type(GLenum type) {
 }
 
 void draw_elements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
-  gl::Context* context = gl::current_context();
+  gl::Context* context = gl::entry_context();
   if (!context) return;
   if (count < 0) return submit_draw_error(GL_INVALID_VALUE);
   const auto primitive = gl::primitive_from_gl(mode);
@@ -124,7 +124,7 @@ GLAPI void GLAPIENTRY glPopClientAttrib(void) {
 
 // A negative index reads before the array (Mesa crashes): ignored here.
 GLAPI void GLAPIENTRY glArrayElement(GLint i) {
-  gl::Context* context = gl::current_context();
+  gl::Context* context = gl::entry_context();
   if (!context || i < 0) return;
   gl::submit([element = gl::fetch_array_element(*context, i)](gl::Context& c) {
     gl::apply_array_element(c, element);
@@ -133,7 +133,7 @@ GLAPI void GLAPIENTRY glArrayElement(GLint i) {
 
 // A negative `first` is no error in Mesa (GL 2.1 names none); it draws nothing.
 GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
-  gl::Context* context = gl::current_context();
+  gl::Context* context = gl::entry_context();
   if (!context) return;
   if (count < 0) return submit_draw_error(GL_INVALID_VALUE);
   const auto primitive = gl::primitive_from_gl(mode);
@@ -154,7 +154,7 @@ GLAPI void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type,
 GLAPI void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count,
                                           GLenum type, const GLvoid* indices) {
   if (end < start) {
-    if (gl::current_context()) submit_draw_error(GL_INVALID_VALUE);
+    if (gl::entry_context()) submit_draw_error(GL_INVALID_VALUE);
     return;
   }
   draw_elements(mode, count, type, indices);

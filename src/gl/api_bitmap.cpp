@@ -138,7 +138,7 @@ extern "C" {
 
 void glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove,
               GLfloat ymove, const GLubyte* data) {
-  Context* context = current_context();
+  Context* context = entry_context();
   if (!context) return;
   std::shared_ptr<const Bitmap> bits =
       unpack_bitmap(width, height, data, context->client.pixel_store.unpack);

@@ -165,7 +165,7 @@ void glHint(GLenum target, GLenum mode) {
 // The mask is unpacked when the command is issued (with the unpack modes
 // of that moment), so a display list holds the pattern (spec §5.4).
 void glPolygonStipple(const GLubyte* mask) {
-  Context* context = current_context();
+  Context* context = entry_context();
   if (!context || !mask) return;
   StipplePattern pattern = unpack_stipple(mask, context->client.pixel_store.unpack);
   submit([=](Context& c) {

@@ -1,9 +1,19 @@
 #include "gl/dispatch.hpp"
 
+#include <atomic>
+
 namespace candela::gl {
 namespace {
 thread_local Context* current = nullptr;
+// Process-wide, as the window system's error handlers are.
+std::atomic<void (*)()> no_context_callback{nullptr};
 }  // namespace
+
+Context* entry_context() {
+  if (current) return current;
+  if (void (*callback)() = no_context_callback.load(std::memory_order_relaxed)) callback();
+  return nullptr;
+}
 
 Context* current_context() {
   return current;
@@ -23,3 +33,7 @@ bool reject_inside_begin_end(Context& context) {
 }
 
 }  // namespace candela::gl
+
+extern "C" void OSMesaSetNoContextCallbackCANDELA(void (*callback)(void)) {
+  candela::gl::no_context_callback.store(callback, std::memory_order_relaxed);
+}

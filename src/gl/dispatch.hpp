@@ -21,6 +21,13 @@ namespace candela::gl {
 Context* current_context();
 void set_current_context(Context* context);
 
+// The context a GL entry point works on: the current one, or nullptr after
+// reporting the call to the no-context callback, if one is set. The
+// callback is Candela's OSMesaSetNoContextCallbackCANDELA
+// (docs/extensions.md): the headless GLUT uses it to name GL calls made
+// before a window exists, which would otherwise vanish silently.
+Context* entry_context();
+
 // Records `error` unless an earlier one is still pending (glGetError
 // returns the first and clears it; spec §2.5).
 void record_error(Context& context, GLenum error);
@@ -31,12 +38,12 @@ bool reject_inside_begin_end(Context& context);
 
 template <class Command>
 void with_context(Command&& command) {
-  if (Context* context = current_context()) std::forward<Command>(command)(*context);
+  if (Context* context = entry_context()) std::forward<Command>(command)(*context);
 }
 
 template <class Command>
 void submit(Command&& command) {
-  Context* context = current_context();
+  Context* context = entry_context();
   if (!context) return;
   DisplayListState& lists = context->lists;
   if (lists.is_compiling()) {

@@ -29,6 +29,8 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(OSMesaGetProcAddress),
     CANDELA_ENTRY(OSMesaColorClamp),
     CANDELA_ENTRY(OSMesaPostprocess),
+    // dispatch.cpp (docs/extensions.md)
+    CANDELA_ENTRY(OSMesaSetNoContextCallbackCANDELA),
     // api_errors.cpp, api_sync.cpp
     CANDELA_ENTRY(glGetError),
     CANDELA_ENTRY(glFlush),

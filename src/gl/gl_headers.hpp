@@ -9,3 +9,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+
+// Candela's own entry points (docs/extensions.md), exported as the GL ones
+// are and handed out by OSMesaGetProcAddress.
+extern "C" GLAPI void GLAPIENTRY OSMesaSetNoContextCallbackCANDELA(void (*callback)(void));

@@ -73,6 +73,25 @@ unsigned parse_display_string(const char* text) {
   return mode | (single ? GLUT_SINGLE : GLUT_DOUBLE) | GLUT_RGBA;
 }
 
+// GL calls with no window (before glutCreateWindow, or with none left)
+// have no context to go to; a real libGL drops them silently, and Mesa
+// names them only under MESA_DEBUG. Said once, here, and the program goes
+// on as it would with freeglut. Over a GL without Candela's no-context
+// callback (the tests' GLUT over Mesa) there is no message.
+void report_gl_without_window() {
+  static bool reported = false;
+  if (reported) return;
+  reported = true;
+  warning("a GL function was called with no current window (before glutCreateWindow?): ignored");
+}
+
+void watch_for_gl_without_window() {
+  using SetCallback = void (*)(void (*)());
+  if (auto set =
+          reinterpret_cast<SetCallback>(OSMesaGetProcAddress("OSMesaSetNoContextCallbackCANDELA")))
+    set(report_gl_without_window);
+}
+
 }  // namespace
 }  // namespace candela::glut
 
@@ -85,6 +104,7 @@ void glutInit(int* argc, char** argv) {
   if (s.initialized) fatal("illegal glutInit() reinitialization attempt");
   if (argc && argv && *argc > 0 && argv[0]) s.program_name = argv[0];
   if (argc && argv) parse_glut_flags(argc, argv);
+  watch_for_gl_without_window();
   s.initialized = true;
 }
 

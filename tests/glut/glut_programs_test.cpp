@@ -184,6 +184,19 @@ TEST_F(GlutProgramTest, WindowBeforeGlutInitIsGlutsFatalError) {
       << r.err;
 }
 
+TEST_F(GlutProgramTest, GlBeforeAWindowExistsIsNamedOnceAndIgnored) {
+  const ProgramRun r = run("gl_before_window", "");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string message = "called with no current window";
+  ASSERT_NE(r.err.find("freeglut ("), std::string::npos) << r.err;
+  const size_t first = r.err.find(message);
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(message, first + 1), std::string::npos) << "said once: " << r.err;
+  const ImageRgba8 picture = image("gl_before_window.png");
+  EXPECT_EQ(picture.at(12, 4).r, 0) << "the early glClearColor is lost";
+  EXPECT_EQ(picture.at(2, 4).g, 255) << "the later one applies";
+}
+
 TEST_F(GlutProgramTest, BadSettingsAreNamedAndExitTwoWithoutOutput) {
   ProgramRun r = run("triangle", "CANDELA_GLUT_FRAMES=abc");
   EXPECT_EQ(r.status, 2);
