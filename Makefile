@@ -28,17 +28,16 @@ demo: build
 	$(CANDELA) render -o out/demo.png
 	@echo "demo image: $(CURDIR)/out/demo.png"
 
-# The example programs (examples/, listed in examples/CMakeLists.txt) each
-# write one image of the gallery (docs/gallery.md).
+# The example programs (examples/: OSMesa programs, and the GLUT programs
+# of examples/glut/) each write one image of the gallery (docs/gallery.md)
+# into out/gallery/, with an index.html contact sheet that headless
+# Chromium must open with every image loaded.
 GALLERY_DIR ?= out/gallery
 
 gallery: configure
+	@scripts/install-deps.sh gallery
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target candela_examples
-	@mkdir -p $(GALLERY_DIR)
-	@for program in $$(cat $(BUILD_DIR)/examples/gallery_programs.txt); do \
-	  $(BUILD_DIR)/examples/$$program $(GALLERY_DIR)/$$program.png > /dev/null || exit 1; \
-	  echo "gallery image: $(CURDIR)/$(GALLERY_DIR)/$$program.png"; \
-	done
+	scripts/make-gallery.sh $(BUILD_DIR)/examples/gallery_programs.tsv $(GALLERY_DIR)
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

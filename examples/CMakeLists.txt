@@ -17,8 +17,39 @@ foreach(example ${CANDELA_GALLERY_EXAMPLES})
                         candela_sanitize)
 endforeach()
 
-add_custom_target(candela_examples DEPENDS ${CANDELA_GALLERY_EXAMPLES})
-# The list `make gallery` reads: one program a line, each run as
-# `PROGRAM OUTPUT.png`.
-string(REPLACE ";" "\n" gallery_lines "${CANDELA_GALLERY_EXAMPLES}")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gallery_programs.txt "${gallery_lines}\n")
+# The GLUT programs of examples/glut/ (textbook GLUT programs, each also
+# compared with Mesa by tests/conformance), linked with libcandela-glut as a
+# user's program would be. The gallery runs each with the frames and keys
+# of its last `// glut-case:` line (the state the program was driven to).
+file(GLOB glut_example_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/*.c)
+set(gallery_lines "")
+foreach(example ${CANDELA_GALLERY_EXAMPLES})
+  string(APPEND gallery_lines
+    "osmesa\t${example}\t$<TARGET_FILE:${example}>\texamples/${example}.c\t1\t-\n")
+endforeach()
+set(glut_example_targets)
+foreach(source ${glut_example_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(example_glut_${name} ${source})
+  set_target_properties(example_glut_${name} PROPERTIES OUTPUT_NAME ${name}
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/glut C_STANDARD 11)
+  target_link_libraries(example_glut_${name} PRIVATE candela-glut m candela_example_warnings
+                        candela_sanitize)
+  list(APPEND glut_example_targets example_glut_${name})
+  file(STRINGS ${source} case_lines REGEX "^// glut-case: ")
+  list(GET case_lines -1 last_case)
+  string(REGEX REPLACE "^// glut-case: *[^ ]+ +([0-9]+) *([^ ]*).*" "\\1;\\2" case "${last_case}")
+  list(GET case 0 frames)
+  list(GET case 1 keys)
+  if(keys STREQUAL "")
+    set(keys "-")
+  endif()
+  string(APPEND gallery_lines
+    "glut\t${name}\t$<TARGET_FILE:example_glut_${name}>\texamples/glut/${name}.c\t${frames}\t${keys}\n")
+endforeach()
+
+add_custom_target(candela_examples DEPENDS ${CANDELA_GALLERY_EXAMPLES} ${glut_example_targets})
+# The list `make gallery` reads (scripts/make-gallery.sh): one program a
+# line, tab-separated: kind (osmesa: run as `PROGRAM OUTPUT.png`; glut: run
+# with CANDELA_GLUT_* set), name, executable, source, frames, keys.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gallery_programs.tsv CONTENT "${gallery_lines}")

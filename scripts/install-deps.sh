@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Candela's build and tests need (DESIGN.md,
 # "Dependencies"). Idempotent: when every package is present it does nothing.
+# Usage: install-deps.sh [gallery]
 set -euo pipefail
 
 packages=(
@@ -14,6 +15,12 @@ packages=(
   libglut-dev                             # GL/glut.h (freeglut's API), which libcandela-glut implements
   libfreetype-dev xfonts-base xfonts-75dpi hershey-fonts-data  # GLUT's fonts, generated at build time
 )
+
+# `install-deps.sh gallery` adds what `make gallery` alone needs: a
+# headless browser to check the contact sheet opens with every image.
+if [[ ${1:-} == gallery ]]; then
+  packages+=(chromium)
+fi
 
 missing=()
 for package in "${packages[@]}"; do

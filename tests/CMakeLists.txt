@@ -32,7 +32,7 @@ if(TARGET glut_tests)
   # Plus one conformance program, every GLUT object, whose image is checked
   # here too (one source, not a copy).
   file(GLOB glut_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/programs/*.c)
-  list(APPEND glut_programs ${CMAKE_CURRENT_SOURCE_DIR}/conformance/glut/glut_objects.c)
+  list(APPEND glut_programs ${PROJECT_SOURCE_DIR}/examples/glut/glut_objects.c)
   foreach(source ${glut_programs})
     get_filename_component(name ${source} NAME_WE)
     add_executable(glut_program_${name} ${source})

@@ -135,7 +135,7 @@ set_tests_properties(conformance.self_check PROPERTIES
 include(${CMAKE_CURRENT_SOURCE_DIR}/known_differences.cmake)
 
 # ---- GLUT programs (issue 5) ----------------------------------------------
-# Each glut/NAME.c is a textbook GLUT program, built twice: against
+# Each examples/glut/NAME.c is a textbook GLUT program, built twice: against
 # libcandela-glut, and against the same GLUT sources compiled over Mesa's
 # OSMesa and libGLU (glut_over_mesa; the GLUT layer is written on the public
 # OSMesa/GL API only, so it is the same on both sides and the comparison is
@@ -154,7 +154,7 @@ target_include_directories(glut_over_mesa PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(glut_over_mesa PUBLIC ${conformance_osmesa} ${CONFORMANCE_GLU_LIBRARY}
   PNG::PNG Threads::Threads)
 
-file(GLOB conformance_glut_programs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/glut/*.c)
+file(GLOB conformance_glut_programs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/glut/*.c)
 foreach(source ${conformance_glut_programs})
   get_filename_component(name ${source} NAME_WE)
   file(STRINGS ${source} class_lines REGEX "^// conformance-class: ")

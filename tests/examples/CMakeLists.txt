@@ -7,3 +7,9 @@ target_compile_definitions(examples_tests PRIVATE
   EXAMPLES_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/out")
 add_dependencies(examples_tests sphere_shading)
 gtest_discover_tests(examples_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# `make gallery`'s contact sheet (scripts/make-gallery.sh), browser check aside.
+add_test(NAME examples.gallery_index
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_gallery.sh
+                 ${PROJECT_BINARY_DIR}/examples/gallery_programs.tsv
+                 ${CMAKE_CURRENT_BINARY_DIR}/gallery)
