@@ -8,6 +8,8 @@ static void display(void) {
   glClear(GL_COLOR_BUFFER_BIT);
   glColor3f(1, 1, 0);
   glRectf(-0.5f, -0.5f, 0.5f, 0.5f);
+  glRasterPos2f(-0.9f, -0.9f); /* the font handles are data symbols of the library */
+  glutBitmapCharacter(GLUT_BITMAP_8_BY_13, 'C');
   glutSwapBuffers();
 }
 
