@@ -55,9 +55,10 @@ void clear(Context& c, GLbitfield mask) {
   pipeline::ClearRequest request;
   request.color = (mask & GL_COLOR_BUFFER_BIT) && c.state.color_buffer.draw_buffer != GL_NONE;
   request.depth = (mask & GL_DEPTH_BUFFER_BIT) && c.framebuffer.depth.bits > 0;
-  // Stencil and accumulation buffers join with their issues; clearing
-  // them is accepted and does nothing yet.
-  if (!request.color && !request.depth) return;
+  request.stencil = (mask & GL_STENCIL_BUFFER_BIT) && c.framebuffer.stencil.bits > 0;
+  // The accumulation buffer joins with its part of the issue; clearing it
+  // is accepted and does nothing yet.
+  if (!request.color && !request.depth && !request.stencil) return;
   // Mesa keeps the clear colour as given and clamps it for fixed-point
   // buffers only: a float buffer is cleared to (2, −1, …) if asked.
   Vec4 value = c.state.color_buffer.clear_value;
@@ -67,6 +68,8 @@ void clear(Context& c, GLbitfield mask) {
   request.depth_value = c.state.depth.clear_value;
   request.color_mask = c.state.color_buffer.mask;
   request.depth_mask = c.state.depth.mask;
+  request.stencil_value = c.state.stencil.clear_value;
+  request.stencil_mask = c.state.stencil.write_mask;
   request.rect = clear_rect(c);
   if (request.rect.empty()) return;
   c.pipeline.clear(request, c.framebuffer);

@@ -82,6 +82,8 @@ void glGetIntegerv(GLenum pname, GLint* params) {
         return normalized_to_int(v);
       case GetKind::kFloat:
         return float_to_int(v);
+      case GetKind::kUnsigned:
+        return v >= 2147483647.0 ? INT32_MAX : static_cast<GLint>(v);
       default:
         return static_cast<GLint>(static_cast<int64_t>(v));  // enums above INT_MAX stay bits
     }

@@ -27,6 +27,106 @@ raster::PixelRect scissor_rect(const ScissorState& s) {
   return {s.x, s.y, saturate(int64_t{s.x} + s.width), saturate(int64_t{s.y} + s.height)};
 }
 
+pipeline::StencilOp to_stencil_op(GLenum op) {
+  switch (op) {
+    case GL_ZERO:
+      return pipeline::StencilOp::kZero;
+    case GL_REPLACE:
+      return pipeline::StencilOp::kReplace;
+    case GL_INCR:
+      return pipeline::StencilOp::kIncr;
+    case GL_DECR:
+      return pipeline::StencilOp::kDecr;
+    case GL_INVERT:
+      return pipeline::StencilOp::kInvert;
+    case GL_INCR_WRAP:
+      return pipeline::StencilOp::kIncrWrap;
+    case GL_DECR_WRAP:
+      return pipeline::StencilOp::kDecrWrap;
+    default:
+      return pipeline::StencilOp::kKeep;
+  }
+}
+
+pipeline::BlendFactor to_blend_factor(GLenum factor) {
+  using F = pipeline::BlendFactor;
+  switch (factor) {
+    case GL_ZERO:
+      return F::kZero;
+    case GL_SRC_COLOR:
+      return F::kSrcColor;
+    case GL_ONE_MINUS_SRC_COLOR:
+      return F::kOneMinusSrcColor;
+    case GL_DST_COLOR:
+      return F::kDstColor;
+    case GL_ONE_MINUS_DST_COLOR:
+      return F::kOneMinusDstColor;
+    case GL_SRC_ALPHA:
+      return F::kSrcAlpha;
+    case GL_ONE_MINUS_SRC_ALPHA:
+      return F::kOneMinusSrcAlpha;
+    case GL_DST_ALPHA:
+      return F::kDstAlpha;
+    case GL_ONE_MINUS_DST_ALPHA:
+      return F::kOneMinusDstAlpha;
+    case GL_CONSTANT_COLOR:
+      return F::kConstantColor;
+    case GL_ONE_MINUS_CONSTANT_COLOR:
+      return F::kOneMinusConstantColor;
+    case GL_CONSTANT_ALPHA:
+      return F::kConstantAlpha;
+    case GL_ONE_MINUS_CONSTANT_ALPHA:
+      return F::kOneMinusConstantAlpha;
+    case GL_SRC_ALPHA_SATURATE:
+      return F::kSrcAlphaSaturate;
+    default:
+      return F::kOne;
+  }
+}
+
+pipeline::BlendEquation to_blend_equation(GLenum mode) {
+  switch (mode) {
+    case GL_FUNC_SUBTRACT:
+      return pipeline::BlendEquation::kSubtract;
+    case GL_FUNC_REVERSE_SUBTRACT:
+      return pipeline::BlendEquation::kReverseSubtract;
+    case GL_MIN:
+      return pipeline::BlendEquation::kMin;
+    case GL_MAX:
+      return pipeline::BlendEquation::kMax;
+    default:
+      return pipeline::BlendEquation::kAdd;
+  }
+}
+
+raster::DepthFunc to_compare_func(GLenum func) {
+  return raster::depth_func_from_gl(func).value_or(raster::DepthFunc::kAlways);
+}
+
+// The per-fragment operations after the depth test's state (§4.1.4–10).
+void set_fragment_operations(const ServerState& s, pipeline::DrawState& d) {
+  const ColorBufferState& cb = s.color_buffer;
+  d.alpha_test = {cb.alpha_test, to_compare_func(cb.alpha_func), cb.alpha_reference};
+  const StencilState& st = s.stencil;
+  d.stencil = {st.test,
+               to_compare_func(st.func),
+               st.reference,
+               st.value_mask,
+               st.write_mask,
+               to_stencil_op(st.fail),
+               to_stencil_op(st.depth_fail),
+               to_stencil_op(st.depth_pass)};
+  d.blend = {cb.blend,
+             to_blend_factor(cb.blend_src_rgb),
+             to_blend_factor(cb.blend_dst_rgb),
+             to_blend_factor(cb.blend_src_alpha),
+             to_blend_factor(cb.blend_dst_alpha),
+             to_blend_equation(cb.blend_equation_rgb),
+             to_blend_equation(cb.blend_equation_alpha),
+             cb.blend_color};
+  d.logic_op = {cb.color_logic_op, static_cast<uint8_t>(cb.logic_op - GL_CLEAR)};
+}
+
 // GL_LIGHTING's state for the vertex stage: the enabled lights prepared
 // once per draw, the normal flags and the colour-material terms.
 pipeline::VertexLighting vertex_lighting(const ServerState& s) {
@@ -85,6 +185,7 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.depth_test_enabled = s.depth.test && context.framebuffer.depth.bits > 0;
   d.depth_func = raster::depth_func_from_gl(s.depth.func).value_or(raster::DepthFunc::kLess);
   d.depth_mask = s.depth.mask;
+  set_fragment_operations(s, d);
   d.color_mask = s.color_buffer.mask;
   // glDrawBuffer(GL_NONE): fragments reach no colour buffer (spec §4.2.1).
   if (s.color_buffer.draw_buffer == GL_NONE) d.color_mask = {false, false, false, false};

@@ -106,6 +106,17 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glWindowPos3d),
     CANDELA_ENTRY(glWindowPos3dv),
     CANDELA_ENTRY(glBitmap),
+    // api_fragment_ops.cpp
+    CANDELA_ENTRY(glAlphaFunc),
+    CANDELA_ENTRY(glStencilFunc),
+    CANDELA_ENTRY(glStencilOp),
+    CANDELA_ENTRY(glStencilMask),
+    CANDELA_ENTRY(glBlendFunc),
+    CANDELA_ENTRY(glBlendFuncSeparate),
+    CANDELA_ENTRY(glBlendEquation),
+    CANDELA_ENTRY(glBlendEquationSeparate),
+    CANDELA_ENTRY(glBlendColor),
+    CANDELA_ENTRY(glLogicOp),
     // api_matrix.cpp
     CANDELA_ENTRY(glMatrixMode),
     CANDELA_ENTRY(glLoadIdentity),

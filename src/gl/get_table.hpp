@@ -14,6 +14,7 @@ enum class GetKind : uint8_t {
   kInteger,     // integers and enums: exact in every query type
   kFloat,       // glGetIntegerv rounds to the nearest integer
   kNormalized,  // colours, normals, depths: glGetIntegerv maps [-1, 1] to the int range
+  kUnsigned,    // GLuint masks: glGetIntegerv saturates at INT_MAX, as Mesa's UINT_TO_INT
 };
 
 inline constexpr int kMaxGetValues = 16;

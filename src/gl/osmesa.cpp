@@ -125,6 +125,12 @@ void bind_buffer(Context& context, void* buffer, pipeline::ColorFormat format, i
     uint32_t far_value = depth.bits >= 32 ? 0xFFFFFFFFu : (1u << depth.bits) - 1u;
     depth.values.assign(static_cast<size_t>(width) * static_cast<size_t>(height), far_value);
   }
+  pipeline::StencilTarget& stencil = fb.stencil;
+  if (stencil.bits > 0 && (stencil.width != width || stencil.height != height)) {
+    stencil.width = width;
+    stencil.height = height;
+    stencil.values.assign(static_cast<size_t>(width) * static_cast<size_t>(height), 0);
+  }
   if (!context.made_current_before) {
     // Mesa: the first binding sizes the viewport (clamped to its maximum)
     // and the scissor box to the buffer (spec §2.11.1 "when a GL context is

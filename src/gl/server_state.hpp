@@ -117,10 +117,17 @@ struct FogState {
   bool color_sum = false;  // GL_COLOR_SUM (spec 1.4 §3.9: a GL_FOG_BIT attribute)
 };
 
-// GL_STENCIL_BUFFER_BIT (the stencil issue adds func, ops and masks).
+// GL_STENCIL_BUFFER_BIT (spec §4.1.5, table 6.20).
 struct StencilState {
   bool test = false;
   int clear_value = 0;
+  GLenum func = GL_ALWAYS;
+  GLint reference = 0;
+  // Stored as given; initially the 8 bits of Mesa's stencil buffer (what
+  // Mesa reports before any glStencilFunc / glStencilMask).
+  GLuint value_mask = 0xFF;
+  GLuint write_mask = 0xFF;
+  GLenum fail = GL_KEEP, depth_fail = GL_KEEP, depth_pass = GL_KEEP;
 };
 
 // GL_ACCUM_BUFFER_BIT.
@@ -165,8 +172,15 @@ struct ColorBufferState {
   Vec4 clear_value{0, 0, 0, 0};
   GLenum draw_buffer = GL_FRONT;
   bool dither = true;
-  // Enables stored for the per-fragment issue.
   bool alpha_test = false, blend = false, color_logic_op = false, index_logic_op = false;
+  GLenum alpha_func = GL_ALWAYS;  // glAlphaFunc (§4.1.4)
+  float alpha_reference = 0.0f;   // clamped to [0, 1]
+  // glBlendFunc(Separate), glBlendEquation(Separate), glBlendColor (§4.1.8).
+  GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
+  GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;
+  GLenum blend_equation_rgb = GL_FUNC_ADD, blend_equation_alpha = GL_FUNC_ADD;
+  Vec4 blend_color{0, 0, 0, 0};
+  GLenum logic_op = GL_COPY;  // glLogicOp (§4.1.10)
 };
 
 // GL_SCISSOR_BIT.

@@ -105,6 +105,73 @@ struct VertexLighting {
   std::span<const VertexMaterial> vertex_materials;
 };
 
+// glAlphaFunc with GL_ALPHA_TEST (spec §4.1.4): the fragment's alpha
+// compared with the reference (clamped to [0, 1] by glAlphaFunc).
+struct AlphaTest {
+  bool enabled = false;
+  raster::DepthFunc func = raster::DepthFunc::kAlways;
+  float reference = 0.0f;
+};
+
+// glStencilOp's actions (§4.1.5), with GL 1.4's wrapping increments.
+enum class StencilOp : uint8_t {
+  kKeep,
+  kZero,
+  kReplace,
+  kIncr,
+  kDecr,
+  kInvert,
+  kIncrWrap,
+  kDecrWrap
+};
+
+// glStencilFunc, glStencilOp, glStencilMask with GL_STENCIL_TEST (§4.1.5).
+struct StencilTest {
+  bool enabled = false;
+  raster::DepthFunc func = raster::DepthFunc::kAlways;
+  int reference = 0;  // clamped to [0, 2^bits − 1] when tested
+  uint32_t value_mask = ~0u;
+  uint32_t write_mask = ~0u;
+  StencilOp fail = StencilOp::kKeep, depth_fail = StencilOp::kKeep, depth_pass = StencilOp::kKeep;
+};
+
+// glBlendFunc(Separate) factors (§4.1.8, table 4.2), glBlendEquation(Separate).
+enum class BlendFactor : uint8_t {
+  kZero,
+  kOne,
+  kSrcColor,
+  kOneMinusSrcColor,
+  kDstColor,
+  kOneMinusDstColor,
+  kSrcAlpha,
+  kOneMinusSrcAlpha,
+  kDstAlpha,
+  kOneMinusDstAlpha,
+  kConstantColor,
+  kOneMinusConstantColor,
+  kConstantAlpha,
+  kOneMinusConstantAlpha,
+  kSrcAlphaSaturate,
+};
+enum class BlendEquation : uint8_t { kAdd, kSubtract, kReverseSubtract, kMin, kMax };
+
+struct Blend {
+  bool enabled = false;  // GL_BLEND
+  BlendFactor src_rgb = BlendFactor::kOne, dst_rgb = BlendFactor::kZero;
+  BlendFactor src_alpha = BlendFactor::kOne, dst_alpha = BlendFactor::kZero;
+  BlendEquation equation_rgb = BlendEquation::kAdd, equation_alpha = BlendEquation::kAdd;
+  Vec4 color{0, 0, 0, 0};  // glBlendColor, clamped to [0, 1]
+};
+
+// glLogicOp with GL_COLOR_LOGIC_OP (§4.1.10). `op` is the GL enum minus
+// GL_CLEAR (0 … 15), which is the operation's truth table: bit 0 gives the
+// result where source and destination bits are 1 and 1, bit 1 where 1 and
+// 0, bit 2 where 0 and 1, bit 3 where 0 and 0 (GL_COPY = 3 = 0b0011).
+struct LogicOp {
+  bool enabled = false;
+  uint8_t op = 3;  // GL_COPY
+};
+
 struct DrawState {
   // Vertex stage.
   Mat4 modelview = Mat4::identity();
@@ -132,6 +199,10 @@ struct DrawState {
   bool depth_test_enabled = false;
   raster::DepthFunc depth_func = raster::DepthFunc::kLess;
   bool depth_mask = true;
+  AlphaTest alpha_test;  // applied before the stencil and depth tests
+  StencilTest stencil;
+  Blend blend;
+  LogicOp logic_op;  // replaces blending when enabled (§4.1.10)
   std::array<bool, 4> color_mask{true, true, true, true};
 };
 

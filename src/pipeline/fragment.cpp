@@ -8,6 +8,7 @@
 #endif
 
 #include "pipeline/fragment_depth.hpp"
+#include "pipeline/fragment_ops.hpp"
 #include "pipeline/fragment_phong.hpp"
 
 namespace candela::pipeline {
@@ -80,6 +81,26 @@ void process_span(const SetupTriangle& triangle, const FragmentState& state,
   state.write_color(framebuffer.color, y, x0, count, mask, colors, state.color_mask);
 }
 
+// The general route (fragment_ops.hpp): colour every covered fragment,
+// then the tests in the spec's order, then blending or the logic op.
+template <bool kSmooth>
+void process_span_general(const SetupTriangle& triangle, const FragmentState& state,
+                          Framebuffer& framebuffer, int y, int x0, int x1) {
+  const int count = x1 - x0;
+  const uint64_t mask =
+      surviving_fragments<DepthKey::kNoDepthTest>(triangle, state, framebuffer.depth, y, x0, count);
+  if (mask == 0) return;
+  SpanColors colors;
+  shade_span<kSmooth>(triangle, y, x0, count, colors);
+  complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
+}
+
+DepthSpanFunction choose_depth_test(DepthKey key) {
+  if (key == DepthKey::kNoDepthTest) return nullptr;
+  return with_depth_key(key,
+                        []<DepthKey kKey>() -> DepthSpanFunction { return depth_test_span<kKey>; });
+}
+
 template <bool kSmooth>
 SpanFunction choose_depth(DepthKey key) {
   return with_depth_key(
@@ -120,12 +141,25 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
       std::clamp(std::max(state.viewport.depth_near, state.viewport.depth_far), 0.0, 1.0));
   f.color_mask = state.color_mask;
   f.write_color = color_span_writer(framebuffer.color.format, state.color_mask);
+  f.alpha_test = state.alpha_test;
+  f.stencil = state.stencil;
+  f.stencil.enabled = state.stencil.enabled && framebuffer.stencil.bits > 0 &&
+                      framebuffer.stencil.width == framebuffer.width() &&
+                      framebuffer.stencil.height == framebuffer.height();
+  f.blend = state.blend;
+  f.logic_op = state.logic_op;
+  f.general = f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled || f.logic_op.enabled;
   const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
+  const bool smooth = state.shade_model != ShadeModel::kFlat;
   // GL_PHONG_WIN without lighting shades like GL_SMOOTH (docs/extensions.md).
-  f.triangle_span =
-      state.shade_model != ShadeModel::kFlat ? choose_depth<true>(key) : choose_depth<false>(key);
+  if (f.general) {
+    f.depth_span = choose_depth_test(key);
+    f.triangle_span = smooth ? process_span_general<true> : process_span_general<false>;
+  } else {
+    f.triangle_span = smooth ? choose_depth<true>(key) : choose_depth<false>(key);
+  }
   if (state.shade_model == ShadeModel::kPhong && state.lighting.enabled)
-    f.phong_span = choose_phong_span(key);
+    f.phong_span = choose_phong_span(key, f.general);
   return f;
 }
 

@@ -10,15 +10,16 @@
 //      setup clips to (FragmentState::clip), so no pixel outside arrives;
 //   2. polygon stipple (§3.5.2, a rasterization step of filled polygons
 //      only, applied here to the mask);
-//   [alpha test §4.1.4 — later issue: must come before the depth test, so
-//    when it lands the early depth test below may only run while it is off]
-//   [stencil test §4.1.5 — later issue]
 //   3. depth test (§4.1.6) on the integer depth buffer, depth interpolated
 //      in window space and quantised as llvmpipe does, with glDepthMask;
 //   4. colour: flat (provoking vertex) or smooth (perspective-correct, as
 //      llvmpipe interpolates colours);
-//   [blending §4.1.8, dithering §4.1.9, logic op §4.1.10 — later issue]
 //   5. colour mask and the write in the target's format (framebuffer.hpp).
+// With the alpha test (§4.1.4), the stencil test (§4.1.5), blending
+// (§4.1.8) or a logic op (§4.1.10) on, a draw takes the general route of
+// fragment_ops.hpp instead: colour first, then alpha test, stencil and
+// depth tests, blending or logic op, colour mask and write. Dithering
+// (§4.1.9) is accepted and not applied, as llvmpipe does not apply it.
 // One span function is chosen per draw from {flat, smooth} × {no depth
 // test, each of the 8 depth functions}: no per-pixel state branches. Lit
 // draws under Phong shading (GL_PHONG_WIN) also get a per-fragment lighting
@@ -41,6 +42,8 @@ struct PhongLighting;
 
 using SpanFunction = void (*)(const SetupTriangle& triangle, const FragmentState& state,
                               Framebuffer& framebuffer, int y, int x0, int x1);
+using DepthSpanFunction = uint64_t (*)(const SetupTriangle& triangle, const FragmentState& state,
+                                       DepthTarget& depth, int y, int x0, int count, uint64_t mask);
 using PhongSpanFunction = void (*)(const SetupTriangle& triangle, const PhongTriangle& phong,
                                    const PhongLighting& lighting, const FragmentState& state,
                                    Framebuffer& framebuffer, int y, int x0, int x1);
@@ -54,6 +57,16 @@ struct FragmentState {
   int depth_bits = 0;
   float depth_min = 0, depth_max = 1;  // the depth range: window z is clamped to it
   std::array<bool, 4> color_mask{true, true, true, true};
+  // The operations of fragment_ops.hpp. `general`: one of them is on, so
+  // spans take the general route (colour first, then alpha, stencil and
+  // depth tests, blending or logic op), with the draw's depth test in
+  // `depth_span` (nullptr: no depth test).
+  AlphaTest alpha_test;
+  StencilTest stencil;
+  Blend blend;
+  LogicOp logic_op;
+  bool general = false;
+  DepthSpanFunction depth_span = nullptr;
   ColorSpanWriter write_color = nullptr;
   SpanFunction triangle_span = nullptr;
   PhongSpanFunction phong_span = nullptr;  // lit draws under GL_PHONG_WIN only

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cmath>
 
+#include "pipeline/fragment_ops.hpp"
+
 namespace candela::pipeline {
 namespace {
 
@@ -44,6 +46,18 @@ void light_span(const SetupTriangle& triangle, const PhongTriangle& phong,
   }
 }
 
+// The lit colours of the fragments in `mask`, with or without colour
+// material tracking.
+void phong_colors(const SetupTriangle& triangle, const PhongTriangle& phong,
+                  const PhongLighting& lighting, int y, int x0, uint64_t mask, SpanColors& colors) {
+  const ColorMaterial& cm = lighting.color_material;
+  const bool track = lighting.color_material_enabled && (phong.back_material ? cm.back : cm.front);
+  if (track)
+    light_span<true>(triangle, phong, lighting, y, x0, mask, colors);
+  else
+    light_span<false>(triangle, phong, lighting, y, x0, mask, colors);
+}
+
 // process_span (fragment.cpp) with per-fragment lighting in place of the
 // colour interpolation; the other steps are the same.
 template <DepthKey kKey>
@@ -54,13 +68,21 @@ void process_phong_span(const SetupTriangle& triangle, const PhongTriangle& phon
   const uint64_t mask = surviving_fragments<kKey>(triangle, state, framebuffer.depth, y, x0, count);
   if (mask == 0) return;
   SpanColors colors{};  // the writer reads every lane, covered or not
-  const ColorMaterial& cm = lighting.color_material;
-  const bool track = lighting.color_material_enabled && (phong.back_material ? cm.back : cm.front);
-  if (track)
-    light_span<true>(triangle, phong, lighting, y, x0, mask, colors);
-  else
-    light_span<false>(triangle, phong, lighting, y, x0, mask, colors);
+  phong_colors(triangle, phong, lighting, y, x0, mask, colors);
   state.write_color(framebuffer.color, y, x0, count, mask, colors, state.color_mask);
+}
+
+// The general route (fragment_ops.hpp) with per-fragment lighting.
+void process_phong_span_general(const SetupTriangle& triangle, const PhongTriangle& phong,
+                                const PhongLighting& lighting, const FragmentState& state,
+                                Framebuffer& framebuffer, int y, int x0, int x1) {
+  const int count = x1 - x0;
+  const uint64_t mask =
+      surviving_fragments<DepthKey::kNoDepthTest>(triangle, state, framebuffer.depth, y, x0, count);
+  if (mask == 0) return;
+  SpanColors colors{};
+  phong_colors(triangle, phong, lighting, y, x0, mask, colors);
+  complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
 }
 
 }  // namespace
@@ -114,7 +136,8 @@ PhongTriangle setup_phong_triangle(const std::array<const WindowVertex*, 3>& win
   return t;
 }
 
-PhongSpanFunction choose_phong_span(DepthKey key) {
+PhongSpanFunction choose_phong_span(DepthKey key, bool general) {
+  if (general) return process_phong_span_general;
   return with_depth_key(
       key, []<DepthKey kKey>() -> PhongSpanFunction { return process_phong_span<kKey>; });
 }

@@ -70,7 +70,8 @@ PhongTriangle setup_phong_triangle(const std::array<const WindowVertex*, 3>& win
                                    bool back_material);
 
 // The span routine for the draw's depth function.
-PhongSpanFunction choose_phong_span(DepthKey key);
+// `general`: the draw takes the general route of fragment_ops.hpp.
+PhongSpanFunction choose_phong_span(DepthKey key, bool general);
 
 // The colour one fragment gets, exactly as the span routine computes it from
 // the interpolated (not yet renormalised) varyings: for tests and tracing.

@@ -302,6 +302,22 @@ ColorSpanWriter color_span_writer(ColorFormat format, const std::array<bool, 4>&
   return write_nothing;
 }
 
+std::array<uint8_t, 4> read_unorm8(const ColorTarget& target, int x, int y) {
+  const unsigned char* p = pixel_address(target, x, y);
+  switch (target.format) {
+    case ColorFormat::kBgra8:
+      return {p[2], p[1], p[0], p[3]};
+    case ColorFormat::kArgb8:
+      return {p[1], p[2], p[3], p[0]};
+    case ColorFormat::kRgb8:
+      return {p[0], p[1], p[2], 255};
+    case ColorFormat::kBgr8:
+      return {p[2], p[1], p[0], 255};
+    default:
+      return {p[0], p[1], p[2], p[3]};
+  }
+}
+
 Vec4 read_color(const ColorTarget& target, int x, int y) {
   const unsigned char* p = pixel_address(target, x, y);
   constexpr float k = 1.0f / 255.0f;
@@ -417,6 +433,18 @@ void clear_framebuffer(Framebuffer& framebuffer, const ClearRequest& request) {
       std::fill_n(
           depth.values.begin() + static_cast<ptrdiff_t>(y) * depth.width + depth_rect.x_begin,
           depth_rect.x_end - depth_rect.x_begin, value);
+  }
+  StencilTarget& stencil = framebuffer.stencil;
+  if (request.stencil && stencil.bits > 0 && !stencil.values.empty()) {
+    const raster::PixelRect stencil_rect =
+        raster::intersect(rect, raster::pixel_rect_of_size(stencil.width, stencil.height));
+    const auto keep = static_cast<uint8_t>(~request.stencil_mask);
+    const auto value = static_cast<uint8_t>(request.stencil_value & request.stencil_mask);
+    for (int y = stencil_rect.y_begin; y < stencil_rect.y_end; ++y) {
+      uint8_t* row = stencil.values.data() + static_cast<size_t>(y) * stencil.width;
+      for (int x = stencil_rect.x_begin; x < stencil_rect.x_end; ++x)
+        row[x] = static_cast<uint8_t>((row[x] & keep) | value);
+    }
   }
 }
 

@@ -65,9 +65,16 @@ struct DepthTarget {
   int bits = 0;  // 0 = no depth buffer; 16, 24 or 32
 };
 
+struct StencilTarget {
+  std::vector<uint8_t> values;  // width × height, row 0 = bottom
+  int width = 0, height = 0;
+  int bits = 0;  // 0 = no stencil buffer, else 8
+};
+
 struct Framebuffer {
   ColorTarget color;
   DepthTarget depth;
+  StencilTarget stencil;
 
   int width() const { return color.width; }
   int height() const { return color.height; }
@@ -82,13 +89,24 @@ struct ClearRequest {
   double depth_value = 1.0;      // glClearDepth, clamped to [0,1]
   std::array<bool, 4> color_mask{true, true, true, true};
   bool depth_mask = true;
-  raster::PixelRect rect;  // window coordinates, already intersected with the buffer
+  bool stencil = false;
+  int stencil_value = 0;        // glClearStencil, masked to the buffer's bits
+  uint32_t stencil_mask = ~0u;  // glStencilMask
+  raster::PixelRect rect;       // window coordinates, already intersected with the buffer
 };
 
 void clear_framebuffer(Framebuffer& framebuffer, const ClearRequest& request);
 
 // Reads one pixel as float RGBA (window coordinates; must be inside).
 Vec4 read_color(const ColorTarget& target, int x, int y);
+// The stored channels of an 8-bit-per-channel layout (R, G, B, A; A = 255
+// where the layout has none), for blending and logic ops in integers.
+constexpr bool is_unorm8_format(ColorFormat format) {
+  return format == ColorFormat::kRgba8 || format == ColorFormat::kBgra8 ||
+         format == ColorFormat::kArgb8 || format == ColorFormat::kRgb8 ||
+         format == ColorFormat::kBgr8;
+}
+std::array<uint8_t, 4> read_unorm8(const ColorTarget& target, int x, int y);
 // Depth in [0, 1] (window coordinates; must be inside; 0 bits reads 0).
 float read_depth(const DepthTarget& target, int x, int y);
 

@@ -1,0 +1,297 @@
+#include "pipeline/fragment_ops.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace candela::pipeline {
+namespace {
+
+// The comparison of glAlphaFunc, glStencilFunc (and glDepthFunc), incoming
+// value on the left.
+template <class T>
+bool compare(raster::DepthFunc func, T incoming, T stored) {
+  switch (func) {
+    case raster::DepthFunc::kNever:
+      return false;
+    case raster::DepthFunc::kLess:
+      return incoming < stored;
+    case raster::DepthFunc::kEqual:
+      return incoming == stored;
+    case raster::DepthFunc::kLessEqual:
+      return incoming <= stored;
+    case raster::DepthFunc::kGreater:
+      return incoming > stored;
+    case raster::DepthFunc::kNotEqual:
+      return incoming != stored;
+    case raster::DepthFunc::kGreaterEqual:
+      return incoming >= stored;
+    case raster::DepthFunc::kAlways:
+      break;
+  }
+  return true;
+}
+
+// Calls visit(i) for every set bit i of `mask`, lowest first.
+template <class Visit>
+void for_each_fragment(uint64_t mask, Visit&& visit) {
+  while (mask) {
+    visit(std::countr_zero(mask));
+    mask &= mask - 1;
+  }
+}
+
+uint8_t stencil_action(StencilOp op, uint8_t value, uint8_t reference) {
+  switch (op) {
+    case StencilOp::kKeep:
+      return value;
+    case StencilOp::kZero:
+      return 0;
+    case StencilOp::kReplace:
+      return reference;
+    case StencilOp::kIncr:
+      return value == 255 ? value : static_cast<uint8_t>(value + 1);
+    case StencilOp::kDecr:
+      return value == 0 ? value : static_cast<uint8_t>(value - 1);
+    case StencilOp::kInvert:
+      return static_cast<uint8_t>(~value);
+    case StencilOp::kIncrWrap:
+      return static_cast<uint8_t>(value + 1);
+    case StencilOp::kDecrWrap:
+      return static_cast<uint8_t>(value - 1);
+  }
+  return value;
+}
+
+// The action on the fragments of `mask`, through the write mask.
+void apply_stencil_action(StencilOp op, const StencilTest& test, uint8_t reference, uint8_t* row,
+                          uint64_t mask) {
+  if (op == StencilOp::kKeep || mask == 0) return;
+  const auto write = static_cast<uint8_t>(test.write_mask);
+  for_each_fragment(mask, [&](int i) {
+    const uint8_t next = stencil_action(op, row[i], reference);
+    row[i] = static_cast<uint8_t>((row[i] & ~write) | (next & write));
+  });
+}
+
+// One blend factor for one channel (table 4.2): `channel` 0–2 colour, 3 alpha.
+template <class T>
+struct BlendInputs {
+  T src[4], dst[4], constant[4];
+  T one;
+};
+
+template <class T>
+T blend_factor(BlendFactor factor, const BlendInputs<T>& in, int channel) {
+  const T one = in.one;
+  switch (factor) {
+    case BlendFactor::kZero:
+      return 0;
+    case BlendFactor::kOne:
+      return one;
+    case BlendFactor::kSrcColor:
+      return in.src[channel];
+    case BlendFactor::kOneMinusSrcColor:
+      return one - in.src[channel];
+    case BlendFactor::kDstColor:
+      return in.dst[channel];
+    case BlendFactor::kOneMinusDstColor:
+      return one - in.dst[channel];
+    case BlendFactor::kSrcAlpha:
+      return in.src[3];
+    case BlendFactor::kOneMinusSrcAlpha:
+      return one - in.src[3];
+    case BlendFactor::kDstAlpha:
+      return in.dst[3];
+    case BlendFactor::kOneMinusDstAlpha:
+      return one - in.dst[3];
+    case BlendFactor::kConstantColor:
+      return in.constant[channel];
+    case BlendFactor::kOneMinusConstantColor:
+      return one - in.constant[channel];
+    case BlendFactor::kConstantAlpha:
+      return in.constant[3];
+    case BlendFactor::kOneMinusConstantAlpha:
+      return one - in.constant[3];
+    case BlendFactor::kSrcAlphaSaturate:
+      return channel == 3 ? one : std::min<T>(in.src[3], one - in.dst[3]);
+  }
+  return 0;
+}
+
+// The blend equation of one channel; `multiply` is the product of the
+// arithmetic (exact in float, rounded x·y/255 in 8 bits), `top` the
+// saturation limit.
+template <class T, class Multiply>
+T blend_channel(BlendEquation equation, T s, T fs, T d, T fd, T top, Multiply multiply) {
+  switch (equation) {
+    case BlendEquation::kMin:
+      return std::min(s, d);
+    case BlendEquation::kMax:
+      return std::max(s, d);
+    case BlendEquation::kAdd:
+      return std::min<T>(multiply(s, fs) + multiply(d, fd), top);
+    case BlendEquation::kSubtract: {
+      const T a = multiply(s, fs), b = multiply(d, fd);
+      return a > b ? a - b : 0;
+    }
+    case BlendEquation::kReverseSubtract: {
+      const T a = multiply(s, fs), b = multiply(d, fd);
+      return b > a ? b - a : 0;
+    }
+  }
+  return s;
+}
+
+template <class T, class Multiply>
+void blend_pixel(const Blend& blend, const BlendInputs<T>& in, T top, Multiply multiply,
+                 T (&out)[4]) {
+  for (int c = 0; c < 4; ++c) {
+    const bool alpha = c == 3;
+    const BlendFactor src_factor = alpha ? blend.src_alpha : blend.src_rgb;
+    const BlendFactor dst_factor = alpha ? blend.dst_alpha : blend.dst_rgb;
+    out[c] = blend_channel(alpha ? blend.equation_alpha : blend.equation_rgb, in.src[c],
+                           blend_factor(src_factor, in, c), in.dst[c],
+                           blend_factor(dst_factor, in, c), top, multiply);
+  }
+}
+
+void blend_span_unorm8(const Blend& blend, const ColorTarget& target, int y, int x0, uint64_t mask,
+                       SpanColors& colors) {
+  BlendInputs<uint32_t> in{};
+  in.one = 255;
+  for (int c = 0; c < 4; ++c) in.constant[c] = float_to_unorm(blend.color[c], 8);
+  const auto multiply = [](uint32_t a, uint32_t b) { return multiply_unorm8(a, b); };
+  constexpr float k = 1.0f / 255.0f;
+  for_each_fragment(mask, [&](int i) {
+    const auto p = static_cast<size_t>(i);
+    const std::array<uint8_t, 4> d = read_unorm8(target, x0 + i, y);
+    const float src[4] = {colors.r[p], colors.g[p], colors.b[p], colors.a[p]};
+    for (int c = 0; c < 4; ++c) {
+      in.src[c] = float_to_unorm(src[c], 8);
+      in.dst[c] = d[static_cast<size_t>(c)];
+    }
+    uint32_t out[4];
+    blend_pixel(blend, in, 255u, multiply, out);
+    colors.r[p] = static_cast<float>(out[0]) * k;
+    colors.g[p] = static_cast<float>(out[1]) * k;
+    colors.b[p] = static_cast<float>(out[2]) * k;
+    colors.a[p] = static_cast<float>(out[3]) * k;
+  });
+}
+
+void blend_span_float(const Blend& blend, const ColorTarget& target, int y, int x0, uint64_t mask,
+                      SpanColors& colors) {
+  const bool unclamped = is_float_format(target.format);
+  const float top = unclamped ? INFINITY : 1.0f;
+  BlendInputs<float> in{};
+  in.one = 1.0f;
+  for (int c = 0; c < 4; ++c) in.constant[c] = blend.color[c];
+  const auto multiply = [](float a, float b) { return a * b; };
+  for_each_fragment(mask, [&](int i) {
+    const auto p = static_cast<size_t>(i);
+    const Vec4 d = read_color(target, x0 + i, y);
+    const float src[4] = {colors.r[p], colors.g[p], colors.b[p], colors.a[p]};
+    for (int c = 0; c < 4; ++c) {
+      in.src[c] = unclamped ? src[c] : std::clamp(src[c], 0.0f, 1.0f);
+      in.dst[c] = d[c];
+    }
+    float out[4];
+    blend_pixel(blend, in, top, multiply, out);
+    colors.r[p] = out[0];
+    colors.g[p] = out[1];
+    colors.b[p] = out[2];
+    colors.a[p] = out[3];
+  });
+}
+
+}  // namespace
+
+uint64_t alpha_test_span(const AlphaTest& test, bool unorm8, const SpanColors& colors, int count,
+                         uint64_t mask) {
+  static_cast<void>(count);
+  uint64_t passed = 0;
+  const uint32_t reference8 = float_to_unorm(test.reference, 8);
+  for_each_fragment(mask, [&](int i) {
+    const float alpha = colors.a[static_cast<size_t>(i)];
+    const bool pass = unorm8 ? compare(test.func, float_to_unorm(alpha, 8), reference8)
+                             : compare(test.func, alpha, test.reference);
+    if (pass) passed |= uint64_t{1} << i;
+  });
+  return passed;
+}
+
+uint64_t stencil_and_depth_span(const SetupTriangle& triangle, const FragmentState& state,
+                                Framebuffer& framebuffer, int y, int x0, int count, uint64_t mask) {
+  const auto depth_test = [&](uint64_t fragments) {
+    return state.depth_span && fragments
+               ? state.depth_span(triangle, state, framebuffer.depth, y, x0, count, fragments)
+               : fragments;
+  };
+  const StencilTest& test = state.stencil;
+  StencilTarget& stencil = framebuffer.stencil;
+  if (!test.enabled || stencil.bits == 0 || stencil.values.empty()) return depth_test(mask);
+  uint8_t* row = stencil.values.data() + static_cast<size_t>(y) * stencil.width + x0;
+  const auto reference = static_cast<uint8_t>(std::clamp(test.reference, 0, 255));
+  const uint32_t masked_reference = reference & test.value_mask;
+  uint64_t passed = 0;
+  for_each_fragment(mask, [&](int i) {
+    if (compare(test.func, masked_reference, row[i] & test.value_mask)) passed |= uint64_t{1} << i;
+  });
+  apply_stencil_action(test.fail, test, reference, row, mask & ~passed);
+  const uint64_t depth_passed = depth_test(passed);
+  apply_stencil_action(test.depth_fail, test, reference, row, passed & ~depth_passed);
+  apply_stencil_action(test.depth_pass, test, reference, row, depth_passed);
+  return depth_passed;
+}
+
+void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, int count,
+                uint64_t mask, SpanColors& colors) {
+  static_cast<void>(count);
+  if (is_unorm8_format(target.format))
+    blend_span_unorm8(blend, target, y, x0, mask, colors);
+  else
+    blend_span_float(blend, target, y, x0, mask, colors);
+}
+
+void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, int count, uint64_t mask,
+                   SpanColors& colors) {
+  static_cast<void>(count);
+  if (is_float_format(target.format)) return;  // logic ops apply to fixed-point buffers only
+  const std::array<int, 4> bits = color_channel_bits(target.format);
+  const bool unorm8 = is_unorm8_format(target.format);
+  for_each_fragment(mask, [&](int i) {
+    const auto p = static_cast<size_t>(i);
+    float* channels[4] = {&colors.r[p], &colors.g[p], &colors.b[p], &colors.a[p]};
+    const std::array<uint8_t, 4> d8 =
+        unorm8 ? read_unorm8(target, x0 + i, y) : std::array<uint8_t, 4>{};
+    const Vec4 d = unorm8 ? Vec4{} : read_color(target, x0 + i, y);
+    for (int c = 0; c < 4; ++c) {
+      const int n = bits[static_cast<size_t>(c)] > 0 ? bits[static_cast<size_t>(c)] : 8;
+      const uint32_t top = (1u << n) - 1u;
+      const uint32_t s = float_to_unorm(*channels[c], n);
+      const uint32_t dst =
+          unorm8 ? d8[static_cast<size_t>(c)]
+                 : static_cast<uint32_t>(std::lround(std::clamp(d[c], 0.0f, 1.0f) * top));
+      *channels[c] = static_cast<float>(apply_logic_op(op, s, dst) & top) / static_cast<float>(top);
+    }
+  });
+}
+
+void complete_span(const SetupTriangle& triangle, const FragmentState& state,
+                   Framebuffer& framebuffer, int y, int x0, int count, uint64_t mask,
+                   SpanColors& colors) {
+  if (state.alpha_test.enabled)
+    mask = alpha_test_span(state.alpha_test, is_unorm8_format(framebuffer.color.format), colors,
+                           count, mask);
+  if (mask == 0) return;
+  mask = stencil_and_depth_span(triangle, state, framebuffer, y, x0, count, mask);
+  if (mask == 0) return;
+  if (state.logic_op.enabled)
+    logic_op_span(state.logic_op.op, framebuffer.color, y, x0, count, mask, colors);
+  else if (state.blend.enabled)
+    blend_span(state.blend, framebuffer.color, y, x0, count, mask, colors);
+  state.write_color(framebuffer.color, y, x0, count, mask, colors, state.color_mask);
+}
+
+}  // namespace candela::pipeline
