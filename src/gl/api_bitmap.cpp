@@ -109,6 +109,7 @@ void draw_bitmap_fragments(Context& c, const Bitmap& bitmap, float xorig, float 
   prototype.position = {0, 0, current.raster_position.z, 1};
   prototype.color = current.raster_color;
   prototype.texcoords = current.raster_texcoords;
+  prototype.fog_coord = current.raster_distance;
   std::vector<pipeline::VertexInput> quads;
   append_bit_runs(bitmap, static_cast<int64_t>(x), static_cast<int64_t>(y), width, height,
                   prototype, quads);

@@ -56,7 +56,8 @@ void raster_pos(Context& c, Vec4 object) {
         varying(pipeline::kVaryingTexcoord0 + 4 * unit);
   // The eye distance fog uses for the raster position's fragments (§3.10).
   const Vec3 eye{vertex.eye.x, vertex.eye.y, vertex.eye.z};
-  current.raster_distance = std::sqrt(dot(eye, eye));
+  current.raster_distance =
+      c.state.fog.coordinate_source == GL_FOG_COORD ? current.fog_coord : std::sqrt(dot(eye, eye));
 }
 
 void window_pos(Context& c, float x, float y, float z) {
@@ -68,7 +69,8 @@ void window_pos(Context& c, float x, float y, float z) {
   current.raster_position_valid = true;
   current.raster_color = clamp_color(current.color);
   current.raster_texcoords = current.texcoords;
-  current.raster_distance = 0.0f;  // the fog coordinate, once fog has one
+  current.raster_distance =
+      c.state.fog.coordinate_source == GL_FOG_COORD ? current.fog_coord : 0.0f;
 }
 
 template <class T>

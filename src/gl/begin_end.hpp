@@ -40,7 +40,7 @@ inline void emit_vertex(Context& context, const Vec4& position) {
   const CurrentState& current = context.state.current;
   begin_end.vertices.push_back(pipeline::VertexInput{position, current.color, current.normal,
                                                      current.texcoords, current.edge_flag,
-                                                     begin_end.material});
+                                                     begin_end.material, current.fog_coord});
 }
 
 // glMaterial between glBegin and glEnd changes the material of the vertices

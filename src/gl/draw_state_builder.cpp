@@ -185,6 +185,15 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.depth_test_enabled = s.depth.test && context.framebuffer.depth.bits > 0;
   d.depth_func = raster::depth_func_from_gl(s.depth.func).value_or(raster::DepthFunc::kLess);
   d.depth_mask = s.depth.mask;
+  d.fog = {s.fog.enabled,
+           s.fog.mode == GL_LINEAR ? pipeline::FogMode::kLinear
+           : s.fog.mode == GL_EXP2 ? pipeline::FogMode::kExp2
+                                   : pipeline::FogMode::kExp,
+           s.fog.density,
+           s.fog.start,
+           s.fog.end,
+           s.fog.color,
+           s.fog.coordinate_source == GL_FOG_COORD};
   set_fragment_operations(s, d);
   d.color_mask = s.color_buffer.mask;
   // glDrawBuffer(GL_NONE): fragments reach no colour buffer (spec §4.2.1).
@@ -207,6 +216,7 @@ pipeline::DrawState make_window_space_draw_state(const Context& context) {
   d.polygon_offset = {};
   d.polygon_stipple.enabled = false;
   d.from_display_list = false;
+  d.fog.from_fog_coord = true;  // the vertices carry the raster distance (§3.10)
   return d;
 }
 

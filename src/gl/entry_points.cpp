@@ -117,6 +117,15 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glBlendEquationSeparate),
     CANDELA_ENTRY(glBlendColor),
     CANDELA_ENTRY(glLogicOp),
+    // api_fog.cpp
+    CANDELA_ENTRY(glFogf),
+    CANDELA_ENTRY(glFogi),
+    CANDELA_ENTRY(glFogfv),
+    CANDELA_ENTRY(glFogiv),
+    CANDELA_ENTRY(glFogCoordf),
+    CANDELA_ENTRY(glFogCoordfv),
+    CANDELA_ENTRY(glFogCoordd),
+    CANDELA_ENTRY(glFogCoorddv),
     // api_matrix.cpp
     CANDELA_ENTRY(glMatrixMode),
     CANDELA_ENTRY(glLoadIdentity),

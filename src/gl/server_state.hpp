@@ -37,6 +37,7 @@ struct CurrentState {
   std::array<Vec4, pipeline::kMaxTextureUnits> texcoords{
       {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
   bool edge_flag = true;
+  float fog_coord = 0;  // glFogCoord (GL 1.4)
   // Raster position (spec §2.13), for glRasterPos / glBitmap / glDrawPixels:
   // window x, y, z and clip w; the colour and texture coordinates its
   // fragments get; the eye distance fog uses.
@@ -111,10 +112,14 @@ struct LightingState {
   std::array<Vec3, 2> color_indexes{{{0, 1, 1}, {0, 1, 1}}};  // GL_COLOR_INDEXES front, back
 };
 
-// GL_FOG_BIT (the fog issue adds the parameters).
+// GL_FOG_BIT (spec §3.10, table 6.15).
 struct FogState {
   bool enabled = false;
   bool color_sum = false;  // GL_COLOR_SUM (spec 1.4 §3.9: a GL_FOG_BIT attribute)
+  GLenum mode = GL_EXP;
+  float density = 1.0f, start = 0.0f, end = 1.0f, index = 0.0f;
+  Vec4 color{0, 0, 0, 0};                        // clamped to [0, 1]
+  GLenum coordinate_source = GL_FRAGMENT_DEPTH;  // GL_FOG_COORD_SRC
 };
 
 // GL_STENCIL_BUFFER_BIT (spec §4.1.5, table 6.20).

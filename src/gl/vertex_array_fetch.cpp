@@ -104,7 +104,8 @@ void read_element(const BoundArrays& bound, size_t index, pipeline::VertexInput&
 }
 
 pipeline::VertexInput current_vertex(const CurrentState& current) {
-  return {{0, 0, 0, 1}, current.color, current.normal, current.texcoords, current.edge_flag};
+  return {{0, 0, 0, 1},     current.color, current.normal, current.texcoords, current.edge_flag, 0,
+          current.fog_coord};
 }
 
 template <class IndexAt>
@@ -176,7 +177,8 @@ void refresh_current_attributes(const CurrentState& current, GatheredVertices& g
   const pipeline::VertexInput& first = gathered.vertices.front();
   bool up_to_date = ((mask & kFromColorArray) || first.color == current.color) &&
                     ((mask & kFromNormalArray) || first.normal == current.normal) &&
-                    ((mask & kFromEdgeFlagArray) || first.edge_flag == current.edge_flag);
+                    ((mask & kFromEdgeFlagArray) || first.edge_flag == current.edge_flag) &&
+                    first.fog_coord == current.fog_coord;
   for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
     up_to_date = up_to_date && ((mask & (kFromTexcoordArray0 << unit)) ||
                                 first.texcoords[unit] == current.texcoords[unit]);
@@ -185,6 +187,7 @@ void refresh_current_attributes(const CurrentState& current, GatheredVertices& g
     if (!(mask & kFromColorArray)) vertex.color = current.color;
     if (!(mask & kFromNormalArray)) vertex.normal = current.normal;
     if (!(mask & kFromEdgeFlagArray)) vertex.edge_flag = current.edge_flag;
+    vertex.fog_coord = current.fog_coord;
     for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
       if (!(mask & (kFromTexcoordArray0 << unit))) vertex.texcoords[unit] = current.texcoords[unit];
   }

@@ -172,6 +172,19 @@ struct LogicOp {
   uint8_t op = 3;  // GL_COPY
 };
 
+// glFog with GL_FOG (spec §3.10): the fog factor f of the fragment's fog
+// coordinate c — LINEAR (end − c) / (end − start), EXP e^(−density·c),
+// EXP2 e^(−(density·c)²), clamped to [0, 1] — blends the colour towards
+// the fog colour: C' = f·C + (1 − f)·C_fog (alpha unchanged).
+enum class FogMode : uint8_t { kLinear, kExp, kExp2 };
+struct Fog {
+  bool enabled = false;
+  FogMode mode = FogMode::kExp;
+  float density = 1.0f, start = 0.0f, end = 1.0f;
+  Vec4 color{0, 0, 0, 0};
+  bool from_fog_coord = false;  // GL_FOG_COORD_SRC = GL_FOG_COORD; else |z_eye|
+};
+
 struct DrawState {
   // Vertex stage.
   Mat4 modelview = Mat4::identity();
@@ -192,6 +205,8 @@ struct DrawState {
   LineStipple line_stipple;
   PolygonStipple polygon_stipple;
   bool from_display_list = false;  // the draw replays a display list (assemble.hpp QuadSplit)
+
+  Fog fog;  // §3.10, applied to the fragment's colour before §4.1
 
   // Per-fragment operations (spec §4.1), in order.
   bool scissor_enabled = false;

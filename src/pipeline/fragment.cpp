@@ -141,6 +141,7 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
       std::clamp(std::max(state.viewport.depth_near, state.viewport.depth_far), 0.0, 1.0));
   f.color_mask = state.color_mask;
   f.write_color = color_span_writer(framebuffer.color.format, state.color_mask);
+  f.fog = state.fog;
   f.alpha_test = state.alpha_test;
   f.stencil = state.stencil;
   f.stencil.enabled = state.stencil.enabled && framebuffer.stencil.bits > 0 &&
@@ -148,7 +149,8 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
                       framebuffer.stencil.height == framebuffer.height();
   f.blend = state.blend;
   f.logic_op = state.logic_op;
-  f.general = f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled || f.logic_op.enabled;
+  f.general = f.fog.enabled || f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled ||
+              f.logic_op.enabled;
   const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
   const bool smooth = state.shade_model != ShadeModel::kFlat;
   // GL_PHONG_WIN without lighting shades like GL_SMOOTH (docs/extensions.md).

@@ -61,6 +61,7 @@ struct FragmentState {
   // spans take the general route (colour first, then alpha, stencil and
   // depth tests, blending or logic op), with the draw's depth test in
   // `depth_span` (nullptr: no depth test).
+  Fog fog;
   AlphaTest alpha_test;
   StencilTest stencil;
   Blend blend;

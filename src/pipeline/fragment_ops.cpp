@@ -207,6 +207,41 @@ void blend_span_float(const Blend& blend, const ColorTarget& target, int y, int 
 
 }  // namespace
 
+void fog_span(const SetupTriangle& triangle, const Fog& fog, int y, int x0, uint64_t mask,
+              SpanColors& colors) {
+  // (end − c) / (end − start) as c·scale + bias, Mesa's fog parameters.
+  // With start = end (where the spec's f is undefined) IEEE arithmetic
+  // gives ∞ − ∞ = NaN for c > 0, hence f = 0, full fog: what Mesa draws.
+  const float range = fog.end - fog.start;
+  const float scale = -1.0f / range;
+  const float bias = fog.end / range;
+  constexpr float kLog2E = 1.44269504f;                          // exp(x) = 2^(x·log2 e)
+  const float exp_scale = fog.density * kLog2E;
+  const float exp2_scale = fog.density * 1.20112241f;  // sqrt(log2 e)
+  for_each_fragment(mask, [&](int i) {
+    const float c = triangle.fog_over_w.at(x0 + i, y) / triangle.inverse_w.at(x0 + i, y);
+    float f;
+    switch (fog.mode) {
+      case FogMode::kLinear:
+        f = c * scale + bias;
+        break;
+      case FogMode::kExp:
+        f = std::exp2(-(c * exp_scale));
+        break;
+      default: {
+        const float t = c * exp2_scale;
+        f = std::exp2(-(t * t));
+        break;
+      }
+    }
+    f = f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;  // NaN → 0: all fog
+    const auto p = static_cast<size_t>(i);
+    colors.r[p] = fog.color.x + f * (colors.r[p] - fog.color.x);
+    colors.g[p] = fog.color.y + f * (colors.g[p] - fog.color.y);
+    colors.b[p] = fog.color.z + f * (colors.b[p] - fog.color.z);
+  });
+}
+
 uint64_t alpha_test_span(const AlphaTest& test, bool unorm8, const SpanColors& colors, int count,
                          uint64_t mask) {
   static_cast<void>(count);
@@ -281,6 +316,7 @@ void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, int cou
 void complete_span(const SetupTriangle& triangle, const FragmentState& state,
                    Framebuffer& framebuffer, int y, int x0, int count, uint64_t mask,
                    SpanColors& colors) {
+  if (state.fog.enabled) fog_span(triangle, state.fog, y, x0, mask, colors);
   if (state.alpha_test.enabled)
     mask = alpha_test_span(state.alpha_test, is_unorm8_format(framebuffer.color.format), colors,
                            count, mask);

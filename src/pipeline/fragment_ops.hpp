@@ -23,6 +23,14 @@
 
 namespace candela::pipeline {
 
+// Fog (§3.10) on the fragments of `mask`: the fog coordinate interpolated
+// perspective-correctly, the factor and the blend towards the fog colour
+// computed as Mesa's fixed-function fragment program does (LINEAR as
+// c·scale + bias with scale = −1/(end − start) and bias = end/(end − start);
+// EXP and EXP2 through 2^x; C' = C_fog + f·(C − C_fog)).
+void fog_span(const SetupTriangle& triangle, const Fog& fog, int y, int x0, uint64_t mask,
+              SpanColors& colors);
+
 // Alpha test: the fragments of `mask` whose alpha passes. In the colour
 // buffer's precision, as llvmpipe tests (lp_bld_alpha.c: "alpha testing
 // needs to be done in the color buffer precision"): alpha and reference

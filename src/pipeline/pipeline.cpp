@@ -87,6 +87,7 @@ WindowVertex lerp_window(const WindowVertex& a, const WindowVertex& b, float t) 
   r.z = a.z + (b.z - a.z) * t;
   r.inverse_w = a.inverse_w + (b.inverse_w - a.inverse_w) * t;
   r.color = lerp(a.color, b.color, t);
+  r.fog = a.fog + (b.fog - a.fog) * t;
   return r;
 }
 

@@ -30,6 +30,7 @@ WindowVertex to_window(const WindowTransform& t, const ClipSpaceVertex& v) {
   out.inverse_w = inverse_w;
   out.color = {v.varyings[kVaryingColor], v.varyings[kVaryingColor + 1],
                v.varyings[kVaryingColor + 2], v.varyings[kVaryingColor + 3]};
+  out.fog = v.varyings[kVaryingFog];
   return out;
 }
 
@@ -81,11 +82,13 @@ std::optional<SetupTriangle> setup_window_triangle(const WindowVertex& a, const 
   t.z_origin = z.origin;
   t.z_dx = z.dx;
   t.z_dy = z.dy;
+  t.inverse_w = to_float_plane(plane_through(p, {a.inverse_w, b.inverse_w, c.inverse_w}));
+  t.fog_over_w = to_float_plane(plane_through(
+      p, {static_cast<double>(a.fog) * a.inverse_w, static_cast<double>(b.fog) * b.inverse_w,
+          static_cast<double>(c.fog) * c.inverse_w}));
   if (flat) {
-    t.inverse_w = constant_plane(1.0f);
     for (int k = 0; k < 4; ++k) t.color_over_w[static_cast<size_t>(k)] = constant_plane(c.color[k]);
   } else {
-    t.inverse_w = to_float_plane(plane_through(p, {a.inverse_w, b.inverse_w, c.inverse_w}));
     for (int k = 0; k < 4; ++k)
       t.color_over_w[static_cast<size_t>(k)] =
           to_float_plane(plane_through(p, {static_cast<double>(a.color[k]) * a.inverse_w,

@@ -50,6 +50,7 @@ struct WindowVertex {
   float line_y = 0;           // y in the line set-up's space (see WindowTransform)
   float inverse_w = 1;
   Vec4 color;
+  float fog = 0;  // the fog coordinate (vertex.hpp kVaryingFog)
 };
 
 WindowVertex to_window(const WindowTransform& transform, const ClipSpaceVertex& vertex);
@@ -85,6 +86,9 @@ struct SetupTriangle {
   // Moreton 1991). Flat shading uses constant colour planes (w ignored).
   Plane inverse_w;
   std::array<Plane, 4> color_over_w;
+  // The fog coordinate over w: fog is interpolated whatever the shade
+  // model, so `inverse_w` is a true plane for flat primitives too.
+  Plane fog_over_w;
   uint32_t state = 0;  // the draw's FragmentState in the scene
   // Phong shading: the triangle's PhongTriangle in the scene (per-fragment
   // lighting, fragment_phong.hpp), or kNoPhong for every other triangle.

@@ -204,12 +204,13 @@ int setup_window_line(const WindowVertex& v1, const WindowVertex& v2,
   shared.z_dx = z.dx;
   shared.z_dy = z.dy;
   if (offset.enabled) shared.z_origin += offset.units;  // m = 0 along a line
+  shared.inverse_w = to_float_plane(line_plane(p1, p2, x_major, v1.inverse_w, v2.inverse_w));
+  shared.fog_over_w =
+      to_float_plane(line_plane(p1, p2, x_major, v1.fog * v1.inverse_w, v2.fog * v2.inverse_w));
   if (options.flat) {
-    shared.inverse_w = constant_plane(1.0f);
     for (int k = 0; k < 4; ++k)
       shared.color_over_w[static_cast<size_t>(k)] = constant_plane(v2.color[k]);
   } else {
-    shared.inverse_w = to_float_plane(line_plane(p1, p2, x_major, v1.inverse_w, v2.inverse_w));
     for (int k = 0; k < 4; ++k)
       shared.color_over_w[static_cast<size_t>(k)] = to_float_plane(
           line_plane(p1, p2, x_major, v1.color[k] * v1.inverse_w, v2.color[k] * v2.inverse_w));
@@ -239,6 +240,7 @@ int setup_window_point(const WindowVertex& v, float size, raster::PixelRect clip
   SetupTriangle shared;
   shared.z_origin = v.z + (offset.enabled ? offset.units : 0.0f);
   shared.inverse_w = constant_plane(1.0f);
+  shared.fog_over_w = constant_plane(v.fog);
   for (int k = 0; k < 4; ++k)
     shared.color_over_w[static_cast<size_t>(k)] = constant_plane(v.color[k]);
   // Corners on pixel boundaries: no centre lies on an edge, any rule will do.

@@ -28,6 +28,7 @@ struct VertexInput {
   // (0) when that list is empty, the common case. It fits in the struct's
   // tail padding, so VertexInput does not grow.
   uint16_t material = 0;
+  float fog_coord = 0;  // glFogCoord (GL 1.4), used when GL_FOG_COORD_SRC is GL_FOG_COORD
 };
 
 // Interpolated attributes, flat for the rasterizer: colour (4), then texture
@@ -38,7 +39,9 @@ inline constexpr int kVaryingTexcoord0 = 4;
 // The back-face colour of two-sided lighting (spec §2.14.1), clipped with
 // the rest and selected in place of the colour for back-facing polygons.
 inline constexpr int kVaryingBackColor = kVaryingTexcoord0 + 4 * kMaxTextureUnits;
-inline constexpr int kVaryingCount = kVaryingBackColor + 4;
+// The fog coordinate (spec §3.10): |z_eye| or glFogCoord's value.
+inline constexpr int kVaryingFog = kVaryingBackColor + 4;
+inline constexpr int kVaryingCount = kVaryingFog + 1;
 
 struct ClipSpaceVertex {
   Vec4 position;  // clip coordinates

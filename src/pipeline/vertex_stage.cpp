@@ -1,6 +1,7 @@
 #include "pipeline/vertex_stage.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace candela::pipeline {
 
@@ -76,6 +77,7 @@ void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit,
 
 VertexTransform make_vertex_transform(const DrawState& state, bool phong_fills_only) {
   VertexTransform t{state.modelview, state.projection * state.modelview};
+  t.fog_from_coord = state.fog.from_fog_coord;
   if (state.lighting.enabled) {
     t.lighting = &state.lighting;
     t.normal_matrix = inverse_transpose(state.modelview);
@@ -103,6 +105,9 @@ ClipSpaceVertex transform_vertex(const VertexTransform& transform, const VertexI
     for (int c = 0; c < 4; ++c)
       out.varyings[static_cast<size_t>(kVaryingTexcoord0 + 4 * unit + c)] = t[c];
   }
+  // The fog coordinate: glFogCoord's, or the eye-space depth |z_e| (the
+  // spec's allowed approximation of the distance, which Mesa uses).
+  out.varyings[kVaryingFog] = transform.fog_from_coord ? input.fog_coord : std::abs(out.eye.z);
   out.edge_flag = input.edge_flag;
   return out;
 }

@@ -46,6 +46,7 @@ struct VertexTransform {
   // false skips the per-vertex lighting (a draw of filled polygons only).
   bool phong = false;
   bool vertex_colors = true;
+  bool fog_from_coord = false;  // the fog varying is glFogCoord's value, not |z_eye|
 };
 
 // `phong_fills_only`: the draw rasterizes filled polygons only (no lines,

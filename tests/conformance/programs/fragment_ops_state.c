@@ -2,6 +2,7 @@
  * values, values after glAlphaFunc, glStencilFunc/Op/Mask, glBlendFunc,
  * glBlendFuncSeparate, glBlendEquation(Separate), glBlendColor, glLogicOp
  * (with out-of-range references and colours, clamped as Mesa clamps them),
+ * glFog* and glFogCoord,
  * through glPushAttrib/glPopAttrib, and the errors of bad enums and of
  * calls between glBegin and glEnd. A text program. */
 // conformance-class: text
@@ -37,16 +38,26 @@ static void print_state(const char* label) {
               {"blend", GL_BLEND},
               {"stencil_test", GL_STENCIL_TEST},
               {"logic_op_on", GL_COLOR_LOGIC_OP},
-              {"dither", GL_DITHER}};
+              {"dither", GL_DITHER},
+              {"fog", GL_FOG},
+              {"fog_mode", GL_FOG_MODE},
+              {"fog_coord_src", GL_FOG_COORD_SRC}};
   fprintf(out, "%s:", label);
   for (unsigned i = 0; i < sizeof ints / sizeof ints[0]; ++i) {
     GLint v = 0;
     glGetIntegerv(ints[i].pname, &v);
     fprintf(out, " %s=%d", ints[i].name, v);
   }
-  GLfloat f[4], ref;
+  GLfloat f[4], ref, fog[4], fog_params[4];
   glGetFloatv(GL_BLEND_COLOR, f);
   glGetFloatv(GL_ALPHA_TEST_REF, &ref);
+  glGetFloatv(GL_FOG_COLOR, fog);
+  glGetFloatv(GL_FOG_DENSITY, &fog_params[0]);
+  glGetFloatv(GL_FOG_START, &fog_params[1]);
+  glGetFloatv(GL_FOG_END, &fog_params[2]);
+  glGetFloatv(GL_CURRENT_FOG_COORD, &fog_params[3]);
+  fprintf(out, " fog_color=%.4f,%.4f,%.4f,%.4f fog=%.3f,%.3f,%.3f coord=%.3f", fog[0], fog[1],
+          fog[2], fog[3], fog_params[0], fog_params[1], fog_params[2], fog_params[3]);
   fprintf(out, " blend_color=%.4f,%.4f,%.4f,%.4f alpha_ref=%.4f error=0x%x\n", f[0], f[1], f[2],
           f[3], ref, glGetError());
 }
@@ -98,6 +109,32 @@ int main(int argc, char** argv) {
   glBlendFunc(GL_ONE, GL_ONE);
   glEnd();
   print_state("inside begin");
+  const GLfloat fog_color[4] = {1.5f, 0.25f, -1, 0.5f};
+  const GLint fog_color_i[4] = {0x7FFFFFFF, 0x3FFFFFFF, 0, -0x7FFFFFFF};
+  glFogfv(GL_FOG_COLOR, fog_color);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogf(GL_FOG_START, -2);
+  glFogf(GL_FOG_END, 30);
+  glFogf(GL_FOG_DENSITY, 0.25f);
+  glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+  glFogCoordf(7.5f);
+  glEnable(GL_FOG);
+  print_state("fog set");
+  glFogiv(GL_FOG_COLOR, fog_color_i);
+  print_state("fog color iv");
+  glFogf(GL_FOG_DENSITY, -1);
+  print_state("negative density");
+  glFogi(GL_FOG_MODE, GL_LESS);
+  print_state("bad fog mode");
+  glFogf(GL_FOG_COLOR, 1);
+  print_state("scalar fog color");
+  glFogi(GL_FOG_COORD_SRC, GL_LINEAR);
+  print_state("bad fog source");
+  glPushAttrib(GL_FOG_BIT);
+  glFogi(GL_FOG_MODE, GL_EXP2);
+  glDisable(GL_FOG);
+  glPopAttrib();
+  print_state("fog popped");
   fclose(out);
   harness_end(&h);
   return 0;
