@@ -24,6 +24,12 @@ if(TARGET gl_tests)
   # internals, which the shared library hides.
   target_link_libraries(gl_tests PRIVATE candela-gl-objects)
 endif()
+candela_add_test_binary(scene_tests scene)
+if(TARGET scene_tests)
+  target_link_libraries(scene_tests PRIVATE candela-scene)
+  target_compile_definitions(scene_tests PRIVATE
+    CANDELA_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes")
+endif()
 candela_add_test_binary(glut_tests glut)
 if(TARGET glut_tests)
   target_link_libraries(glut_tests PRIVATE candela-glut-objects candela-gl)
