@@ -10,8 +10,12 @@ namespace candela::cli {
 
 using RunCommand = std::function<int()>;
 
-// `candela render [SCENE] [-o OUT.png] [--size WxH]`
+// `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH] …`
 RunCommand add_render_command(CLI::App& app);
+// `candela info SCENE`
+RunCommand add_info_command(CLI::App& app);
+// `candela compare A.png B.png [--max D] [--heatmap OUT.png]`
+RunCommand add_compare_command(CLI::App& app);
 // `candela explain ALGORITHM [args] [-o OUT.png]`, `candela explain --list`
 RunCommand add_explain_command(CLI::App& app);
 

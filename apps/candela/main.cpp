@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "cli_output.hpp"
 #include "commands.hpp"
@@ -14,10 +15,16 @@ int run(int argc, char** argv) {
   using namespace candela::cli;
   CLI::App app{"Candela: a software renderer for the classic graphics pipeline", "candela"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", CANDELA_VERSION_STRING);
   RunCommand render = add_render_command(app);
+  RunCommand info = add_info_command(app);
+  RunCommand compare = add_compare_command(app);
   RunCommand explain = add_explain_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForVersion&) {
+    std::printf("candela %s\n", CANDELA_VERSION_STRING);
+    return kExitSuccess;
   } catch (const CLI::CallForHelp& help) {
     return app.exit(help) == 0 ? kExitSuccess : kExitUsage;
   } catch (const CLI::CallForAllHelp& help) {
@@ -33,6 +40,8 @@ int run(int argc, char** argv) {
     return kExitUsage;
   }
   if (app.got_subcommand("render")) return render();
+  if (app.got_subcommand("info")) return info();
+  if (app.got_subcommand("compare")) return compare();
   return explain();
 }
 

@@ -1,12 +1,19 @@
-// `candela render`: with no scene, the built-in demo (demo/demo.hpp). Scene
-// files arrive with the scene/ reader in a later issue.
+// `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH]
+// [--threads N] [--gamma G] [--strict]`: a scene file through the raster
+// renderer (render/raster_renderer.hpp); with no scene, the built-in demo
+// (demo/demo.hpp). Everything the user gave is checked before rendering, so
+// bad input costs no render time and leaves no file (exit 2).
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "demo/demo.hpp"
+#include "image_output.hpp"
+#include "render/raster_renderer.hpp"
+#include "scene_input.hpp"
 
 namespace candela::cli {
 namespace {
@@ -14,26 +21,77 @@ namespace {
 struct RenderOptions {
   std::string scene;
   std::string output = "candela.png";
+  std::string renderer = "raster";
+  std::string shading = "gouraud";
   std::string size;
+  int threads = 0;
+  float gamma = 1.0f;
+  bool strict = false;
 };
 
-int run_render(const RenderOptions& options) {
-  auto started = std::chrono::steady_clock::now();
-  if (!options.scene.empty()) {
-    std::fprintf(stderr, "candela: error: %s: scene files are not supported yet\n",
-                 options.scene.c_str());
-    return kExitUsage;
+// The renderers the command line names; only the rasterizer exists yet.
+const char* missing_renderer_issue(const std::string& renderer) {
+  if (renderer == "raytrace" || renderer == "pathtrace") return "the ray tracers are issue 7";
+  if (renderer == "radiosity") return "the radiosity solver is issue 8";
+  return nullptr;
+}
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "candela: error: %s\n", message.c_str());
+  return kExitUsage;
+}
+
+int write_and_summarize(const std::string& path, const ImageRgbaF& image, float gamma,
+                        const std::string& what, std::chrono::steady_clock::time_point started) {
+  Status status = write_image(path, image, gamma);
+  if (!status) {
+    std::fprintf(stderr, "candela: error: %s\n", status.error().c_str());
+    return kExitInternalError;
   }
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  std::fprintf(stderr, "candela: wrote %s (%dx%d, %s) in %.1f ms\n", path.c_str(), image.width(),
+               image.height(), what.c_str(), ms);
+  return kExitSuccess;
+}
+
+int render_demo_image(const RenderOptions& options, Vec2i size,
+                      std::chrono::steady_clock::time_point started) {
   ImageRgba8 image = demo::render_demo();
+  if (size.x > 0) image = fit_image(image, size.x, size.y, demo::kDemoBackground);
+  return write_and_summarize(options.output, to_float_image(image), options.gamma, "built-in demo",
+                             started);
+}
+
+int run_render(const RenderOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  if (const char* issue = missing_renderer_issue(options.renderer))
+    return usage_error("--renderer " + options.renderer + ": not implemented yet (" + issue +
+                       "); only --renderer raster is available");
+  if (Result<ImageFormat> format = output_format(options.output); !format)
+    return usage_error(format.error());
+  Vec2i size{0, 0};
   if (!options.size.empty()) {
-    Result<Vec2i> size = parse_size(options.size);
-    if (!size) {
-      std::fprintf(stderr, "candela: error: %s\n", size.error().c_str());
-      return kExitUsage;
-    }
-    image = fit_image(image, size->x, size->y, demo::kDemoBackground);
+    Result<Vec2i> parsed = parse_size(options.size);
+    if (!parsed) return usage_error(parsed.error());
+    size = parsed.value();
   }
-  return write_result(options.output, image, "built-in demo", started);
+  if (options.scene.empty()) return render_demo_image(options, size, started);
+
+  std::optional<scene::Scene> scene = load_scene_reporting(options.scene, options.strict);
+  if (!scene) return kExitUsage;
+  static const std::map<std::string, render::Shading> kShadings = {
+      {"flat", render::Shading::kFlat},
+      {"gouraud", render::Shading::kGouraud},
+      {"phong", render::Shading::kPhong}};
+  render::RasterOptions raster{kShadings.at(options.shading), size, options.threads};
+  render::RasterResult result = render::render_raster(*scene, raster);
+  for (const std::string& warning : result.warnings)
+    std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());
+  const std::string what = std::string("raster ") + render::shading_name(raster.shading) + ", " +
+                           std::to_string(result.triangles) + " triangles, " +
+                           std::to_string(result.lights_used) + " lights";
+  return write_and_summarize(options.output, result.image, options.gamma, what, started);
 }
 
 }  // namespace
@@ -41,10 +99,29 @@ int run_render(const RenderOptions& options) {
 RunCommand add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* render = app.add_subcommand(
-      "render", "render a scene (none given: the built-in demo of the raster algorithms)");
-  render->add_option("SCENE", options->scene, "scene file (not supported yet)");
-  render->add_option("-o,--output", options->output, "output PNG")->capture_default_str();
-  render->add_option("--size", options->size, "image size WxH (the demo is scaled to fit)");
+      "render", "render a scene file (none given: the built-in demo of the raster algorithms)");
+  render->add_option("SCENE", options->scene, "scene file (JSON, docs/scene-format.md)");
+  render->add_option("-o,--output", options->output, "output image: .png, .ppm or .pfm")
+      ->capture_default_str();
+  render
+      ->add_option("--renderer", options->renderer,
+                   "raster (raytrace, pathtrace, radiosity: not yet)")
+      ->check(CLI::IsMember({"raster", "raytrace", "pathtrace", "radiosity"}))
+      ->capture_default_str();
+  render->add_option("--shading", options->shading, "flat, gouraud or phong (per fragment)")
+      ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
+      ->capture_default_str();
+  render->add_option("--size", options->size, "image size WxH (default: the scene's camera size)");
+  render
+      ->add_option("--threads", options->threads,
+                   "worker threads (default: CANDELA_THREADS or all cores)")
+      ->check(CLI::Range(1, 256));
+  render
+      ->add_option("--gamma", options->gamma,
+                   "encode 8-bit outputs with 1/G (default 1: as rendered)")
+      ->check(CLI::Range(0.1f, 10.0f));
+  render->add_flag("--strict", options->strict,
+                   "unknown keys in the scene are errors, not warnings");
   return [options] { return run_render(*options); };
 }
 

@@ -1,0 +1,178 @@
+#include "render/raster_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/transform.hpp"
+#include "geom/sphere.hpp"
+#include "pipeline/pipeline.hpp"
+#include "scene/tessellate.hpp"
+#include "shade/lighting.hpp"
+
+namespace candela::render {
+namespace {
+
+Vec4 opaque(Vec3 color) {
+  return {color, 1.0f};
+}
+
+// Near and far planes enclosing the scene's bounds seen from the camera.
+void clip_distances(const scene::Scene& scene, const scene::Bounds& bounds, const Mat4& view,
+                    float& near, float& far) {
+  near = scene.camera.near, far = scene.camera.far;
+  if (near > 0.0f && far > 0.0f) return;
+  float nearest = 1e30f, farthest = 0.0f;
+  if (!bounds.empty())
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 p{corner & 1 ? bounds.max.x : bounds.min.x,
+                   corner & 2 ? bounds.max.y : bounds.min.y,
+                   corner & 4 ? bounds.max.z : bounds.min.z};
+      const float depth = -transform_point(view, p).z;
+      nearest = std::min(nearest, depth), farthest = std::max(farthest, depth);
+    }
+  if (far <= 0.0f) far = farthest > 0.0f ? farthest * 1.01f + 1e-3f : 100.0f;
+  // A 24-bit depth buffer resolves far / near up to about 1e4 comfortably.
+  if (near <= 0.0f) near = std::max(nearest * 0.99f, far * 1e-4f);
+  if (near >= far) near = far * 1e-4f;
+}
+
+shade::Light eye_space_light(const scene::Light& light, const Mat4& view) {
+  shade::Light gl;
+  gl.ambient = opaque(light.ambient);
+  gl.diffuse = opaque(light.diffuse);
+  gl.specular = opaque(light.specular);
+  if (light.type == scene::LightType::kDirectional)
+    gl.position = {transform_vector(view, -light.direction), 0.0f};
+  else
+    gl.position = transform_point(view, light.position);
+  if (light.type == scene::LightType::kSpot) {
+    gl.spot_direction = transform_vector(view, light.spot_direction);
+    gl.spot_cutoff = light.spot_cutoff;
+    gl.spot_exponent = light.spot_exponent;
+  }
+  gl.constant_attenuation = light.attenuation.x;
+  gl.linear_attenuation = light.attenuation.y;
+  gl.quadratic_attenuation = light.attenuation.z;
+  gl.enabled = true;
+  return gl;
+}
+
+shade::LightingParameters lighting_parameters(const scene::Scene& scene, const Mat4& view,
+                                              RasterResult& result) {
+  shade::LightingParameters parameters;
+  const size_t count = std::min(scene.lights.size(), static_cast<size_t>(shade::kMaxLights));
+  for (size_t i = 0; i < static_cast<size_t>(shade::kMaxLights); ++i)
+    parameters.lights[i] = i < count ? eye_space_light(scene.lights[i], view) : shade::Light{};
+  if (scene.lights.size() > count)
+    result.warnings.push_back("the rasterizer uses the first " + std::to_string(count) + " of " +
+                              std::to_string(scene.lights.size()) + " lights (GL_MAX_LIGHTS)");
+  result.lights_used = static_cast<int>(count);
+  parameters.model.ambient = opaque(scene.ambient);
+  parameters.model.local_viewer = true;
+  parameters.model.two_sided = true;
+  return parameters;
+}
+
+std::vector<pipeline::VertexInput> triangle_vertices(const geom::Mesh& mesh, Vec4 color) {
+  std::vector<pipeline::VertexInput> vertices;
+  vertices.reserve(mesh.triangles.size() * 3);
+  for (const geom::Triangle& triangle : mesh.triangles)
+    for (uint32_t index : triangle) {
+      pipeline::VertexInput v;
+      v.position = {mesh.positions[index], 1.0f};
+      v.normal = mesh.normals[index];
+      v.color = color;
+      vertices.push_back(v);
+    }
+  return vertices;
+}
+
+pipeline::ShadeModel shade_model(Shading shading) {
+  switch (shading) {
+    case Shading::kFlat:
+      return pipeline::ShadeModel::kFlat;
+    case Shading::kPhong:
+      return pipeline::ShadeModel::kPhong;
+    case Shading::kGouraud:
+      break;
+  }
+  return pipeline::ShadeModel::kSmooth;
+}
+
+}  // namespace
+
+Mat4 view_matrix(const scene::Camera& camera) {
+  return look_at(camera.eye, camera.target, camera.up);
+}
+
+Mat4 projection_matrix(const scene::Camera& camera, Vec2i size, float near, float far) {
+  if (camera.projection == scene::Projection::kOrthographic)
+    return ortho(camera.left, camera.right, camera.bottom, camera.top, near, far);
+  return perspective(camera.fov_y, static_cast<float>(size.x) / static_cast<float>(size.y), near,
+                     far);
+}
+
+const char* shading_name(Shading shading) {
+  switch (shading) {
+    case Shading::kFlat:
+      return "flat";
+    case Shading::kPhong:
+      return "phong";
+    case Shading::kGouraud:
+      break;
+  }
+  return "gouraud";
+}
+
+RasterResult render_raster(const scene::Scene& scene, const RasterOptions& options) {
+  RasterResult result;
+  const Vec2i size = options.size.x > 0 ? options.size : scene.camera.size;
+  std::vector<geom::Mesh> meshes;
+  scene::Bounds bounds;
+  for (const scene::Object& object : scene.objects) {
+    geom::Mesh mesh = scene::tessellate(object.shape);
+    if (options.shading == Shading::kFlat) mesh = geom::with_face_normals(mesh);
+    bounds.add(scene::transformed_bounds(mesh, object.transform));
+    meshes.push_back(std::move(mesh));
+  }
+  const Mat4 view = view_matrix(scene.camera);
+  float near = 0.0f, far = 0.0f;
+  clip_distances(scene, bounds, view, near, far);
+
+  result.image = ImageRgbaF(size.x, size.y);
+  pipeline::Framebuffer framebuffer;
+  framebuffer.color = {
+      result.image.data(), size.x, size.y, 0, false, pipeline::ColorFormat::kRgbaFloat};
+  framebuffer.depth.width = size.x, framebuffer.depth.height = size.y, framebuffer.depth.bits = 24;
+  framebuffer.depth.values.assign(result.image.size(), (1u << 24) - 1u);
+  pipeline::Pipeline pipeline(options.thread_count);
+  pipeline::ClearRequest clear;
+  clear.color = clear.depth = true;
+  clear.color_value = {min(max(scene.background, Vec3{}), Vec3{1, 1, 1}), 1.0f};
+  clear.rect = framebuffer.bounds();
+  pipeline.clear(clear, framebuffer);
+
+  pipeline::DrawState state;
+  state.projection = projection_matrix(scene.camera, size, near, far);
+  state.viewport = {0, 0, size.x, size.y, 0.0, 1.0};
+  state.shade_model = shade_model(options.shading);
+  state.depth_test_enabled = true;
+  state.lighting.enabled = true;
+  state.lighting.normalize = true;
+  shade::LightingParameters parameters = lighting_parameters(scene, view, result);
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const scene::Material& material = scene.materials[scene.objects[i].material];
+    parameters.front = parameters.back = material.phong;
+    state.lighting.prepared = shade::prepare_lighting(parameters);
+    state.modelview = view * scene.objects[i].transform;
+    const std::vector<pipeline::VertexInput> vertices =
+        triangle_vertices(meshes[i], material.phong.diffuse);
+    pipeline.draw(state, pipeline::Primitive::kTriangles, vertices, framebuffer);
+    result.triangles += meshes[i].triangles.size();
+  }
+  pipeline.finish();
+  for (size_t i = 0; i < result.image.size(); ++i) result.image.data()[i].w = 1.0f;
+  return result;
+}
+
+}  // namespace candela::render

@@ -1,0 +1,58 @@
+// The raster renderer of a scene: every object tessellated (scene/
+// tessellate.hpp) and drawn through the one pipeline the GL API drives
+// (pipeline::Pipeline), lit by shade/'s OpenGL lighting equation.
+//
+// Consumes: a scene::Scene and the render options (shading, size, threads).
+// Produces: the image as float RGBA, row 0 at the top, colours as the
+//   OpenGL pipeline computes them (display values in [0, 1], not linear
+//   radiance), and what was drawn.
+//
+// How the scene maps onto OpenGL state:
+// - camera: gluLookAt(eye, target, up) and gluPerspective(fov_y, w / h,
+//   near, far) or glOrtho(box, near, far); near/far from the scene's bounds
+//   when the scene leaves them 0; glViewport(0, 0, w, h);
+// - lights: the first shade::kMaxLights (GL_MAX_LIGHTS = 8) lights, in eye
+//   space as glLight would store them; a directional light's position is
+//   (−direction, 0); an area light is a point light at its centre;
+// - light model: the scene's ambient, local viewer and two-sided lighting
+//   (open quads and disks are lit on the side the camera sees);
+// - per object: glMaterial (front = back), modelview = view × transform,
+//   GL_NORMALIZE, depth test GL_LESS on a 24-bit depth buffer, no culling;
+// - shading: flat (glShadeModel(GL_FLAT) over face normals), Gouraud
+//   (GL_SMOOTH) or per-fragment Phong (GL_WIN_phong_shading).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/image.hpp"
+#include "core/mat.hpp"
+#include "scene/scene.hpp"
+
+namespace candela::render {
+
+enum class Shading { kFlat, kGouraud, kPhong };
+
+struct RasterOptions {
+  Shading shading = Shading::kGouraud;
+  Vec2i size{0, 0};      // 0: the camera's size
+  int thread_count = 0;  // 0: CANDELA_THREADS or all cores
+};
+
+struct RasterResult {
+  ImageRgbaF image;
+  size_t triangles = 0;
+  int lights_used = 0;
+  std::vector<std::string> warnings;
+};
+
+RasterResult render_raster(const scene::Scene& scene, const RasterOptions& options);
+
+// The matrices render_raster uses (exposed for tests and `candela info`).
+Mat4 view_matrix(const scene::Camera& camera);
+Mat4 projection_matrix(const scene::Camera& camera, Vec2i size, float near, float far);
+
+const char* shading_name(Shading shading);
+
+}  // namespace candela::render
