@@ -1,8 +1,13 @@
-# Black-box tests of the candela command line: a gtest binary that runs the
-# built executable (its path comes in as a compile definition) and checks exit
-# codes, messages and the PNGs it writes.
-add_executable(apps_tests cli_test.cpp)
-target_link_libraries(apps_tests PRIVATE candela GTest::gtest_main candela_build_flags)
-target_compile_definitions(apps_tests PRIVATE CANDELA_CLI_PATH="$<TARGET_FILE:candela_cli>")
+# tests/apps: black-box tests of the candela command line (cli_test.cpp: a
+# gtest binary that runs the built executable, whose path comes in as a
+# compile definition, and checks exit codes, messages and the images it
+# writes) and in-process tests of the scene renderers (*_test.cpp, linked
+# with the command line's library).
+file(GLOB apps_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(apps_tests ${apps_test_sources})
+target_link_libraries(apps_tests PRIVATE candela_app GTest::gtest_main candela_build_flags)
+target_compile_definitions(apps_tests PRIVATE CANDELA_CLI_PATH="$<TARGET_FILE:candela_cli>"
+  CANDELA_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
+  CANDELA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_dependencies(apps_tests candela_cli)
 gtest_discover_tests(apps_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

@@ -107,7 +107,11 @@ TEST_F(CliTest, HelpExitsZeroAndNamesTheCommands) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_TRUE(contains(help.out, "render")) << help.out;
   EXPECT_TRUE(contains(help.out, "explain")) << help.out;
+  EXPECT_TRUE(contains(help.out, "info")) << help.out;
+  EXPECT_TRUE(contains(help.out, "compare")) << help.out;
   EXPECT_EQ(run({"render", "--help"}).exit_code, 0);
+  EXPECT_EQ(run({"info", "--help"}).exit_code, 0);
+  EXPECT_EQ(run({"compare", "--help"}).exit_code, 0);
   EXPECT_EQ(run({"explain", "--help"}).exit_code, 0);
 }
 
@@ -233,15 +237,6 @@ TEST_F(CliTest, RenderRejectsBadSizeAndLeavesNoFile) {
     EXPECT_TRUE(contains(bad.err, "--size")) << bad.err;
     EXPECT_FALSE(fs::exists(output)) << size;
   }
-}
-
-TEST_F(CliTest, RenderOfASceneFileIsNotSupportedYet) {
-  fs::path output = path("fresh.png");
-  CliRun scene = run({"render", "my_scene.json", "-o", output.string()});
-  EXPECT_EQ(scene.exit_code, 2);
-  EXPECT_TRUE(contains(scene.err, "my_scene.json")) << scene.err;
-  EXPECT_TRUE(contains(scene.err, "scene files are not supported yet")) << scene.err;
-  EXPECT_FALSE(fs::exists(output));
 }
 
 TEST_F(CliTest, UnwritableOutputIsAnErrorAndLeavesNothing) {

@@ -1,0 +1,263 @@
+// The scene commands of the candela command line, run as a user runs them:
+// `render SCENE` in each output format, `info`, `compare`, `--version`, and
+// every kind of bad input: exit code 2, a message naming the file and the
+// place, and no output file left behind.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/png_io.hpp"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenes = CANDELA_EXAMPLE_SCENES;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+class CliSceneTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    directory_ = fs::temp_directory_path() /
+                 ("candela_cli_scene_test_" + std::to_string(getpid())) /
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(directory_);
+    fs::create_directories(directory_);
+  }
+  void TearDown() override { fs::remove_all(directory_.parent_path()); }
+
+  fs::path path(const std::string& name) const { return directory_ / name; }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path(name)) << text;
+    return path(name).string();
+  }
+
+  CliRun run(const std::vector<std::string>& args) const {
+    std::vector<std::string> strings = {CANDELA_CLI_PATH};
+    strings.insert(strings.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& s : strings) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    const fs::path out = path("stdout.txt"), err = path("stderr.txt");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    CliRun result;
+    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) == 0) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    posix_spawn_file_actions_destroy(&actions);
+    result.out = slurp(out);
+    result.err = slurp(err);
+    return result;
+  }
+
+  // Renders `scene` (a path) and expects exit 2, `expected` in the message,
+  // and no output file.
+  void expect_rejected(const std::string& scene, const std::string& expected,
+                       std::vector<std::string> extra = {}) const {
+    const fs::path output = path("out.png");
+    std::vector<std::string> args = {"render", scene, "-o", output.string(), "--size", "16x16"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << scene << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, expected)) << "expected '" << expected << "' in: " << r.err;
+    EXPECT_FALSE(fs::exists(output)) << scene;
+  }
+
+  fs::path directory_;
+};
+
+TEST_F(CliSceneTest, VersionExitsZero) {
+  const CliRun r = run({"--version"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.out, "candela 0.")) << r.out;
+}
+
+TEST_F(CliSceneTest, RendersAnExampleSceneWithASummary) {
+  const fs::path output = path("spheres.png");
+  const CliRun r = run({"render", kScenes + "/spheres.json", "-o", output.string(), "--size",
+                        "64x40", "--shading", "phong", "--threads", "2", "--strict"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "wrote")) << r.err;
+  EXPECT_TRUE(contains(r.err, "raster phong")) << r.err;
+  EXPECT_TRUE(contains(r.err, "triangles")) << r.err;
+  candela::Result<candela::ImageRgba8> image = candela::read_png(output.string());
+  ASSERT_TRUE(image.ok()) << image.error();
+  EXPECT_EQ(image->width(), 64);
+  EXPECT_EQ(image->height(), 40);
+}
+
+TEST_F(CliSceneTest, WritesPpmAndPfmByExtension) {
+  const CliRun ppm = run(
+      {"render", kScenes + "/cornell-box.json", "-o", path("box.ppm").string(), "--size", "20x10"});
+  ASSERT_EQ(ppm.exit_code, 0) << ppm.err;
+  const std::string ppm_bytes = slurp(path("box.ppm"));
+  EXPECT_TRUE(ppm_bytes.starts_with("P6\n20 10\n255\n")) << ppm_bytes.substr(0, 16);
+  EXPECT_EQ(ppm_bytes.size(), std::string("P6\n20 10\n255\n").size() + 20 * 10 * 3);
+  const CliRun pfm = run(
+      {"render", kScenes + "/cornell-box.json", "-o", path("box.pfm").string(), "--size", "20x10"});
+  ASSERT_EQ(pfm.exit_code, 0) << pfm.err;
+  const std::string pfm_bytes = slurp(path("box.pfm"));
+  EXPECT_TRUE(pfm_bytes.starts_with("PF\n20 10\n-1.0\n")) << pfm_bytes.substr(0, 16);
+  EXPECT_EQ(pfm_bytes.size(), std::string("PF\n20 10\n-1.0\n").size() + 20 * 10 * 3 * 4);
+}
+
+TEST_F(CliSceneTest, UnsupportedOutputFormatsAreRejectedBeforeRendering) {
+  for (const char* name : {"out.exr", "out.jpg", "out"}) {
+    const CliRun r = run({"render", kScenes + "/spheres.json", "-o", path(name).string()});
+    EXPECT_EQ(r.exit_code, 2) << name;
+    EXPECT_TRUE(contains(r.err, name)) << r.err;
+    EXPECT_FALSE(fs::exists(path(name)));
+  }
+}
+
+TEST_F(CliSceneTest, RenderersThatDoNotExistYetAreRejected) {
+  for (const char* renderer : {"raytrace", "pathtrace", "radiosity"}) {
+    const CliRun r = run({"render", kScenes + "/spheres.json", "--renderer", renderer, "-o",
+                          path("out.png").string()});
+    EXPECT_EQ(r.exit_code, 2) << renderer;
+    EXPECT_TRUE(contains(r.err, "not implemented yet")) << r.err;
+    EXPECT_TRUE(contains(r.err, renderer)) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+  }
+  const CliRun bogus = run({"render", kScenes + "/spheres.json", "--renderer", "magic"});
+  EXPECT_EQ(bogus.exit_code, 2);
+  const CliRun shading = run({"render", kScenes + "/spheres.json", "--shading", "toon"});
+  EXPECT_EQ(shading.exit_code, 2);
+}
+
+TEST_F(CliSceneTest, MissingAndUnreadableScenes) {
+  expect_rejected(path("nowhere.json").string(), "nowhere.json: no such file");
+  expect_rejected(directory_.string(), "not a regular file");
+}
+
+TEST_F(CliSceneTest, MalformedJsonNamesTheFileAndLine) {
+  const std::string scene = write("broken.json", "{\n  \"objects\": [\n    {\"type\": }\n  ]\n}\n");
+  expect_rejected(scene, "broken.json: malformed JSON");
+  expect_rejected(scene, "line 3");
+}
+
+TEST_F(CliSceneTest, WrongTypesNameTheJsonPath) {
+  expect_rejected(write("t.json", R"({"objects": [{"type": "sphere", "radius": [1]}]})"),
+                  "t.json: objects[0].radius: expected a number");
+  expect_rejected(write("c.json", R"({"camera": {"fov_y": "wide"}})"), "camera.fov_y");
+}
+
+TEST_F(CliSceneTest, NonFiniteNumbersAreRejected) {
+  expect_rejected(write("nan.json", R"({"ambient": [NaN, 0, 0]})"), "malformed JSON");
+  expect_rejected(write("inf.json", R"({"ambient": [1e400, 0, 0]})"), "inf.json");
+  expect_rejected(write("huge.json", R"({"camera": {"eye": [0, 0, 1e35]}})"), "camera.eye[2]");
+}
+
+TEST_F(CliSceneTest, AbsurdSizesAreRejected) {
+  expect_rejected(write("zero.json", R"({"camera": {"size": [0, 0]}})"), "camera.size");
+  expect_rejected(write("big.json", R"({"camera": {"size": [100000, 100000]}})"), "camera.size");
+  const CliRun r = run({"render", kScenes + "/spheres.json", "--size", "100000x100000", "-o",
+                        path("out.png").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+TEST_F(CliSceneTest, MissingMaterialIsRejected) {
+  expect_rejected(write("m.json", R"({"objects": [{"type": "box", "material": "unobtainium"}]})"),
+                  "objects[0].material: no material named 'unobtainium'");
+}
+
+TEST_F(CliSceneTest, UnknownKeysWarnAndFailUnderStrict) {
+  const std::string scene =
+      write("u.json", R"({"objects": [{"type": "sphere", "colour": [1, 0, 0]}]})");
+  const CliRun lenient = run({"render", scene, "-o", path("u.png").string(), "--size", "16x16"});
+  EXPECT_EQ(lenient.exit_code, 0) << lenient.err;
+  EXPECT_TRUE(contains(lenient.err, "warning: " + scene + ": objects[0].colour: unknown key"))
+      << lenient.err;
+  fs::remove(path("u.png"));
+  expect_rejected(scene, "objects[0].colour: unknown key", {"--strict"});
+}
+
+TEST_F(CliSceneTest, BadObjFacesNameTheObjFileAndLine) {
+  write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  write("range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 9\n");
+  expect_rejected(write("z.json", R"({"objects": [{"type": "mesh", "file": "zero.obj"}]})"),
+                  "zero.obj:4: face vertex index 0");
+  expect_rejected(write("r.json", R"({"objects": [{"type": "mesh", "file": "range.obj"}]})"),
+                  "range.obj:5: face vertex index 9 is out of range");
+  expect_rejected(write("n.json", R"({"objects": [{"type": "mesh", "file": "none.obj"}]})"),
+                  "objects[0].file");
+}
+
+TEST_F(CliSceneTest, InfoDescribesTheScene) {
+  const CliRun r = run({"info", kScenes + "/spheres.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "lights: 3 (1 directional, 1 point, 1 spot)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "objects: 4 (1 plane, 3 sphere)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "raster: 17408 triangles")) << r.out;
+  EXPECT_TRUE(contains(r.out, "bounds:")) << r.out;
+  const CliRun box = run({"info", kScenes + "/cornell-box.json"});
+  ASSERT_EQ(box.exit_code, 0) << box.err;
+  EXPECT_TRUE(contains(box.out, "1 emissive")) << box.out;
+  EXPECT_TRUE(contains(box.out, "area lights as point lights")) << box.out;
+  const CliRun bad = run({"info", write("b.json", "{")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "b.json: malformed JSON")) << bad.err;
+  EXPECT_EQ(run({"info"}).exit_code, 2);
+}
+
+TEST_F(CliSceneTest, CompareReportsDifferencesAndHonoursMax) {
+  const std::string a = path("a.png").string(), b = path("b.png").string();
+  ASSERT_EQ(run({"render", kScenes + "/spheres.json", "-o", a, "--size", "32x20"}).exit_code, 0);
+  ASSERT_EQ(
+      run({"render", kScenes + "/spheres.json", "-o", b, "--size", "32x20", "--shading", "flat"})
+          .exit_code,
+      0);
+  const CliRun same = run({"compare", a, a, "--max", "0"});
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_TRUE(contains(same.out, "max 0")) << same.out;
+  EXPECT_TRUE(contains(same.out, "psnr inf")) << same.out;
+  const CliRun different = run({"compare", a, b, "--heatmap", path("heat.png").string()});
+  EXPECT_EQ(different.exit_code, 0) << different.err;
+  EXPECT_FALSE(contains(different.out, "max 0,")) << different.out;
+  EXPECT_TRUE(fs::exists(path("heat.png")));
+  const CliRun over = run({"compare", a, b, "--max", "0"});
+  EXPECT_EQ(over.exit_code, 1) << over.err;
+  EXPECT_TRUE(contains(over.err, "--max 0")) << over.err;
+  const std::string small = path("small.png").string();
+  ASSERT_EQ(run({"render", kScenes + "/spheres.json", "-o", small, "--size", "8x8"}).exit_code, 0);
+  const CliRun sizes = run({"compare", a, small});
+  EXPECT_EQ(sizes.exit_code, 2);
+  EXPECT_TRUE(contains(sizes.err, "32x20")) << sizes.err;
+  const CliRun missing = run({"compare", a, path("missing.png").string()});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(contains(missing.err, "missing.png")) << missing.err;
+}
+
+}  // namespace
