@@ -1,7 +1,7 @@
 // `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH]
 // [--threads N] [--gamma G] [--strict]`: a scene file through the raster
-// renderer (render/raster_renderer.hpp); with no scene, the built-in demo
-// (demo/demo.hpp). Everything the user gave is checked before rendering, so
+// renderer (render/raster_renderer.hpp); with no scene, the built-in
+// default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
 // bad input costs no render time and leaves no file (exit 2).
 #include <cstdio>
 #include <map>
@@ -10,7 +10,7 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
-#include "demo/demo.hpp"
+#include "demo/default_scene.hpp"
 #include "image_output.hpp"
 #include "render/raster_renderer.hpp"
 #include "scene_input.hpp"
@@ -22,7 +22,7 @@ struct RenderOptions {
   std::string scene;
   std::string output = "candela.png";
   std::string renderer = "raster";
-  std::string shading = "gouraud";
+  std::string shading = "phong";
   std::string size;
   int threads = 0;
   float gamma = 1.0f;
@@ -55,14 +55,6 @@ int write_and_summarize(const std::string& path, const ImageRgbaF& image, float 
   return kExitSuccess;
 }
 
-int render_demo_image(const RenderOptions& options, Vec2i size,
-                      std::chrono::steady_clock::time_point started) {
-  ImageRgba8 image = demo::render_demo();
-  if (size.x > 0) image = fit_image(image, size.x, size.y, demo::kDemoBackground);
-  return write_and_summarize(options.output, to_float_image(image), options.gamma, "built-in demo",
-                             started);
-}
-
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   if (const char* issue = missing_renderer_issue(options.renderer))
@@ -76,9 +68,9 @@ int run_render(const RenderOptions& options) {
     if (!parsed) return usage_error(parsed.error());
     size = parsed.value();
   }
-  if (options.scene.empty()) return render_demo_image(options, size, started);
-
-  std::optional<scene::Scene> scene = load_scene_reporting(options.scene, options.strict);
+  std::optional<scene::Scene> scene = options.scene.empty()
+                                          ? demo::default_scene()
+                                          : load_scene_reporting(options.scene, options.strict);
   if (!scene) return kExitUsage;
   static const std::map<std::string, render::Shading> kShadings = {
       {"flat", render::Shading::kFlat},
@@ -98,8 +90,8 @@ int run_render(const RenderOptions& options) {
 
 RunCommand add_render_command(CLI::App& app) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* render = app.add_subcommand(
-      "render", "render a scene file (none given: the built-in demo of the raster algorithms)");
+  CLI::App* render =
+      app.add_subcommand("render", "render a scene file (none given: the built-in default scene)");
   render->add_option("SCENE", options->scene, "scene file (JSON, docs/scene-format.md)");
   render->add_option("-o,--output", options->output, "output image: .png, .ppm or .pfm")
       ->capture_default_str();

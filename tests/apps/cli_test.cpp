@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 // Every page `candela explain --list` must offer; each must render with its
 // defaults alone.
 const std::vector<std::string> kExpectedPages = {
-    "bresenham",    "cohen-sutherland", "font",
-    "liang-barsky", "scan-conversion",  "sutherland-hodgman"};
+    "bresenham",       "cohen-sutherland",  "font", "liang-barsky", "overview",
+    "scan-conversion", "sutherland-hodgman"};
 
 struct CliRun {
   int exit_code = -1;

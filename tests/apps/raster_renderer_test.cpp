@@ -13,6 +13,7 @@
 
 #include "core/png_io.hpp"
 #include "core/transform.hpp"
+#include "demo/default_scene.hpp"
 #include "image_output.hpp"
 #include "scene/scene_reader.hpp"
 
@@ -153,3 +154,30 @@ TEST(RasterRenderer, MoreLightsThanGlAllowsWarns) {
 
 }  // namespace
 }  // namespace candela::render
+
+namespace candela::demo {
+namespace {
+
+TEST(DefaultScene, HasTheSubdividedSpheresTheThreeLightKindsAndAFloor) {
+  const scene::Scene scene = default_scene();
+  std::vector<int> levels;
+  bool floor = false;
+  for (const scene::Object& object : scene.objects) {
+    if (const auto* sphere = std::get_if<scene::Sphere>(&object.shape))
+      levels.push_back(sphere->subdivision);
+    floor = floor || std::holds_alternative<scene::Plane>(object.shape);
+  }
+  EXPECT_EQ(levels, (std::vector<int>{0, 1, 2, 4}));
+  EXPECT_TRUE(floor);
+  ASSERT_EQ(scene.lights.size(), 3u);
+  EXPECT_EQ(scene.lights[0].type, scene::LightType::kPoint);
+  EXPECT_EQ(scene.lights[1].type, scene::LightType::kDirectional);
+  EXPECT_EQ(scene.lights[2].type, scene::LightType::kSpot);
+  const ImageRgba8 image = cli::encode_8bit(
+      render::render_raster(scene, {render::Shading::kPhong, {96, 60}, 2}).image, 1);
+  EXPECT_EQ(image.at(48, 2), to_rgba8({scene.background, 1.0f}));
+  EXPECT_NE(image.at(48, 58), image.at(48, 2)) << "the floor is drawn";
+}
+
+}  // namespace
+}  // namespace candela::demo

@@ -17,6 +17,10 @@ std::span<const ExplainPage> explain_pages() {
       ExplainPage{"liang-barsky",
                   "Liang-Barsky clipping: p, q and t per window edge on the parameter line",
                   "candela explain liang-barsky 0 5 16 7 --window 4,3,12,9", declare_liang_barsky},
+      ExplainPage{"overview",
+                  "the raster algorithms at a glance: clipping, lines, scan conversion, hidden "
+                  "surfaces",
+                  "candela explain overview -o overview.png", declare_overview},
       ExplainPage{"scan-conversion",
                   "polygon scan conversion: edge table, spans per scanline, even-odd vs non-zero",
                   "candela explain scan-conversion --polygon 2,2,14,2,14,12,8,4,2,12",

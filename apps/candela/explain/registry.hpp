@@ -34,6 +34,7 @@ DrawPage declare_bresenham(CLI::App& command);
 DrawPage declare_cohen_sutherland(CLI::App& command);
 DrawPage declare_font(CLI::App& command);
 DrawPage declare_liang_barsky(CLI::App& command);
+DrawPage declare_overview(CLI::App& command);
 DrawPage declare_scan_conversion(CLI::App& command);
 DrawPage declare_sutherland_hodgman(CLI::App& command);
 DrawPage declare_zbuffer_vs_painter(CLI::App& command);
