@@ -10,6 +10,7 @@ packages=(
   libcli11-dev                            # the candela command line
   nlohmann-json3-dev                      # scene files (JSON), src/scene
   libtinyobjloader-dev                    # OBJ/MTL meshes in scenes, src/scene
+  libtinygltf-dev                         # glTF 2.0 meshes in scenes, src/scene
   libgl-dev                               # Khronos GL/gl.h, the API libcandela-gl implements
   libosmesa6-dev                          # GL/osmesa.h; Mesa is the test oracle, never linked into Candela
   libglu1-mesa-dev                        # GL/glu.h, the API of Candela's GLU; Mesa's libGLU is the tests' oracle

@@ -58,12 +58,13 @@ set_target_properties(candela-glut PROPERTIES VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # libcandela-scene: the scene description, its JSON reader and the mesh
-# importers (src/scene/). Static and not installed: the candela command
-# line and the tests link it; it keeps the JSON and OBJ libraries out of
-# libcandela's interface.
+# importers (src/scene/: OBJ by tinyobjloader, glTF by tinygltf). Static
+# and not installed: the candela command line and the tests link it; it
+# keeps the JSON, OBJ and glTF libraries out of libcandela's interface.
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
 file(GLOB CANDELA_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
 add_library(candela-scene STATIC ${CANDELA_SCENE_SOURCES})
 target_link_libraries(candela-scene PUBLIC candela nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader candela_build_flags)
+  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF candela_build_flags)

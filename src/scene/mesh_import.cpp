@@ -185,9 +185,8 @@ Result<ImportedMesh> import_mesh_file(const std::string& path) {
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".obj") return import_obj(path);
-  if (extension == ".gltf" || extension == ".glb")
-    return Error{path + ": glTF import is not supported yet (OBJ only)"};
-  return Error{path + ": unknown mesh format '" + extension + "' (expected .obj)"};
+  if (extension == ".gltf" || extension == ".glb") return import_gltf(path);
+  return Error{path + ": unknown mesh format '" + extension + "' (expected .obj, .gltf or .glb)"};
 }
 
 }  // namespace candela::scene

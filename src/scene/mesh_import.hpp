@@ -1,5 +1,8 @@
 // Triangle meshes from files: Wavefront OBJ with its MTL materials, read by
-// tinyobjloader (polygons triangulated as fans).
+// tinyobjloader (polygons triangulated as fans), and glTF 2.0 (.gltf, .glb)
+// read by tinygltf (gltf_import.cpp: the default scene's nodes and their
+// transforms baked into the vertices, base colour and metallic-roughness
+// approximated as Phong, KHR_lights_punctual lights).
 //
 // Consumes: the path of an .obj file (its mtllib files are looked up beside it).
 // Produces: one part per material the file uses: an unwelded geom::Mesh in
@@ -33,13 +36,15 @@ struct ImportedPart {
 
 struct ImportedMesh {
   std::vector<ImportedPart> parts;
+  std::vector<Light> lights;  // glTF KHR_lights_punctual, in the file's coordinates
   std::vector<std::string> warnings;
 };
 
-// By extension: .obj (glTF is not supported yet).
+// By extension: .obj, .gltf or .glb.
 Result<ImportedMesh> import_mesh_file(const std::string& path);
 
 Result<ImportedMesh> import_obj(const std::string& path);
+Result<ImportedMesh> import_gltf(const std::string& path);
 
 // Checks the OBJ text line by line for what tinyobjloader would accept
 // silently or misread: indices 0 or beyond the vertices defined so far, and

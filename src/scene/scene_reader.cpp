@@ -354,7 +354,7 @@ class SceneReader {
                 " (expected sphere, box, quad, plane, disk, cylinder or mesh)");
   }
 
-  // An OBJ file becomes one object per material it uses; a `material` in
+  // A mesh file becomes one object per material it uses; a `material` in
   // the scene replaces the file's materials.
   void read_mesh_object(JsonObject& o) {
     const std::string file = o.string("file", "");
@@ -382,6 +382,15 @@ class SceneReader {
         scene_.materials.push_back(part.material);
       }
       add_object(std::move(object), o.path());
+    }
+    // glTF lights come in the file's coordinates; the object's transform places them.
+    for (Light light : imported->lights) {
+      if (scene_.lights.size() >= kMaxSceneLights)
+        fail_at(o.path_of("file"), "more than " + std::to_string(kMaxSceneLights) + " lights");
+      light.position = transform_point(transform, light.position).xyz();
+      light.direction = transform_vector(transform, light.direction);
+      light.spot_direction = transform_vector(transform, light.spot_direction);
+      scene_.lights.push_back(light);
     }
     for (const std::string& warning : imported->warnings)
       context_.warnings.push_back(o.path_of("file") + ": " + warning);

@@ -108,9 +108,6 @@ TEST_F(MeshImport, MissingFilesAndFormats) {
   Result<ImportedMesh> missing = import_mesh_file((directory_ / "none.obj").string());
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().find("none.obj: no such file"), std::string::npos) << missing.error();
-  Result<ImportedMesh> gltf = import_mesh_file(write("a.gltf", "{}"));
-  ASSERT_FALSE(gltf.ok());
-  EXPECT_NE(gltf.error().find("glTF import is not supported yet"), std::string::npos);
   Result<ImportedMesh> ply = import_mesh_file(write("a.ply", ""));
   ASSERT_FALSE(ply.ok());
 }
