@@ -1,5 +1,5 @@
 // `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH]
-// [--threads N] [--gamma G] [--strict]`: a scene file through the raster
+// [--threads N] [--aa N] [--gamma G] [--strict]`: a scene file through the raster
 // renderer (render/raster_renderer.hpp); with no scene, the built-in
 // default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
 // bad input costs no render time and leaves no file (exit 2).
@@ -13,6 +13,7 @@
 #include "demo/default_scene.hpp"
 #include "image_output.hpp"
 #include "render/raster_renderer.hpp"
+#include "scene/scene_reader.hpp"
 #include "scene_input.hpp"
 
 namespace candela::cli {
@@ -25,6 +26,7 @@ struct RenderOptions {
   std::string shading = "phong";
   std::string size;
   int threads = 0;
+  int aa = 1;
   float gamma = 1.0f;
   bool strict = false;
 };
@@ -76,13 +78,24 @@ int run_render(const RenderOptions& options) {
       {"flat", render::Shading::kFlat},
       {"gouraud", render::Shading::kGouraud},
       {"phong", render::Shading::kPhong}};
-  render::RasterOptions raster{kShadings.at(options.shading), size, options.threads};
+  const Vec2i final_size = size.x > 0 ? size : scene->camera.size;
+  if (static_cast<long long>(final_size.x) * options.aa > scene::kMaxImageSide ||
+      static_cast<long long>(final_size.y) * options.aa > scene::kMaxImageSide ||
+      static_cast<long long>(final_size.x) * final_size.y * options.aa * options.aa >
+          scene::kMaxImagePixels)
+    return usage_error("--aa " + std::to_string(options.aa) + ": " + std::to_string(final_size.x) +
+                       "x" + std::to_string(final_size.y) +
+                       " supersampled is beyond the largest image the renderer makes");
+  render::RasterOptions raster{kShadings.at(options.shading), size, options.threads, options.aa};
   render::RasterResult result = render::render_raster(*scene, raster);
   for (const std::string& warning : result.warnings)
     std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());
   const std::string what = std::string("raster ") + render::shading_name(raster.shading) + ", " +
                            std::to_string(result.triangles) + " triangles, " +
-                           std::to_string(result.lights_used) + " lights";
+                           std::to_string(result.lights_used) + " lights" +
+                           (options.aa > 1 ? ", " + std::to_string(options.aa) + "x" +
+                                                 std::to_string(options.aa) + " samples"
+                                           : "");
   return write_and_summarize(options.output, result.image, options.gamma, what, started);
 }
 

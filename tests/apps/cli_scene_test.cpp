@@ -188,6 +188,19 @@ TEST_F(CliSceneTest, AbsurdSizesAreRejected) {
   EXPECT_FALSE(fs::exists(path("out.png")));
 }
 
+TEST_F(CliSceneTest, AntialiasingIsBoundedAndSummarized) {
+  const CliRun good = run({"render", kScenes + "/spheres.json", "-o", path("aa.png").string(),
+                           "--size", "32x20", "--aa", "3"});
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_TRUE(contains(good.err, "3x3 samples")) << good.err;
+  const CliRun big = run({"render", kScenes + "/spheres.json", "-o", path("big.png").string(),
+                          "--size", "8000x100", "--aa", "4"});
+  EXPECT_EQ(big.exit_code, 2);
+  EXPECT_TRUE(contains(big.err, "--aa 4")) << big.err;
+  EXPECT_FALSE(fs::exists(path("big.png")));
+  EXPECT_EQ(run({"render", "--aa", "0"}).exit_code, 2);
+}
+
 TEST_F(CliSceneTest, MissingMaterialIsRejected) {
   expect_rejected(write("m.json", R"({"objects": [{"type": "box", "material": "unobtainium"}]})"),
                   "objects[0].material: no material named 'unobtainium'");

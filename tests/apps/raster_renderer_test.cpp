@@ -181,3 +181,30 @@ TEST(DefaultScene, HasTheSubdividedSpheresTheThreeLightKindsAndAFloor) {
 
 }  // namespace
 }  // namespace candela::demo
+
+namespace candela::render {
+namespace {
+
+TEST(RasterRenderer, SupersamplingAveragesTheCoverageOfEdgePixels) {
+  // A quad whose left edge crosses pixel 9 of 40 in the middle (x = -0.525
+  // of the box [-1, 1]); lit head-on it is 204 grey inside.
+  Result<scene::LoadedScene> loaded = scene::parse_scene(R"({
+      "camera": {"eye": [0, 0, 5], "target": [0, 0, 0], "orthographic": [-1, 1, -1, 1]},
+      "ambient": [0, 0, 0],
+      "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+      "objects": [{"type": "quad", "corner": [-0.525, -1, 0], "edge_u": [1, 0, 0],
+                   "edge_v": [0, 2, 0]}]})",
+                                                         "aa.json", ".");
+  ASSERT_TRUE(loaded.ok()) << loaded.error();
+  const ImageRgba8 aliased =
+      cli::encode_8bit(render_raster(loaded->scene, {Shading::kGouraud, {40, 40}, 1, 1}).image, 1);
+  const ImageRgba8 smooth =
+      cli::encode_8bit(render_raster(loaded->scene, {Shading::kGouraud, {40, 40}, 1, 4}).image, 1);
+  ASSERT_EQ(smooth.width(), 40);
+  EXPECT_TRUE(aliased.at(9, 20).r == 0 || aliased.at(9, 20).r == 204);
+  EXPECT_EQ(smooth.at(9, 20).r, 102) << "half covered";
+  EXPECT_EQ(smooth.at(20, 20), aliased.at(20, 20)) << "inside, every sample is the same";
+}
+
+}  // namespace
+}  // namespace candela::render

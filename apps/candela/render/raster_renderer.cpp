@@ -99,6 +99,20 @@ pipeline::ShadeModel shade_model(Shading shading) {
   return pipeline::ShadeModel::kSmooth;
 }
 
+// The mean of each factor × factor block.
+ImageRgbaF downsample(const ImageRgbaF& image, int factor) {
+  ImageRgbaF out(image.width() / factor, image.height() / factor);
+  const float weight = 1.0f / static_cast<float>(factor * factor);
+  for (int y = 0; y < out.height(); ++y)
+    for (int x = 0; x < out.width(); ++x) {
+      Vec4 sum{};
+      for (int j = 0; j < factor; ++j)
+        for (int i = 0; i < factor; ++i) sum += image.at(x * factor + i, y * factor + j);
+      out.at(x, y) = sum * weight;
+    }
+  return out;
+}
+
 }  // namespace
 
 Mat4 view_matrix(const scene::Camera& camera) {
@@ -126,7 +140,9 @@ const char* shading_name(Shading shading) {
 
 RasterResult render_raster(const scene::Scene& scene, const RasterOptions& options) {
   RasterResult result;
-  const Vec2i size = options.size.x > 0 ? options.size : scene.camera.size;
+  const Vec2i output_size = options.size.x > 0 ? options.size : scene.camera.size;
+  const int factor = std::max(1, options.supersampling);
+  const Vec2i size{output_size.x * factor, output_size.y * factor};
   std::vector<geom::Mesh> meshes;
   scene::Bounds bounds;
   for (const scene::Object& object : scene.objects) {
@@ -172,6 +188,7 @@ RasterResult render_raster(const scene::Scene& scene, const RasterOptions& optio
   }
   pipeline.finish();
   for (size_t i = 0; i < result.image.size(); ++i) result.image.data()[i].w = 1.0f;
+  if (factor > 1) result.image = downsample(result.image, factor);
   return result;
 }
 

@@ -19,7 +19,8 @@
 // - per object: glMaterial (front = back), modelview = view × transform,
 //   GL_NORMALIZE, depth test GL_LESS on a 24-bit depth buffer, no culling;
 // - shading: flat (glShadeModel(GL_FLAT) over face normals), Gouraud
-//   (GL_SMOOTH) or per-fragment Phong (GL_WIN_phong_shading).
+//   (GL_SMOOTH) or per-fragment Phong (GL_WIN_phong_shading);
+// - antialiasing: supersampling with a box filter (RasterOptions).
 #pragma once
 
 #include <cstddef>
@@ -38,6 +39,11 @@ struct RasterOptions {
   Shading shading = Shading::kGouraud;
   Vec2i size{0, 0};      // 0: the camera's size
   int thread_count = 0;  // 0: CANDELA_THREADS or all cores
+  // Antialiasing by supersampling: the scene is rendered at supersampling ×
+  // the size and each output pixel is the mean of its supersampling²
+  // samples (a box filter). The caller keeps size × supersampling within
+  // scene::kMaxImageSide.
+  int supersampling = 1;
 };
 
 struct RasterResult {
