@@ -121,6 +121,8 @@ RunCommand add_render_command(CLI::App& app) {
       ->add_option("--threads", options->threads,
                    "worker threads (default: CANDELA_THREADS or all cores)")
       ->check(CLI::Range(1, 256));
+  render->add_option("--aa", options->aa, "antialiasing: N x N samples per pixel (box filter)")
+      ->check(CLI::Range(1, 8));
   render
       ->add_option("--gamma", options->gamma,
                    "encode 8-bit outputs with 1/G (default 1: as rendered)")
