@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "core/transform.hpp"
@@ -211,6 +212,20 @@ TEST(SceneReader, CameraLooksSomewhere) {
   EXPECT_TRUE(contains(error_of(R"({"camera": {"fov_y": 180}})"), "camera.fov_y"));
   EXPECT_TRUE(
       contains(error_of(R"({"camera": {"orthographic": [1, -1, -1, 1]}})"), "camera.orthographic"));
+}
+
+TEST(SceneReader, EveryExampleSceneReadsUnderStrict) {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(CANDELA_EXAMPLE_SCENES)) {
+    if (entry.path().extension() != ".json") continue;
+    ++scenes;
+    Result<LoadedScene> loaded = read_scene_file(entry.path().string(), ReadOptions{true});
+    ASSERT_TRUE(loaded.ok()) << loaded.error();
+    EXPECT_FALSE(loaded->scene.objects.empty()) << entry.path();
+    EXPECT_FALSE(loaded->scene.lights.empty()) << entry.path();
+    EXPECT_FALSE(loaded->scene.description.empty()) << entry.path();
+  }
+  EXPECT_GE(scenes, 4);
 }
 
 TEST(SceneReader, MissingFileNamesIt) {
