@@ -86,7 +86,8 @@ int run_render(const RenderOptions& options) {
     return usage_error("--aa " + std::to_string(options.aa) + ": " + std::to_string(final_size.x) +
                        "x" + std::to_string(final_size.y) +
                        " supersampled is beyond the largest image the renderer makes");
-  render::RasterOptions raster{kShadings.at(options.shading), size, options.threads, options.aa};
+  render::RasterOptions raster{kShadings.at(options.shading), size, options.threads, options.aa,
+                               true};
   render::RasterResult result = render::render_raster(*scene, raster);
   for (const std::string& warning : result.warnings)
     std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/progress.hpp"
 #include "core/transform.hpp"
 #include "geom/sphere.hpp"
 #include "pipeline/pipeline.hpp"
@@ -176,6 +177,11 @@ RasterResult render_raster(const scene::Scene& scene, const RasterOptions& optio
   state.lighting.enabled = true;
   state.lighting.normalize = true;
   shade::LightingParameters parameters = lighting_parameters(scene, view, result);
+  int64_t total_triangles = 0;
+  for (const geom::Mesh& mesh : meshes)
+    total_triangles += static_cast<int64_t>(mesh.triangles.size());
+  Progress progress("raster", total_triangles + 1,
+                    options.progress && Progress::stderr_is_terminal());
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const scene::Material& material = scene.materials[scene.objects[i].material];
     parameters.front = parameters.back = material.phong;
@@ -185,8 +191,11 @@ RasterResult render_raster(const scene::Scene& scene, const RasterOptions& optio
         triangle_vertices(meshes[i], material.phong.diffuse);
     pipeline.draw(state, pipeline::Primitive::kTriangles, vertices, framebuffer);
     result.triangles += meshes[i].triangles.size();
+    progress.advance(static_cast<int64_t>(meshes[i].triangles.size()));
   }
   pipeline.finish();
+  progress.advance();
+  progress.finish();
   for (size_t i = 0; i < result.image.size(); ++i) result.image.data()[i].w = 1.0f;
   if (factor > 1) result.image = downsample(result.image, factor);
   return result;

@@ -44,6 +44,9 @@ struct RasterOptions {
   // samples (a box filter). The caller keeps size × supersampling within
   // scene::kMaxImageSide.
   int supersampling = 1;
+  // A progress bar on stderr (core/progress.hpp: only on a terminal, only
+  // after a second), advanced by the triangles submitted.
+  bool progress = false;
 };
 
 struct RasterResult {
