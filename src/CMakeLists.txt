@@ -63,8 +63,15 @@ set_target_properties(candela-glut PROPERTIES VERSION ${PROJECT_VERSION}
 # keeps the JSON, OBJ and glTF libraries out of libcandela's interface.
 find_package(nlohmann_json 3.10 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
-find_package(TinyGLTF CONFIG REQUIRED)
+# tinygltf: Debian's header only (src/scene/tinygltf_implementation.cpp
+# compiles it); its shared library is not linked.
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 file(GLOB CANDELA_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp)
 add_library(candela-scene STATIC ${CANDELA_SCENE_SOURCES})
 target_link_libraries(candela-scene PUBLIC candela nlohmann_json::nlohmann_json
-  PRIVATE tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF candela_build_flags)
+  PRIVATE tinyobjloader::tinyobjloader candela_build_flags)
+target_include_directories(candela-scene PRIVATE ${TINYGLTF_INCLUDE_DIR})
+# The same tinygltf configuration in every file that includes it (the
+# header's classes depend on it): images are not decoded.
+target_compile_definitions(candela-scene PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE
+  TINYGLTF_NO_EXTERNAL_IMAGE)

@@ -271,6 +271,12 @@ struct GltfReader {
   }
 };
 
+// Textures are not used: images are accepted and left undecoded.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
+  return true;
+}
+
 }  // namespace
 
 Result<ImportedMesh> import_gltf(const std::string& path) {
@@ -280,6 +286,7 @@ Result<ImportedMesh> import_gltf(const std::string& path) {
   if (fs::file_size(path, error) > kMaxMeshFileBytes)
     return Error{path + ": larger than " + std::to_string(kMaxMeshFileBytes >> 20) + " MiB"};
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
   tinygltf::Model model;
   std::string errors, warnings;
   const bool binary = fs::path(path).extension() == ".glb";
