@@ -74,7 +74,8 @@ INSTANTIATE_TEST_SUITE_P(ExampleScenes, GoldenImage,
                                            GoldenCase{"spheres", Shading::kGouraud, {128, 80}},
                                            GoldenCase{"spheres", Shading::kPhong, {128, 80}},
                                            GoldenCase{"materials", Shading::kPhong, {128, 72}},
-                                           GoldenCase{"torus", Shading::kGouraud, {128, 96}}),
+                                           GoldenCase{"torus", Shading::kGouraud, {128, 96}},
+                                           GoldenCase{"pyramid", Shading::kPhong, {96, 72}}),
                          golden_name);
 
 // The window pixel (x right, row 0 at the top) where a world point lands.
