@@ -100,6 +100,33 @@ pipeline::ShadeModel shade_model(Shading shading) {
   return pipeline::ShadeModel::kSmooth;
 }
 
+// Every object as a mesh in object space (face normals for flat shading),
+// and the world-space bounds of them all.
+std::vector<geom::Mesh> tessellate_objects(const scene::Scene& scene, Shading shading,
+                                           scene::Bounds& bounds) {
+  std::vector<geom::Mesh> meshes;
+  for (const scene::Object& object : scene.objects) {
+    geom::Mesh mesh = scene::tessellate(object.shape);
+    if (shading == Shading::kFlat) mesh = geom::with_face_normals(mesh);
+    bounds.add(scene::transformed_bounds(mesh, object.transform));
+    meshes.push_back(std::move(mesh));
+  }
+  return meshes;
+}
+
+// `image` as the pipeline's colour target (float RGBA, row 0 at the top),
+// with a 24-bit depth buffer.
+pipeline::Framebuffer float_framebuffer(ImageRgbaF& image) {
+  pipeline::Framebuffer framebuffer;
+  framebuffer.color = {
+      image.data(), image.width(), image.height(), 0, false, pipeline::ColorFormat::kRgbaFloat};
+  framebuffer.depth.width = image.width();
+  framebuffer.depth.height = image.height();
+  framebuffer.depth.bits = 24;
+  framebuffer.depth.values.assign(image.size(), (1u << 24) - 1u);
+  return framebuffer;
+}
+
 // The mean of each factor × factor block.
 ImageRgbaF downsample(const ImageRgbaF& image, int factor) {
   ImageRgbaF out(image.width() / factor, image.height() / factor);
@@ -144,24 +171,14 @@ RasterResult render_raster(const scene::Scene& scene, const RasterOptions& optio
   const Vec2i output_size = options.size.x > 0 ? options.size : scene.camera.size;
   const int factor = std::max(1, options.supersampling);
   const Vec2i size{output_size.x * factor, output_size.y * factor};
-  std::vector<geom::Mesh> meshes;
   scene::Bounds bounds;
-  for (const scene::Object& object : scene.objects) {
-    geom::Mesh mesh = scene::tessellate(object.shape);
-    if (options.shading == Shading::kFlat) mesh = geom::with_face_normals(mesh);
-    bounds.add(scene::transformed_bounds(mesh, object.transform));
-    meshes.push_back(std::move(mesh));
-  }
+  const std::vector<geom::Mesh> meshes = tessellate_objects(scene, options.shading, bounds);
   const Mat4 view = view_matrix(scene.camera);
   float near = 0.0f, far = 0.0f;
   clip_distances(scene, bounds, view, near, far);
 
   result.image = ImageRgbaF(size.x, size.y);
-  pipeline::Framebuffer framebuffer;
-  framebuffer.color = {
-      result.image.data(), size.x, size.y, 0, false, pipeline::ColorFormat::kRgbaFloat};
-  framebuffer.depth.width = size.x, framebuffer.depth.height = size.y, framebuffer.depth.bits = 24;
-  framebuffer.depth.values.assign(result.image.size(), (1u << 24) - 1u);
+  pipeline::Framebuffer framebuffer = float_framebuffer(result.image);
   pipeline::Pipeline pipeline(options.thread_count);
   pipeline::ClearRequest clear;
   clear.color = clear.depth = true;
@@ -180,8 +197,11 @@ RasterResult render_raster(const scene::Scene& scene, const RasterOptions& optio
   int64_t total_triangles = 0;
   for (const geom::Mesh& mesh : meshes)
     total_triangles += static_cast<int64_t>(mesh.triangles.size());
-  Progress progress("raster", total_triangles + 1,
-                    options.progress && Progress::stderr_is_terminal());
+  const bool show_progress = options.progress && Progress::stderr_is_terminal();
+  Progress progress("raster", total_triangles + 1, show_progress);
+  // Batched draws rasterize at finish(); for a bar that follows the work,
+  // each draw is rasterized as it is submitted (the image is the same).
+  if (show_progress) pipeline.set_batching(false);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const scene::Material& material = scene.materials[scene.objects[i].material];
     parameters.front = parameters.back = material.phong;
