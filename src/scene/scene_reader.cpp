@@ -437,6 +437,31 @@ class SceneReader {
   double triangles_ = 0.0;
 };
 
+// The deepest nesting of arrays and objects in `text` stops being read at
+// `limit`, so a file of a million '[' is refused before it is parsed into
+// a million nested values (memory stays bounded).
+bool nests_deeper_than(std::string_view text, int limit) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return true;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return false;
+}
+
 // nlohmann's messages start with "[json.exception.parse_error.101] ".
 std::string without_exception_tag(const std::string& message) {
   const size_t tag_end = message.find("] ");
@@ -447,6 +472,10 @@ std::string without_exception_tag(const std::string& message) {
 
 Result<LoadedScene> parse_scene(std::string_view text, const std::string& source_name,
                                 const std::string& base_directory, const ReadOptions& options) {
+  constexpr int kMaxNesting = 64;  // scenes nest 5 deep; this is generous
+  if (nests_deeper_than(text, kMaxNesting))
+    return Error{source_name + ": arrays and objects nest deeper than " +
+                 std::to_string(kMaxNesting) + " levels"};
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());

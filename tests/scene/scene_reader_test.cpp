@@ -134,6 +134,16 @@ TEST(SceneReader, NonFiniteAndOverflowingNumbersAreRejected) {
   EXPECT_TRUE(contains(huge, "out of range")) << huge;
 }
 
+TEST(SceneReader, DeepNestingIsRefusedBeforeParsing) {
+  const std::string deep = "{\"description\": " + std::string(100000, '[') + "}";
+  const std::string error = error_of(deep);
+  EXPECT_TRUE(contains(error, "test.json: arrays and objects nest deeper than 64")) << error;
+  // Brackets inside strings do not count.
+  Result<LoadedScene> loaded = parse(
+      R"({"description": "[[[[[[[[[[\"[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[["})");
+  EXPECT_TRUE(loaded.ok()) << loaded.error();
+}
+
 TEST(SceneReader, WrongTypesNameThePath) {
   std::string error = error_of(R"({"objects": [{"type": "sphere", "radius": "big"}]})");
   EXPECT_TRUE(contains(error, "test.json: objects[0].radius: expected a number, got a string"))
