@@ -4,6 +4,7 @@
 // default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
 // bad input costs no render time and leaves no file (exit 2).
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -64,6 +65,10 @@ int run_render(const RenderOptions& options) {
                        "); only --renderer raster is available");
   if (Result<ImageFormat> format = output_format(options.output); !format)
     return usage_error(format.error());
+  const std::filesystem::path directory = std::filesystem::path(options.output).parent_path();
+  if (!directory.empty() && !std::filesystem::is_directory(directory))
+    return usage_error(options.output + ": the directory " + directory.string() +
+                       " does not exist");
   Vec2i size{0, 0};
   if (!options.size.empty()) {
     Result<Vec2i> parsed = parse_size(options.size);

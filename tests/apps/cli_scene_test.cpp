@@ -156,6 +156,15 @@ TEST_F(CliSceneTest, RenderersThatDoNotExistYetAreRejected) {
   EXPECT_EQ(shading.exit_code, 2);
 }
 
+TEST_F(CliSceneTest, AMissingOutputDirectoryIsBadUsageFoundBeforeRendering) {
+  const fs::path output = path("no_such_directory") / "x.png";
+  const CliRun r = run({"render", kScenes + "/spheres.json", "-o", output.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "does not exist")) << r.err;
+  EXPECT_FALSE(contains(r.err, "wrote")) << r.err;
+  EXPECT_FALSE(fs::exists(output.parent_path()));
+}
+
 TEST_F(CliSceneTest, MissingAndUnreadableScenes) {
   expect_rejected(path("nowhere.json").string(), "nowhere.json: no such file");
   expect_rejected(directory_.string(), "not a regular file");
