@@ -20,6 +20,9 @@ int run(int argc, char** argv) {
   RunCommand info = add_info_command(app);
   RunCommand compare = add_compare_command(app);
   RunCommand explain = add_explain_command(app);
+  // --version everywhere (the "--help and --version everywhere").
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
+    command->set_version_flag("--version", CANDELA_VERSION_STRING);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForVersion&) {

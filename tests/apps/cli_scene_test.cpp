@@ -101,6 +101,11 @@ TEST_F(CliSceneTest, VersionExitsZero) {
   const CliRun r = run({"--version"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(contains(r.out, "candela 0.")) << r.out;
+  for (const char* command : {"render", "info", "compare", "explain"}) {
+    const CliRun sub = run({command, "--version"});
+    EXPECT_EQ(sub.exit_code, 0) << command << ": " << sub.err;
+    EXPECT_TRUE(contains(sub.out, "candela 0.")) << command << ": " << sub.out;
+  }
 }
 
 TEST_F(CliSceneTest, RendersAnExampleSceneWithASummary) {
