@@ -48,8 +48,26 @@ foreach(source ${glut_example_sources})
     "glut\t${name}\t$<TARGET_FILE:example_glut_${name}>\texamples/glut/${name}.c\t${frames}\t${keys}\n")
 endforeach()
 
-add_custom_target(candela_examples DEPENDS ${CANDELA_GALLERY_EXAMPLES} ${glut_example_targets})
+# The example scenes through the command line (`candela render SCENE`),
+# the built-in default scene, and the display stage: one scene shown on an
+# RGB332 display without dithering (banding), with ordered dithering and
+# with Floyd–Steinberg error diffusion.
+foreach(scene cornell-box spheres materials torus pyramid)
+  string(APPEND gallery_lines "scene\tscene_${scene}\t$<TARGET_FILE:candela_cli>\t"
+                              "examples/scenes/${scene}.json\t-\t-\n")
+endforeach()
+string(APPEND gallery_lines
+  "scene\tdefault_scene\t$<TARGET_FILE:candela_cli>\tapps/candela/demo/default_scene.cpp\t-\t-\n")
+foreach(dither none ordered floyd-steinberg)
+  string(APPEND gallery_lines "scene\trgb332_dither_${dither}\t$<TARGET_FILE:candela_cli>\t"
+                              "examples/scenes/spheres.json\t--display rgb332 --dither ${dither}\t-\n")
+endforeach()
+
+add_custom_target(candela_examples DEPENDS ${CANDELA_GALLERY_EXAMPLES} ${glut_example_targets}
+                                           candela_cli)
 # The list `make gallery` reads (scripts/make-gallery.sh): one program a
 # line, tab-separated: kind (osmesa: run as `PROGRAM OUTPUT.png`; glut: run
-# with CANDELA_GLUT_* set), name, executable, source, frames, keys.
+# with CANDELA_GLUT_* set; scene: `candela render SOURCE ARGS -o OUTPUT.png`,
+# a .cpp source being the built-in default scene), name, executable,
+# source, frames (scene: the extra arguments), keys ("-": none).
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/gallery_programs.tsv CONTENT "${gallery_lines}")

@@ -6,7 +6,8 @@
 #   scripts/make-gallery.sh MANIFEST OUTDIR [--no-browser]
 #
 # MANIFEST is build/examples/gallery_programs.tsv (examples/CMakeLists.txt):
-# kind, name, executable, source, frames, keys, tab-separated. Exit status
+# kind (osmesa, glut, scene), name, executable, source, frames (scene: extra
+# arguments), keys, tab-separated. Exit status
 # 0 when every program ran and (without --no-browser) every image loaded.
 set -euo pipefail
 
@@ -31,11 +32,22 @@ while IFS=$'\t' read -r kind name program source frames keys; do
       (cd "$out" && CANDELA_GLUT_FRAMES=$frames CANDELA_GLUT_KEYS=$keys \
         CANDELA_GLUT_OUTPUT="$image" "$program" >/dev/null)
       ;;
+    scene)
+      args=()
+      [[ $frames == - ]] || read -r -a args <<<"$frames"
+      scene_file=()
+      [[ $source == *.json ]] && scene_file=("$root/$source")
+      "$program" render "${scene_file[@]}" "${args[@]}" -o "$image" 2>/dev/null
+      ;;
     *) echo "make-gallery: $manifest: unknown kind '$kind'" >&2; exit 2 ;;
   esac
   [[ -s $image ]] || { echo "make-gallery: $name wrote no image" >&2; exit 1; }
   echo "gallery image: $image"
-  detail="$frames frame$([[ $frames == 1 ]] || echo s)${keys:+, keys $keys}"
+  if [[ $kind == scene ]]; then
+    detail="candela render$([[ $frames == - ]] || echo " $frames")"
+  else
+    detail="$frames frame$([[ $frames == 1 ]] || echo s)${keys:+, keys $keys}"
+  fi
   cards+="<figure><a href=\"$name.png\"><img src=\"$name.png\" alt=\"$name\"></a>"
   cards+="<figcaption><a href=\"file://$root/$source\">$name</a><small>$detail</small></figcaption></figure>"$'\n'
   count=$((count + 1))

@@ -64,16 +64,8 @@ Result<ImageFormat> output_format(const std::string& path) {
   return Error{path + ": unknown output format '" + extension + "' (expected .png, .ppm or .pfm)"};
 }
 
-ImageRgba8 encode_8bit(const ImageRgbaF& image, float gamma) {
-  ImageRgba8 out(image.width(), image.height());
-  const float exponent = 1.0f / gamma;
-  for (size_t i = 0; i < image.size(); ++i) {
-    Vec4 p = image.data()[i];
-    if (gamma != 1.0f)
-      for (int c = 0; c < 3; ++c) p[c] = std::pow(std::clamp(p[c], 0.0f, 1.0f), exponent);
-    out.data()[i] = to_rgba8(p);
-  }
-  return out;
+ImageRgba8 encode_8bit(const ImageRgbaF& image, const raster::DisplayOptions& display) {
+  return raster::display_image(image, display);
 }
 
 ImageRgbaF to_float_image(const ImageRgba8& image) {
@@ -82,15 +74,16 @@ ImageRgbaF to_float_image(const ImageRgba8& image) {
   return out;
 }
 
-Status write_image(const std::string& path, const ImageRgbaF& image, float gamma) {
+Status write_image(const std::string& path, const ImageRgbaF& image,
+                   const raster::DisplayOptions& display) {
   Result<ImageFormat> format = output_format(path);
   if (!format) return Error{format.error()};
   if (image.empty()) return Error{path + ": refusing to write an empty image"};
   switch (format.value()) {
     case ImageFormat::kPng:
-      return write_png(path, encode_8bit(image, gamma));
+      return write_png(path, encode_8bit(image, display));
     case ImageFormat::kPpm:
-      return write_file_atomically(path, encode_ppm(encode_8bit(image, gamma)));
+      return write_file_atomically(path, encode_ppm(encode_8bit(image, display)));
     case ImageFormat::kPfm:
       return write_file_atomically(path, encode_pfm(image));
   }

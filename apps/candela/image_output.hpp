@@ -1,8 +1,10 @@
 // Writing a rendered image by the output file's extension (DESIGN.md,
 // "Command line"): .png (8-bit RGBA), .ppm (binary P6, 8-bit RGB) and .pfm
 // (Portable Float Map, 32-bit float RGB, little-endian, rows bottom to top as
-// the format prescribes). 8-bit outputs are encoded with 1/gamma (gamma 1:
-// the values as rendered); PFM keeps the floats. Every write is atomic
+// the format prescribes). 8-bit outputs go through the display stage of
+// raster/display.hpp — a transfer function (linear, a power-law gamma or
+// sRGB), optionally quantised to what an RGB565 or RGB332 display holds,
+// dithered or not — and PFM keeps the floats. Every write is atomic
 // (core/file_io.hpp): on failure no file is left.
 #pragma once
 
@@ -10,6 +12,7 @@
 
 #include "core/image.hpp"
 #include "core/result.hpp"
+#include "raster/display.hpp"
 
 namespace candela::cli {
 
@@ -19,10 +22,17 @@ enum class ImageFormat { kPng, kPpm, kPfm };
 // OpenEXR output is not available; anything else: unknown extension).
 Result<ImageFormat> output_format(const std::string& path);
 
-Status write_image(const std::string& path, const ImageRgbaF& image, float gamma = 1.0f);
+// The display options of a plain 8-bit write: linear, full 8 bits, no dither.
+inline raster::DisplayOptions linear_display() {
+  return {{raster::TransferCurve::kLinear, 1.0f}, raster::PixelFormat::kRgba8888, {}};
+}
 
-// 8-bit RGBA with 1/gamma applied per colour channel.
-ImageRgba8 encode_8bit(const ImageRgbaF& image, float gamma);
+Status write_image(const std::string& path, const ImageRgbaF& image,
+                   const raster::DisplayOptions& display = linear_display());
+
+// What an 8-bit output holds: the display stage applied to the image.
+ImageRgba8 encode_8bit(const ImageRgbaF& image,
+                       const raster::DisplayOptions& display = linear_display());
 
 ImageRgbaF to_float_image(const ImageRgba8& image);
 

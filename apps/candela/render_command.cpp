@@ -1,9 +1,11 @@
 // `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH]
-// [--threads N] [--aa N] [--gamma G] [--strict]`: a scene file through the raster
+// [--threads N] [--aa N] [--gamma G|srgb] [--display FORMAT] [--dither D]
+// [--strict]`: a scene file through the raster
 // renderer (render/raster_renderer.hpp); with no scene, the built-in
 // default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
 // bad input costs no render time and leaves no file (exit 2).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -28,9 +30,34 @@ struct RenderOptions {
   std::string size;
   int threads = 0;
   int aa = 1;
-  float gamma = 1.0f;
+  std::string gamma = "1";
+  std::string display = "rgba8888";
+  std::string dither = "none";
   bool strict = false;
 };
+
+// --gamma, --display and --dither as the display stage's options
+// (raster/display.hpp); an Error for a gamma that is neither "srgb" nor a
+// number in [0.1, 10].
+Result<raster::DisplayOptions> display_options(const RenderOptions& options) {
+  raster::DisplayOptions display = linear_display();
+  if (options.gamma == "srgb") {
+    display.transfer = {raster::TransferCurve::kSrgb, 1.0f};
+  } else {
+    char* end = nullptr;
+    const float gamma = std::strtof(options.gamma.c_str(), &end);
+    if (end == options.gamma.c_str() || *end != '\0' || !(gamma >= 0.1f && gamma <= 10.0f))
+      return Error{"--gamma " + options.gamma + ": expected srgb or a number from 0.1 to 10"};
+    if (gamma != 1.0f) display.transfer = {raster::TransferCurve::kGamma, gamma};
+  }
+  display.format = options.display == "rgb565"   ? raster::PixelFormat::kRgb565
+                   : options.display == "rgb332" ? raster::PixelFormat::kRgb332
+                                                 : raster::PixelFormat::kRgba8888;
+  display.dither.method = options.dither == "ordered"           ? raster::Dither::kOrdered
+                          : options.dither == "floyd-steinberg" ? raster::Dither::kFloydSteinberg
+                                                                : raster::Dither::kNone;
+  return display;
+}
 
 // The renderers the command line names; only the rasterizer exists yet.
 const char* missing_renderer_issue(const std::string& renderer) {
@@ -44,9 +71,10 @@ int usage_error(const std::string& message) {
   return kExitUsage;
 }
 
-int write_and_summarize(const std::string& path, const ImageRgbaF& image, float gamma,
-                        const std::string& what, std::chrono::steady_clock::time_point started) {
-  Status status = write_image(path, image, gamma);
+int write_and_summarize(const std::string& path, const ImageRgbaF& image,
+                        const raster::DisplayOptions& display, const std::string& what,
+                        std::chrono::steady_clock::time_point started) {
+  Status status = write_image(path, image, display);
   if (!status) {
     std::fprintf(stderr, "candela: error: %s\n", status.error().c_str());
     return kExitInternalError;
@@ -69,6 +97,8 @@ int run_render(const RenderOptions& options) {
   if (!directory.empty() && !std::filesystem::is_directory(directory))
     return usage_error(options.output + ": the directory " + directory.string() +
                        " does not exist");
+  const Result<raster::DisplayOptions> display = display_options(options);
+  if (!display) return usage_error(display.error());
   Vec2i size{0, 0};
   if (!options.size.empty()) {
     Result<Vec2i> parsed = parse_size(options.size);
@@ -102,7 +132,7 @@ int run_render(const RenderOptions& options) {
                            (options.aa > 1 ? ", " + std::to_string(options.aa) + "x" +
                                                  std::to_string(options.aa) + " samples"
                                            : "");
-  return write_and_summarize(options.output, result.image, options.gamma, what, started);
+  return write_and_summarize(options.output, result.image, display.value(), what, started);
 }
 
 }  // namespace
@@ -131,8 +161,19 @@ RunCommand add_render_command(CLI::App& app) {
       ->check(CLI::Range(1, 8));
   render
       ->add_option("--gamma", options->gamma,
-                   "encode 8-bit outputs with 1/G (default 1: as rendered)")
-      ->check(CLI::Range(0.1f, 10.0f));
+                   "8-bit outputs: srgb (the sRGB curve) or G (encode with 1/G; 1: as rendered)")
+      ->capture_default_str();
+  render
+      ->add_option("--display", options->display,
+                   "8-bit outputs show what a display of this format holds: rgba8888, rgb565 or "
+                   "rgb332")
+      ->check(CLI::IsMember({"rgba8888", "rgb565", "rgb332"}))
+      ->capture_default_str();
+  render
+      ->add_option("--dither", options->dither,
+                   "when quantising for --display: none, ordered (4x4 Bayer) or floyd-steinberg")
+      ->check(CLI::IsMember({"none", "ordered", "floyd-steinberg"}))
+      ->capture_default_str();
   render->add_flag("--strict", options->strict,
                    "unknown keys in the scene are errors, not warnings");
   return [options] { return run_render(*options); };

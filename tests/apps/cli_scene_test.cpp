@@ -2,85 +2,24 @@
 // `render SCENE` in each output format, `info`, `compare`, `--version`, and
 // every kind of bad input: exit code 2, a message naming the file and the
 // place, and no output file left behind.
-#include <fcntl.h>
-#include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "cli_fixture.hpp"
 #include "core/png_io.hpp"
-
-extern char** environ;
 
 namespace {
 
+using candela::testing::CliRun;
+using candela::testing::contains;
+using candela::testing::slurp;
 namespace fs = std::filesystem;
 
 const std::string kScenes = CANDELA_EXAMPLE_SCENES;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-class CliSceneTest : public ::testing::Test {
+class CliSceneTest : public candela::testing::CliFixture {
  protected:
-  void SetUp() override {
-    directory_ = fs::temp_directory_path() /
-                 ("candela_cli_scene_test_" + std::to_string(getpid())) /
-                 ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_.parent_path()); }
-
-  fs::path path(const std::string& name) const { return directory_ / name; }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name)) << text;
-    return path(name).string();
-  }
-
-  CliRun run(const std::vector<std::string>& args) const {
-    std::vector<std::string> strings = {CANDELA_CLI_PATH};
-    strings.insert(strings.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& s : strings) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    const fs::path out = path("stdout.txt"), err = path("stderr.txt");
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    CliRun result;
-    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) == 0) {
-      int status = 0;
-      waitpid(pid, &status, 0);
-      result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    posix_spawn_file_actions_destroy(&actions);
-    result.out = slurp(out);
-    result.err = slurp(err);
-    return result;
-  }
-
   // Renders `scene` (a path) and expects exit 2, `expected` in the message,
   // and no output file.
   void expect_rejected(const std::string& scene, const std::string& expected,
@@ -93,8 +32,6 @@ class CliSceneTest : public ::testing::Test {
     EXPECT_TRUE(contains(r.err, expected)) << "expected '" << expected << "' in: " << r.err;
     EXPECT_FALSE(fs::exists(output)) << scene;
   }
-
-  fs::path directory_;
 };
 
 TEST_F(CliSceneTest, VersionExitsZero) {
@@ -135,6 +72,58 @@ TEST_F(CliSceneTest, WritesPpmAndPfmByExtension) {
   const std::string pfm_bytes = slurp(path("box.pfm"));
   EXPECT_TRUE(pfm_bytes.starts_with("PF\n20 10\n-1.0\n")) << pfm_bytes.substr(0, 16);
   EXPECT_EQ(pfm_bytes.size(), std::string("PF\n20 10\n-1.0\n").size() + 20 * 10 * 3 * 4);
+}
+
+// The display stage's options: an RGB332 display holds 8 red, 8 green and 4
+// blue levels; dithering keeps to them too; sRGB and a power-law gamma
+// brighten the mid-tones; bad values are usage errors leaving no file.
+TEST_F(CliSceneTest, DisplayStageOptions) {
+  auto render = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        "render", kScenes + "/spheres.json", "-o", path(name).string(), "--size", "64x40"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return candela::read_png(path(name).string()).value();
+  };
+  auto levels = [](const candela::ImageRgba8& image, int channel) {
+    std::set<int> seen;
+    for (size_t i = 0; i < image.size(); ++i) {
+      const candela::Rgba8 p = image.data()[i];
+      seen.insert(channel == 0 ? p.r : channel == 1 ? p.g : p.b);
+    }
+    return seen.size();
+  };
+  for (const char* dither : {"none", "ordered", "floyd-steinberg"}) {
+    const candela::ImageRgba8 image = render(std::string("rgb332_") + dither + ".png",
+                                             {"--display", "rgb332", "--dither", dither});
+    EXPECT_LE(levels(image, 0), 8u) << dither;
+    EXPECT_LE(levels(image, 2), 4u) << dither;
+  }
+  const candela::ImageRgba8 linear = render("linear.png", {});
+  EXPECT_GT(levels(linear, 0), 40u);
+  const candela::ImageRgba8 srgb = render("srgb.png", {"--gamma", "srgb"});
+  const candela::ImageRgba8 gamma = render("gamma.png", {"--gamma", "2.2"});
+  long long sum_linear = 0, sum_srgb = 0, sum_gamma = 0;
+  for (size_t i = 0; i < linear.size(); ++i) {
+    sum_linear += linear.data()[i].g;
+    sum_srgb += srgb.data()[i].g;
+    sum_gamma += gamma.data()[i].g;
+  }
+  EXPECT_GT(sum_srgb, sum_linear);
+  EXPECT_GT(sum_gamma, sum_linear);
+  for (std::vector<std::string> bad : {std::vector<std::string>{"--gamma", "0"},
+                                       {"--gamma", "srgbx"},
+                                       {"--gamma", "2.2x"},
+                                       {"--display", "rgb444"},
+                                       {"--dither", "random"}}) {
+    std::vector<std::string> args = {"render", kScenes + "/spheres.json", "-o",
+                                     path("bad.png").string()};
+    args.insert(args.end(), bad.begin(), bad.end());
+    const CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << bad[0] << " " << bad[1] << ": " << r.err;
+    EXPECT_FALSE(fs::exists(path("bad.png")));
+  }
 }
 
 TEST_F(CliSceneTest, UnsupportedOutputFormatsAreRejectedBeforeRendering) {

@@ -2,25 +2,17 @@
 // DESIGN.md: exit codes (0 success, 2 bad usage or input, 1 internal error),
 // usage on stderr, the explain pages and the demo as valid, non-flat PNGs,
 // and no output file left behind by a failed command.
-#include <fcntl.h>
-#include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli_fixture.hpp"
 #include "core/png_io.hpp"
-
-extern char** environ;
 
 namespace {
 
+using candela::testing::CliRun;
+using candela::testing::contains;
 namespace fs = std::filesystem;
 
 // Every page `candela explain --list` must offer; each must render with its
@@ -29,65 +21,7 @@ const std::vector<std::string> kExpectedPages = {
     "bresenham",       "cohen-sutherland",  "font", "liang-barsky", "overview",
     "scan-conversion", "sutherland-hodgman"};
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class CliTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name)
-      if (c == '/') c = '_';
-    directory_ =
-        fs::temp_directory_path() / ("candela_cli_test_" + std::to_string(getpid())) / name;
-    fs::remove_all(directory_);
-    fs::create_directories(directory_);
-  }
-  void TearDown() override { fs::remove_all(directory_); }
-
-  fs::path path(const std::string& name) const { return directory_ / name; }
-
-  // Runs candela with `args`, stdout and stderr captured through files.
-  CliRun run(const std::vector<std::string>& args) const {
-    std::vector<std::string> argv_strings = {CANDELA_CLI_PATH};
-    argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& s : argv_strings) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    fs::path out = path("stdout.txt"), err = path("stderr.txt");
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    CliRun result;
-    if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) == 0) {
-      int status = 0;
-      waitpid(pid, &status, 0);
-      result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
-    posix_spawn_file_actions_destroy(&actions);
-    result.out = slurp(out);
-    result.err = slurp(err);
-    return result;
-  }
-
-  fs::path directory_;
-};
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+class CliTest : public candela::testing::CliFixture {};
 
 // A picture, not a blank: at least two distinct colours, and more than a
 // handful of pixels away from the most common one.

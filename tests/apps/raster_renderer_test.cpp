@@ -28,7 +28,7 @@ scene::Scene load_example(const std::string& name) {
 }
 
 ImageRgba8 render(const scene::Scene& scene, Shading shading, Vec2i size, int threads = 2) {
-  return cli::encode_8bit(render_raster(scene, {shading, size, threads}).image, 1.0f);
+  return cli::encode_8bit(render_raster(scene, {shading, size, threads}).image);
 }
 
 struct GoldenCase {
@@ -174,8 +174,8 @@ TEST(DefaultScene, HasTheSubdividedSpheresTheThreeLightKindsAndAFloor) {
   EXPECT_EQ(scene.lights[0].type, scene::LightType::kPoint);
   EXPECT_EQ(scene.lights[1].type, scene::LightType::kDirectional);
   EXPECT_EQ(scene.lights[2].type, scene::LightType::kSpot);
-  const ImageRgba8 image = cli::encode_8bit(
-      render::render_raster(scene, {render::Shading::kPhong, {96, 60}, 2}).image, 1);
+  const ImageRgba8 image =
+      cli::encode_8bit(render::render_raster(scene, {render::Shading::kPhong, {96, 60}, 2}).image);
   EXPECT_EQ(image.at(48, 2), to_rgba8({scene.background, 1.0f}));
   EXPECT_NE(image.at(48, 58), image.at(48, 2)) << "the floor is drawn";
 }
@@ -198,9 +198,9 @@ TEST(RasterRenderer, SupersamplingAveragesTheCoverageOfEdgePixels) {
                                                          "aa.json", ".");
   ASSERT_TRUE(loaded.ok()) << loaded.error();
   const ImageRgba8 aliased =
-      cli::encode_8bit(render_raster(loaded->scene, {Shading::kGouraud, {40, 40}, 1, 1}).image, 1);
+      cli::encode_8bit(render_raster(loaded->scene, {Shading::kGouraud, {40, 40}, 1, 1}).image);
   const ImageRgba8 smooth =
-      cli::encode_8bit(render_raster(loaded->scene, {Shading::kGouraud, {40, 40}, 1, 4}).image, 1);
+      cli::encode_8bit(render_raster(loaded->scene, {Shading::kGouraud, {40, 40}, 1, 4}).image);
   ASSERT_EQ(smooth.width(), 40);
   EXPECT_TRUE(aliased.at(9, 20).r == 0 || aliased.at(9, 20).r == 204);
   EXPECT_EQ(smooth.at(9, 20).r, 102) << "half covered";

@@ -17,6 +17,6 @@ while IFS=$'\t' read -r kind name program source frames keys; do
   grep -q "<img src=\"$name.png\"" "$out/index.html" || { echo "no image card for $name" >&2; exit 1; }
   grep -q "href=\"file://[^\"]*/$source\"" "$out/index.html" || { echo "no source link for $name" >&2; exit 1; }
 done <"$manifest"
-[[ $programs -ge 19 ]] || { echo "only $programs programs in $manifest" >&2; exit 1; }
+[[ $programs -ge 28 ]] || { echo "only $programs programs in $manifest" >&2; exit 1; }
 [[ $(grep -c "<figure>" "$out/index.html") == "$programs" ]] || { echo "card count differs" >&2; exit 1; }
 echo "gallery: $programs programs, every image and source linked"
