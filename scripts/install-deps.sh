@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev           # tests and microbenchmarks
   libpng-dev                              # PNG read/write
   libcli11-dev                            # the candela command line
+  libopenexr-dev                          # .exr (linear HDR) output of the command line
   nlohmann-json3-dev                      # scene files (JSON), src/scene
   libtinyobjloader-dev                    # OBJ/MTL meshes in scenes, src/scene
   libtinygltf-dev                         # glTF 2.0 meshes in scenes, src/scene

@@ -6,7 +6,9 @@ file(GLOB_RECURSE CANDELA_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 list(REMOVE_ITEM CANDELA_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(candela_app STATIC ${CANDELA_APP_SOURCES})
 target_include_directories(candela_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(candela_app PUBLIC candela candela-scene CLI11::CLI11 PRIVATE candela_build_flags)
+find_package(OpenEXR CONFIG REQUIRED)  # Debian libopenexr-dev: .exr output
+target_link_libraries(candela_app PUBLIC candela candela-scene CLI11::CLI11
+                      PRIVATE OpenEXR::OpenEXR candela_build_flags)
 
 add_executable(candela_cli main.cpp)
 set_target_properties(candela_cli PROPERTIES OUTPUT_NAME candela)

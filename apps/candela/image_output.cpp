@@ -9,6 +9,7 @@
 
 #include "core/file_io.hpp"
 #include "core/png_io.hpp"
+#include "exr_output.hpp"
 
 namespace candela::cli {
 namespace {
@@ -59,9 +60,9 @@ Result<ImageFormat> output_format(const std::string& path) {
   if (extension == ".png") return ImageFormat::kPng;
   if (extension == ".ppm") return ImageFormat::kPpm;
   if (extension == ".pfm") return ImageFormat::kPfm;
-  if (extension == ".exr")
-    return Error{path + ": OpenEXR output is not available in this build (use .pfm for float)"};
-  return Error{path + ": unknown output format '" + extension + "' (expected .png, .ppm or .pfm)"};
+  if (extension == ".exr") return ImageFormat::kExr;
+  return Error{path + ": unknown output format '" + extension +
+               "' (expected .png, .ppm, .pfm or .exr)"};
 }
 
 ImageRgba8 encode_8bit(const ImageRgbaF& image, const raster::DisplayOptions& display) {
@@ -86,6 +87,11 @@ Status write_image(const std::string& path, const ImageRgbaF& image,
       return write_file_atomically(path, encode_ppm(encode_8bit(image, display)));
     case ImageFormat::kPfm:
       return write_file_atomically(path, encode_pfm(image));
+    case ImageFormat::kExr: {
+      Result<std::vector<unsigned char>> bytes = encode_exr(image);
+      if (!bytes) return Error{path + ": " + bytes.error()};
+      return write_file_atomically(path, bytes.value());
+    }
   }
   return Error{path + ": unknown output format"};
 }

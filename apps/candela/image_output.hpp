@@ -1,11 +1,10 @@
 // Writing a rendered image by the output file's extension (DESIGN.md,
 // "Command line"): .png (8-bit RGBA), .ppm (binary P6, 8-bit RGB) and .pfm
 // (Portable Float Map, 32-bit float RGB, little-endian, rows bottom to top as
-// the format prescribes). 8-bit outputs go through the display stage of
-// raster/display.hpp — a transfer function (linear, a power-law gamma or
-// sRGB), optionally quantised to what an RGB565 or RGB332 display holds,
-// dithered or not — and PFM keeps the floats. Every write is atomic
-// (core/file_io.hpp): on failure no file is left.
+// the format prescribes) and .exr (OpenEXR, half-float RGBA: exr_output.hpp). 8-bit outputs go
+// through the display stage of raster/display.hpp — a transfer function (linear, a power-law gamma
+// or sRGB), optionally quantised to what an RGB565 or RGB332 display holds, dithered or not — and
+// PFM keeps the floats. Every write is atomic (core/file_io.hpp): on failure no file is left.
 #pragma once
 
 #include <string>
@@ -16,10 +15,10 @@
 
 namespace candela::cli {
 
-enum class ImageFormat { kPng, kPpm, kPfm };
+enum class ImageFormat { kPng, kPpm, kPfm, kExr };
 
-// The format an output path asks for, or an Error naming the path (.exr:
-// OpenEXR output is not available; anything else: unknown extension).
+// The format an output path asks for, or an Error naming the path and the
+// extensions there are.
 Result<ImageFormat> output_format(const std::string& path);
 
 // The display options of a plain 8-bit write: linear, full 8 bits, no dither.

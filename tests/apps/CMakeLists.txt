@@ -5,7 +5,9 @@
 # with the command line's library).
 file(GLOB apps_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(apps_tests ${apps_test_sources})
-target_link_libraries(apps_tests PRIVATE candela_app GTest::gtest_main candela_build_flags)
+find_package(OpenEXR CONFIG REQUIRED)  # reads the .exr outputs back
+target_link_libraries(apps_tests PRIVATE candela_app OpenEXR::OpenEXR GTest::gtest_main
+                      candela_build_flags)
 target_compile_definitions(apps_tests PRIVATE CANDELA_CLI_PATH="$<TARGET_FILE:candela_cli>"
   CANDELA_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
   CANDELA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

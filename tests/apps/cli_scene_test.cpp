@@ -2,6 +2,9 @@
 // `render SCENE` in each output format, `info`, `compare`, `--version`, and
 // every kind of bad input: exit code 2, a message naming the file and the
 // place, and no output file left behind.
+#include <ImfRgbaFile.h>
+
+#include <cstring>
 #include <set>
 #include <string>
 #include <vector>
@@ -126,8 +129,36 @@ TEST_F(CliSceneTest, DisplayStageOptions) {
   }
 }
 
+// OpenEXR keeps the floats (as half): read back, the pixels equal the
+// PFM's to half precision, and the top row is the image's top.
+TEST_F(CliSceneTest, WritesOpenExrThatReadsBackAsThePfm) {
+  for (const char* name : {"box.exr", "box.pfm"}) {
+    const CliRun r = run(
+        {"render", kScenes + "/cornell-box.json", "-o", path(name).string(), "--size", "24x16"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  Imf::RgbaInputFile exr(path("box.exr").c_str());
+  const Imath::Box2i window = exr.dataWindow();
+  ASSERT_EQ(window.max.x - window.min.x + 1, 24);
+  ASSERT_EQ(window.max.y - window.min.y + 1, 16);
+  std::vector<Imf::Rgba> pixels(24 * 16);
+  exr.setFrameBuffer(pixels.data(), 1, 24);
+  exr.readPixels(window.min.y, window.max.y);
+  const std::string pfm = slurp(path("box.pfm"));
+  const size_t header = std::string("PF\n24 16\n-1.0\n").size();
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 24; ++x) {
+      float rgb[3];
+      std::memcpy(rgb, pfm.data() + header + (static_cast<size_t>(15 - y) * 24 + x) * 12, 12);
+      const Imf::Rgba& p = pixels[static_cast<size_t>(y) * 24 + x];
+      EXPECT_NEAR(float(p.r), rgb[0], 2e-3f) << x << "," << y;
+      EXPECT_NEAR(float(p.b), rgb[2], 2e-3f) << x << "," << y;
+      EXPECT_EQ(float(p.a), 1.0f);
+    }
+}
+
 TEST_F(CliSceneTest, UnsupportedOutputFormatsAreRejectedBeforeRendering) {
-  for (const char* name : {"out.exr", "out.jpg", "out"}) {
+  for (const char* name : {"out.tiff", "out.jpg", "out"}) {
     const CliRun r = run({"render", kScenes + "/spheres.json", "-o", path(name).string()});
     EXPECT_EQ(r.exit_code, 2) << name;
     EXPECT_TRUE(contains(r.err, name)) << r.err;
