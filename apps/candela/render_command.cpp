@@ -1,5 +1,5 @@
 // `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH]
-// [--threads N] [--aa N] [--gamma G|srgb] [--display FORMAT] [--dither D]
+// [--threads N] [--aa N] [--samples N] [--seed N] [--gamma G|srgb] [--display FORMAT] [--dither D]
 // [--strict]`: a scene file through the raster
 // renderer (render/raster_renderer.hpp); with no scene, the built-in
 // default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
@@ -30,6 +30,8 @@ struct RenderOptions {
   std::string size;
   int threads = 0;
   int aa = 1;
+  int samples = 1;
+  uint32_t seed = 0;
   std::string gamma = "1";
   std::string display = "rgba8888";
   std::string dither = "none";
@@ -121,7 +123,12 @@ int run_render(const RenderOptions& options) {
     return usage_error("--aa " + std::to_string(options.aa) + ": " + std::to_string(final_size.x) +
                        "x" + std::to_string(final_size.y) +
                        " supersampled is beyond the largest image the renderer makes");
-  render::RasterOptions raster{kShadings.at(options.shading), size, options.threads, options.aa,
+  render::RasterOptions raster{kShadings.at(options.shading),
+                               size,
+                               options.threads,
+                               options.aa,
+                               options.samples,
+                               options.seed,
                                true};
   render::RasterResult result = render::render_raster(*scene, raster);
   for (const std::string& warning : result.warnings)
@@ -131,7 +138,11 @@ int run_render(const RenderOptions& options) {
                            std::to_string(result.lights_used) + " lights" +
                            (options.aa > 1 ? ", " + std::to_string(options.aa) + "x" +
                                                  std::to_string(options.aa) + " samples"
-                                           : "");
+                                           : "") +
+                           (options.samples > 1 ? ", " + std::to_string(options.samples) +
+                                                      " jittered samples (seed " +
+                                                      std::to_string(options.seed) + ")"
+                                                : "");
   return write_and_summarize(options.output, result.image, display.value(), what, started);
 }
 
@@ -159,6 +170,13 @@ RunCommand add_render_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   render->add_option("--aa", options->aa, "antialiasing: N x N samples per pixel (box filter)")
       ->check(CLI::Range(1, 8));
+  render
+      ->add_option("--samples", options->samples,
+                   "samples per pixel: N jittered (stratified) sub-pixel positions, averaged")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  render->add_option("--seed", options->seed, "the random stream of the samples' positions")
+      ->capture_default_str();
   render
       ->add_option("--gamma", options->gamma,
                    "8-bit outputs: srgb (the sRGB curve) or G (encode with 1/G; 1: as rendered)")

@@ -129,6 +129,19 @@ TEST_F(CliSceneTest, DisplayStageOptions) {
   }
 }
 
+TEST_F(CliSceneTest, JitteredSamplesAreSummarizedAndBounded) {
+  const CliRun r = run({"render", kScenes + "/cornell-box.json", "-o", path("a.png").string(),
+                        "--size", "32x32", "--samples", "9", "--seed", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "9 jittered samples (seed 5)")) << r.err;
+  for (const char* bad : {"0", "257", "x"}) {
+    const CliRun b = run(
+        {"render", kScenes + "/cornell-box.json", "-o", path("b.png").string(), "--samples", bad});
+    EXPECT_EQ(b.exit_code, 2) << bad;
+    EXPECT_FALSE(fs::exists(path("b.png")));
+  }
+}
+
 // OpenEXR keeps the floats (as half): read back, the pixels equal the
 // PFM's to half precision, and the top row is the image's top.
 TEST_F(CliSceneTest, WritesOpenExrThatReadsBackAsThePfm) {

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <set>
 #include <string>
 
 #include "core/png_io.hpp"
@@ -205,6 +207,40 @@ TEST(RasterRenderer, SupersamplingAveragesTheCoverageOfEdgePixels) {
   EXPECT_TRUE(aliased.at(9, 20).r == 0 || aliased.at(9, 20).r == 204);
   EXPECT_EQ(smooth.at(9, 20).r, 102) << "half covered";
   EXPECT_EQ(smooth.at(20, 20), aliased.at(20, 20)) << "inside, every sample is the same";
+
+  // Jittered sampling (the accumulation buffer): 64 stratified positions
+  // cover the edge pixel about half; the same seed gives the same image, and
+  // another seed a different but close one.
+  auto jittered = [&](int samples, uint32_t seed) {
+    return cli::encode_8bit(
+        render_raster(loaded->scene, {Shading::kGouraud, {40, 40}, 1, 1, samples, seed}).image);
+  };
+  const ImageRgba8 j1 = jittered(64, 7), j2 = jittered(64, 7), j3 = jittered(64, 8);
+  EXPECT_NEAR(j1.at(9, 20).r, 102, 20) << "about half covered";
+  EXPECT_EQ(j1.at(20, 20), aliased.at(20, 20));
+  for (size_t i = 0; i < j1.size(); ++i) ASSERT_EQ(j1.data()[i], j2.data()[i]) << "same seed";
+  EXPECT_NEAR(j3.at(9, 20).r, j1.at(9, 20).r, 40);
+  EXPECT_EQ(jittered(1, 7).at(9, 20), aliased.at(9, 20)) << "one sample: the pixel centre";
+}
+
+TEST(RasterRenderer, JitterOffsetsAreStratifiedAndSeeded) {
+  for (int samples : {2, 5, 16, 17}) {
+    const std::vector<Vec2> offsets = jitter_offsets(samples, 3);
+    ASSERT_EQ(offsets.size(), static_cast<size_t>(samples));
+    const int grid = static_cast<int>(std::ceil(std::sqrt(samples)));
+    std::set<std::pair<int, int>> cells;
+    for (const Vec2 o : offsets) {
+      ASSERT_GE(o.x, -0.5f);
+      ASSERT_LT(o.x, 0.5f);
+      ASSERT_GE(o.y, -0.5f);
+      ASSERT_LT(o.y, 0.5f);
+      cells.insert({static_cast<int>((o.x + 0.5f) * grid), static_cast<int>((o.y + 0.5f) * grid)});
+    }
+    EXPECT_EQ(cells.size(), offsets.size()) << "one sample per stratum";
+    EXPECT_EQ(jitter_offsets(samples, 3), offsets);
+    EXPECT_NE(jitter_offsets(samples, 4), offsets);
+  }
+  EXPECT_EQ(jitter_offsets(1, 99), std::vector<Vec2>{Vec2(0, 0)});
 }
 
 }  // namespace

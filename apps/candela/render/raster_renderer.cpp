@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "core/progress.hpp"
 #include "core/transform.hpp"
@@ -166,6 +167,62 @@ const char* shading_name(Shading shading) {
   return "gouraud";
 }
 
+std::vector<Vec2> jitter_offsets(int samples, uint32_t seed) {
+  if (samples <= 1) return {Vec2{0, 0}};
+  const int grid = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(samples))));
+  std::vector<int> cells(static_cast<size_t>(grid * grid));
+  for (size_t i = 0; i < cells.size(); ++i) cells[i] = static_cast<int>(i);
+  std::mt19937 random(seed);
+  std::shuffle(cells.begin(), cells.end(), random);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::vector<Vec2> offsets;
+  for (int k = 0; k < samples; ++k) {
+    const int cell = cells[static_cast<size_t>(k)];
+    const float x = (static_cast<float>(cell % grid) + unit(random)) / static_cast<float>(grid);
+    const float y = (static_cast<float>(cell / grid) + unit(random)) / static_cast<float>(grid);
+    offsets.push_back({x - 0.5f, y - 0.5f});
+  }
+  return offsets;
+}
+
+namespace {
+
+// What every sampling pass draws: the objects' vertices and materials and
+// the draw state they share.
+struct PreparedScene {
+  std::vector<std::vector<pipeline::VertexInput>> vertices;  // per object
+  std::vector<shade::PreparedLighting> lighting;             // per object
+  std::vector<Mat4> modelviews;                              // per object
+  pipeline::DrawState state;
+  Vec4 background;
+};
+
+// One render of the prepared scene into `image`, the projection shifted by
+// `offset` pixels (x right, y up).
+void render_pass(const PreparedScene& prepared, Vec2 offset, ImageRgbaF& image,
+                 pipeline::Pipeline& pipeline, Progress& progress) {
+  pipeline::Framebuffer framebuffer = float_framebuffer(image);
+  pipeline::ClearRequest clear;
+  clear.color = clear.depth = true;
+  clear.color_value = prepared.background;
+  clear.rect = framebuffer.bounds();
+  pipeline.clear(clear, framebuffer);
+  pipeline::DrawState state = prepared.state;
+  // NDC spans 2 over the viewport: a pixel is 2/W wide.
+  state.projection = translate({2.0f * offset.x / static_cast<float>(image.width()),
+                                2.0f * offset.y / static_cast<float>(image.height()), 0.0f}) *
+                     state.projection;
+  for (size_t i = 0; i < prepared.vertices.size(); ++i) {
+    state.lighting.prepared = prepared.lighting[i];
+    state.modelview = prepared.modelviews[i];
+    pipeline.draw(state, pipeline::Primitive::kTriangles, prepared.vertices[i], framebuffer);
+    progress.advance(static_cast<int64_t>(prepared.vertices[i].size() / 3));
+  }
+  pipeline.finish();
+}
+
+}  // namespace
+
 RasterResult render_raster(const scene::Scene& scene, const RasterOptions& options) {
   RasterResult result;
   const Vec2i output_size = options.size.x > 0 ? options.size : scene.camera.size;
@@ -177,16 +234,9 @@ RasterResult render_raster(const scene::Scene& scene, const RasterOptions& optio
   float near = 0.0f, far = 0.0f;
   clip_distances(scene, bounds, view, near, far);
 
-  result.image = ImageRgbaF(size.x, size.y);
-  pipeline::Framebuffer framebuffer = float_framebuffer(result.image);
-  pipeline::Pipeline pipeline(options.thread_count);
-  pipeline::ClearRequest clear;
-  clear.color = clear.depth = true;
-  clear.color_value = {min(max(scene.background, Vec3{}), Vec3{1, 1, 1}), 1.0f};
-  clear.rect = framebuffer.bounds();
-  pipeline.clear(clear, framebuffer);
-
-  pipeline::DrawState state;
+  PreparedScene prepared;
+  prepared.background = {min(max(scene.background, Vec3{}), Vec3{1, 1, 1}), 1.0f};
+  pipeline::DrawState& state = prepared.state;
   state.projection = projection_matrix(scene.camera, size, near, far);
   state.viewport = {0, 0, size.x, size.y, 0.0, 1.0};
   state.shade_model = shade_model(options.shading);
@@ -194,26 +244,37 @@ RasterResult render_raster(const scene::Scene& scene, const RasterOptions& optio
   state.lighting.enabled = true;
   state.lighting.normalize = true;
   shade::LightingParameters parameters = lighting_parameters(scene, view, result);
-  int64_t total_triangles = 0;
-  for (const geom::Mesh& mesh : meshes)
-    total_triangles += static_cast<int64_t>(mesh.triangles.size());
-  const bool show_progress = options.progress && Progress::stderr_is_terminal();
-  Progress progress("raster", total_triangles + 1, show_progress);
-  // Batched draws rasterize at finish(); for a bar that follows the work,
-  // each draw is rasterized as it is submitted (the image is the same).
-  if (show_progress) pipeline.set_batching(false);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const scene::Material& material = scene.materials[scene.objects[i].material];
     parameters.front = parameters.back = material.phong;
-    state.lighting.prepared = shade::prepare_lighting(parameters);
-    state.modelview = view * scene.objects[i].transform;
-    const std::vector<pipeline::VertexInput> vertices =
-        triangle_vertices(meshes[i], material.phong.diffuse);
-    pipeline.draw(state, pipeline::Primitive::kTriangles, vertices, framebuffer);
+    prepared.lighting.push_back(shade::prepare_lighting(parameters));
+    prepared.modelviews.push_back(view * scene.objects[i].transform);
+    prepared.vertices.push_back(triangle_vertices(meshes[i], material.phong.diffuse));
     result.triangles += meshes[i].triangles.size();
-    progress.advance(static_cast<int64_t>(meshes[i].triangles.size()));
   }
-  pipeline.finish();
+
+  const std::vector<Vec2> offsets = jitter_offsets(options.samples, options.seed);
+  const bool show_progress = options.progress && Progress::stderr_is_terminal();
+  Progress progress("raster", static_cast<int64_t>(result.triangles * offsets.size()) + 1,
+                    show_progress);
+  pipeline::Pipeline pipeline(options.thread_count);
+  // Batched draws rasterize at finish(); for a bar that follows the work,
+  // each draw is rasterized as it is submitted (the image is the same).
+  if (show_progress) pipeline.set_batching(false);
+  result.image = ImageRgbaF(size.x, size.y);
+  if (offsets.size() == 1) {
+    render_pass(prepared, offsets[0], result.image, pipeline, progress);
+  } else {
+    // The accumulation buffer: the mean of the passes, summed in float.
+    ImageRgbaF pass(size.x, size.y);
+    std::vector<Vec4> sum(result.image.size(), Vec4{0, 0, 0, 0});
+    for (const Vec2 offset : offsets) {
+      render_pass(prepared, offset, pass, pipeline, progress);
+      for (size_t i = 0; i < sum.size(); ++i) sum[i] = sum[i] + pass.data()[i];
+    }
+    const float weight = 1.0f / static_cast<float>(offsets.size());
+    for (size_t i = 0; i < sum.size(); ++i) result.image.data()[i] = sum[i] * weight;
+  }
   progress.advance();
   progress.finish();
   for (size_t i = 0; i < result.image.size(); ++i) result.image.data()[i].w = 1.0f;

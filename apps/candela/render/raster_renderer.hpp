@@ -20,7 +20,11 @@
 //   GL_NORMALIZE, depth test GL_LESS on a 24-bit depth buffer, no culling;
 // - shading: flat (glShadeModel(GL_FLAT) over face normals), Gouraud
 //   (GL_SMOOTH) or per-fragment Phong (GL_WIN_phong_shading);
-// - antialiasing: supersampling with a box filter (RasterOptions).
+// - antialiasing: supersampling with a box filter, and jittered sampling —
+//   the scene drawn once per sample with the projection shifted by a
+//   sub-pixel offset and the images averaged, the accumulation-buffer
+//   antialiasing of the Red Book (chapter 10, "Scene Antialiasing"), with
+//   stratified offsets from a seeded generator (RasterOptions).
 #pragma once
 
 #include <cstddef>
@@ -44,6 +48,13 @@ struct RasterOptions {
   // samples (a box filter). The caller keeps size × supersampling within
   // scene::kMaxImageSide.
   int supersampling = 1;
+  // Jittered sampling: `samples` renders, each shifted by an offset in
+  // [−½, ½)² of a pixel — one per cell of a ⌈√samples⌉² grid, at a random
+  // place in it, cells taken in a shuffled order — averaged. 1: one render
+  // through the pixel centres. The offsets depend on `seed` only, so an
+  // image is reproducible (and independent of the thread count).
+  int samples = 1;
+  uint32_t seed = 0;
   // A progress bar on stderr (core/progress.hpp: only on a terminal, only
   // after a second), advanced by the triangles submitted.
   bool progress = false;
@@ -57,6 +68,9 @@ struct RasterResult {
 };
 
 RasterResult render_raster(const scene::Scene& scene, const RasterOptions& options);
+
+// The sub-pixel offsets of jittered sampling (RasterOptions::samples, seed).
+std::vector<Vec2> jitter_offsets(int samples, uint32_t seed);
 
 // The matrices render_raster uses (exposed for tests and `candela info`).
 Mat4 view_matrix(const scene::Camera& camera);
