@@ -49,8 +49,15 @@ void Progress::draw(int64_t done_now) {
   int filled = static_cast<int>(fraction * kBarWidth);
   std::string bar(static_cast<size_t>(filled), '#');
   bar.resize(kBarWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs", label_.c_str(), bar.c_str(),
-               static_cast<int>(fraction * 100.0), elapsed_seconds());
+  // ETA by the rate so far: elapsed · (1 − f) / f.
+  const double elapsed = elapsed_seconds();
+  const std::string eta =
+      fraction > 0.0
+          ? "ETA " + std::to_string(static_cast<int>(elapsed * (1.0 - fraction) / fraction + 0.5)) +
+                "s"
+          : "ETA ?";
+  std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs %s\033[K", label_.c_str(), bar.c_str(),
+               static_cast<int>(fraction * 100.0), elapsed, eta.c_str());
   std::fflush(stderr);
   drawn_ = true;
 }

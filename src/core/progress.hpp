@@ -1,4 +1,5 @@
-// A progress reporter for long renders: a bar on stderr, drawn only when
+// A progress reporter for long renders: a bar on stderr (label, bar,
+// percentage, elapsed time and the estimated time left), drawn only when
 // stderr is a terminal and the work has run for over a second (DESIGN.md,
 // "Command line"). Thread-safe: workers call advance() concurrently.
 #pragma once
