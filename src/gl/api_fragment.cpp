@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gl/api_accum.hpp"
 #include "gl/dispatch.hpp"
 
 namespace candela::gl {
@@ -52,6 +53,7 @@ constexpr GLbitfield kClearBits =
 void clear(Context& c, GLbitfield mask) {
   if (reject_inside_begin_end(c)) return;
   if (mask & ~kClearBits) return record_error(c, GL_INVALID_VALUE);
+  if (mask & GL_ACCUM_BUFFER_BIT) clear_accum(c);
   pipeline::ClearRequest request;
   request.color = (mask & GL_COLOR_BUFFER_BIT) && c.state.color_buffer.draw_buffer != GL_NONE;
   request.depth = (mask & GL_DEPTH_BUFFER_BIT) && c.framebuffer.depth.bits > 0;

@@ -12,6 +12,7 @@
 #include "gl/display_list.hpp"
 #include "gl/gl_headers.hpp"
 #include "gl/server_state.hpp"
+#include "pipeline/accum_buffer.hpp"
 #include "pipeline/framebuffer.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/vertex.hpp"
@@ -60,6 +61,9 @@ struct Context {
   pipeline::Framebuffer framebuffer;
   bool made_current_before = false;  // the first MakeCurrent sets the viewport
   pipeline::Pipeline pipeline;
+  // The accumulation buffer (config.accum_bits > 0), sized to the
+  // framebuffer on first use by glAccum / glClear (gl/api_accum.cpp).
+  pipeline::AccumBuffer accum_buffer;
 
   ServerState state;
   ClientState client;

@@ -106,6 +106,8 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glWindowPos3d),
     CANDELA_ENTRY(glWindowPos3dv),
     CANDELA_ENTRY(glBitmap),
+    // api_accum.cpp
+    CANDELA_ENTRY(glAccum),
     // api_matrix.cpp
     CANDELA_ENTRY(glMatrixMode),
     CANDELA_ENTRY(glLoadIdentity),
