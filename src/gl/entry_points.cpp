@@ -108,6 +108,10 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glBitmap),
     // api_accum.cpp
     CANDELA_ENTRY(glAccum),
+    // api_draw_pixels.cpp
+    CANDELA_ENTRY(glDrawPixels),
+    CANDELA_ENTRY(glCopyPixels),
+    CANDELA_ENTRY(glPixelZoom),
     // api_matrix.cpp
     CANDELA_ENTRY(glMatrixMode),
     CANDELA_ENTRY(glLoadIdentity),

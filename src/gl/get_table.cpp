@@ -170,6 +170,8 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_STENCIL_CLEAR_VALUE, K::kInteger, 1, v[0] = c.state.stencil.clear_value),
       CANDELA_GET(GL_ACCUM_CLEAR_VALUE, K::kNormalized, 4, put(v, c.state.accum.clear_value)),
       CANDELA_GET(GL_READ_BUFFER, K::kInteger, 1, v[0] = c.state.pixel.read_buffer),
+      CANDELA_GET(GL_ZOOM_X, K::kFloat, 1, v[0] = c.state.pixel.zoom_x),
+      CANDELA_GET(GL_ZOOM_Y, K::kFloat, 1, v[0] = c.state.pixel.zoom_y),
 
       // Pixel store (table 6.20).
       CANDELA_GET(GL_UNPACK_SWAP_BYTES, K::kBoolean, 1,

@@ -332,6 +332,28 @@ void store_packed(unsigned char* p, const PackedType& packed, const std::array<S
 
 }  // namespace
 
+const PackedTypeFields* packed_type_fields(GLenum type) {
+  static constexpr auto kFields = [] {
+    std::array<PackedTypeFields, kPackedTypes.size()> fields{};
+    for (size_t i = 0; i < kPackedTypes.size(); ++i) {
+      const PackedType& p = kPackedTypes[i];
+      fields[i] = {p.type, p.bytes, p.widths, p.fields, p.reversed};
+    }
+    return fields;
+  }();
+  for (const PackedTypeFields& p : kFields)
+    if (p.type == type) return &p;
+  return nullptr;
+}
+
+int scalar_type_size(GLenum type) {
+  return scalar_type_bytes(type);
+}
+
+int format_components(GLenum format) {
+  return component_count(format);
+}
+
 GLenum validate_read(const Context& context, const ReadRequest& r) {
   if (r.width < 0 || r.height < 0) return GL_INVALID_VALUE;
   int components = component_count(r.format);

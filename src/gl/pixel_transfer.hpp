@@ -4,7 +4,9 @@
 // layout rules (§3.6.4 unpacking is the mirror image).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <vector>
 
 #include "gl/context.hpp"
 
@@ -43,5 +45,47 @@ struct BitAddress {
   int bit;  // 0 = least significant
 };
 BitAddress bitmap_address(const PixelStoreModes& modes, int width, int row, int column);
+
+// --- Unpacking (spec §3.6.4, gl/pixel_unpack.cpp): glDrawPixels' image.
+
+// A packed type of table 3.8: its size and field widths, most significant
+// field first as the name lists them; nullptr for the other types.
+struct PackedTypeFields {
+  GLenum type;
+  int bytes;
+  std::array<int, 4> widths;
+  int fields;
+  bool reversed;  // the _REV types: the first component in the low bits
+};
+const PackedTypeFields* packed_type_fields(GLenum type);
+int scalar_type_size(GLenum type);     // bytes of GL_UNSIGNED_BYTE … GL_FLOAT; 0 otherwise
+int format_components(GLenum format);  // components of a format of table 3.6; 0 otherwise
+
+struct UnpackRequest {
+  GLsizei width = 0, height = 0;
+  GLenum format = GL_RGBA, type = GL_UNSIGNED_BYTE;
+};
+
+// GL_NO_ERROR or the error glDrawPixels records for (format, type) and the
+// size, as Mesa orders them: a negative size, then an unknown format or
+// type (GL_INVALID_ENUM), then a packed type of the wrong format
+// (GL_INVALID_OPERATION). The buffer checks belong to the caller.
+GLenum validate_unpack(const UnpackRequest& request);
+
+// An image unpacked from client memory: rows bottom (the first in memory)
+// to top, each pixel RGBA in [0, 1] (the final conversion of §3.6.4:
+// missing components R, G, B = 0 and A = 1, luminance to R = G = B, then
+// clamped), or for GL_DEPTH_COMPONENT a depth in [0, 1] in `depths`.
+struct UnpackedImage {
+  int width = 0, height = 0;
+  bool depth = false;
+  std::vector<Vec4> colors;
+  std::vector<float> depths;
+};
+
+// Unpacks a request that passed validate_unpack with the unpack modes;
+// nothing for formats without colour or depth (colour index, stencil).
+UnpackedImage unpack_pixels(const UnpackRequest& request, const PixelStoreModes& modes,
+                            const void* pixels);
 
 }  // namespace candela::gl

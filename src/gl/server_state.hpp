@@ -190,6 +190,7 @@ struct HintState {
 // GL_PIXEL_MODE_BIT (read buffer) and the client pixel-store state.
 struct PixelState {
   GLenum read_buffer = GL_FRONT;
+  float zoom_x = 1.0f, zoom_y = 1.0f;  // glPixelZoom (spec §3.6.5), as given (even NaN, as Mesa)
 };
 
 // Everything glPushAttrib can save, in one value.

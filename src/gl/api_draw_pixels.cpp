@@ -1,0 +1,238 @@
+// glDrawPixels, glCopyPixels and glPixelZoom (spec 1.5 §3.6.4–3.6.5,
+// §4.3.3): pixel rectangles drawn at the current raster position.
+//
+// The fragments go through the one rasterizer, as glBitmap's
+// (api_bitmap.cpp): image pixel (i, j) covers the window rectangle with
+// corners (x + zx·i, y + zy·j) and (x + zx·(i+1), y + zy·(j+1)), and each
+// run of equal pixels in a row becomes one window-space quad drawn with
+// make_window_space_draw_state, flat coloured. So every per-fragment
+// operation (scissor, depth, masks, and those still landing) applies, and a
+// fragment's centre belongs to exactly one image pixel (adjacent quads share
+// their edges). Colour images give fragments the pixel's colour and the
+// raster position's depth; depth images the pixel's depth and the raster
+// colour. (x, y) is the raster position rounded to the nearest integer,
+// halves away from zero: Mesa's IROUND in _mesa_DrawPixels and
+// _mesa_CopyPixels (OSMesa probe: positions 2.3 and 2.5 start at pixels 2
+// and 3).
+//
+// Not done: colour-index and stencil images (accepted without error and
+// drawn as nothing: there is no stencil buffer yet), glPixelTransfer and
+// glPixelMap. A NULL image draws nothing (Mesa records GL_OUT_OF_MEMORY).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "gl/dispatch.hpp"
+#include "gl/draw_state_builder.hpp"
+#include "gl/pixel_transfer.hpp"
+
+namespace candela::gl {
+namespace {
+
+// Larger images record GL_OUT_OF_MEMORY (16 Mi pixels, 4096 × 4096; the
+// unpacked image holds 16 bytes per pixel).
+constexpr int64_t kMaxImagePixels = int64_t{1} << 24;
+
+// Quads are handed to the pipeline in batches of this many vertices.
+constexpr size_t kBatchVertices = 4 * 4096;
+
+// One axis of the pixel rectangle: where image column (or row) n starts.
+struct ZoomAxis {
+  double origin = 0;
+  double zoom = 1;
+  int limit = 0;  // framebuffer width (or height)
+  // The window coordinate of edge n, clamped just outside the framebuffer
+  // (the pixel centres it separates stay the same; no coordinate is huge).
+  float edge(int n) const {
+    const double e = origin + zoom * n;
+    return static_cast<float>(std::clamp(e, -1.0, limit + 1.0));
+  }
+  // The image columns [begin, end) whose rectangles can reach the framebuffer.
+  void visible(int count, int& begin, int& end) const {
+    const double a = (0.0 - origin) / zoom, b = (limit - origin) / zoom;
+    const double lo = std::clamp(std::floor(std::min(a, b)) - 1.0, 0.0, double(count));
+    const double hi = std::clamp(std::ceil(std::max(a, b)) + 1.0, 0.0, double(count));
+    begin = static_cast<int>(lo);
+    end = static_cast<int>(hi);
+  }
+};
+
+// Mesa's IROUND: nearest, halves away from zero.
+double round_position(float v) {
+  return std::round(static_cast<double>(v));
+}
+
+class QuadBatch {
+ public:
+  QuadBatch(Context& c) : context_(c), state_(make_window_space_draw_state(c)) {}
+  void add(float x0, float x1, float y0, float y1, float z, const Vec4& color,
+           const pipeline::VertexInput& prototype) {
+    if (x0 == x1 || y0 == y1) return;
+    pipeline::VertexInput v = prototype;
+    v.color = color;
+    v.position = {x0, y0, z, 1};
+    vertices_.push_back(v);
+    v.position = {x1, y0, z, 1};
+    vertices_.push_back(v);
+    v.position = {x1, y1, z, 1};
+    vertices_.push_back(v);
+    v.position = {x0, y1, z, 1};
+    vertices_.push_back(v);
+    if (vertices_.size() >= kBatchVertices) flush();
+  }
+  void flush() {
+    if (!vertices_.empty())
+      context_.pipeline.draw(state_, pipeline::Primitive::kQuads, vertices_, context_.framebuffer);
+    vertices_.clear();
+  }
+
+ private:
+  Context& context_;
+  pipeline::DrawState state_;
+  std::vector<pipeline::VertexInput> vertices_;
+};
+
+// The fragments of `image` whose pixel (0, 0) has its corner at (x, y).
+void draw_pixel_rectangle(Context& c, const UnpackedImage& image, double x, double y) {
+  const PixelState& pixel = c.state.pixel;
+  if (!std::isfinite(pixel.zoom_x) || !std::isfinite(pixel.zoom_y) || pixel.zoom_x == 0 ||
+      pixel.zoom_y == 0 || !std::isfinite(x) || !std::isfinite(y))
+    return;
+  const ZoomAxis horizontal{x, pixel.zoom_x, c.framebuffer.width()};
+  const ZoomAxis vertical{y, pixel.zoom_y, c.framebuffer.height()};
+  int i_begin, i_end, j_begin, j_end;
+  horizontal.visible(image.width, i_begin, i_end);
+  vertical.visible(image.height, j_begin, j_end);
+  const CurrentState& current = c.state.current;
+  pipeline::VertexInput prototype;
+  prototype.texcoords = current.raster_texcoords;
+  QuadBatch batch(c);
+  for (int j = j_begin; j < j_end; ++j) {
+    const size_t row = static_cast<size_t>(j) * static_cast<size_t>(image.width);
+    auto color_at = [&](int i) {
+      return image.depth ? current.raster_color : image.colors[row + static_cast<size_t>(i)];
+    };
+    auto depth_at = [&](int i) {
+      return image.depth ? image.depths[row + static_cast<size_t>(i)] : current.raster_position.z;
+    };
+    for (int i = i_begin; i < i_end;) {
+      const Vec4 color = color_at(i);
+      const float z = depth_at(i);
+      int end = i + 1;
+      while (end < i_end && color_at(end) == color && depth_at(end) == z) ++end;
+      batch.add(horizontal.edge(i), horizontal.edge(end), vertical.edge(j), vertical.edge(j + 1), z,
+                color, prototype);
+      i = end;
+    }
+  }
+  batch.flush();
+}
+
+struct DrawCommand {
+  UnpackRequest request;
+  GLenum error = GL_NO_ERROR;
+  bool too_large = false;
+  UnpackedImage image;
+};
+
+void draw_pixels(Context& c, const DrawCommand& command) {
+  if (reject_inside_begin_end(c)) return;
+  if (command.error) return record_error(c, command.error);
+  if (command.request.format == GL_DEPTH_COMPONENT && c.framebuffer.depth.bits == 0)
+    return record_error(c, GL_INVALID_OPERATION);
+  if (command.too_large) return record_error(c, GL_OUT_OF_MEMORY);
+  const CurrentState& current = c.state.current;
+  if (!current.raster_position_valid || command.image.width == 0) return;
+  draw_pixel_rectangle(c, command.image, round_position(current.raster_position.x),
+                       round_position(current.raster_position.y));
+}
+
+// Unpacked when the command is issued, with that moment's unpack modes, so
+// a display list holds the pixels (spec §5.4).
+std::shared_ptr<const DrawCommand> make_draw_command(const UnpackRequest& request,
+                                                     const PixelStoreModes& modes,
+                                                     const void* pixels) {
+  auto command = std::make_shared<DrawCommand>();
+  command->request = request;
+  command->error = validate_unpack(request);
+  if (command->error) return command;
+  if (int64_t{request.width} * request.height > kMaxImagePixels) {
+    command->too_large = true;
+    return command;
+  }
+  command->image = unpack_pixels(request, modes, pixels);
+  return command;
+}
+
+// The source rectangle cut to the framebuffer, read (colour clamped as the
+// final conversion clamps), then drawn as glDrawPixels would: source pixels
+// outside the framebuffer give no fragment.
+void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {
+  if (reject_inside_begin_end(c)) return;
+  if (width < 0 || height < 0) return record_error(c, GL_INVALID_VALUE);
+  if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL)
+    return record_error(c, GL_INVALID_ENUM);
+  if (type == GL_DEPTH && c.framebuffer.depth.bits == 0)
+    return record_error(c, GL_INVALID_OPERATION);
+  if (type == GL_COLOR && c.state.pixel.read_buffer == GL_NONE)
+    return record_error(c, GL_INVALID_OPERATION);
+  const CurrentState& current = c.state.current;
+  if (type == GL_STENCIL || !current.raster_position_valid) return;
+  const raster::PixelRect bounds = c.framebuffer.bounds();
+  const auto x0 = static_cast<int>(std::clamp<int64_t>(x, 0, bounds.x_end));
+  const auto y0 = static_cast<int>(std::clamp<int64_t>(y, 0, bounds.y_end));
+  const auto x1 = static_cast<int>(std::clamp<int64_t>(int64_t{x} + width, 0, bounds.x_end));
+  const auto y1 = static_cast<int>(std::clamp<int64_t>(int64_t{y} + height, 0, bounds.y_end));
+  if (x0 >= x1 || y0 >= y1) return;
+  c.pipeline.finish();
+  UnpackedImage image;
+  image.width = x1 - x0;
+  image.height = y1 - y0;
+  image.depth = type == GL_DEPTH;
+  auto clamp = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };
+  for (int sy = y0; sy < y1; ++sy)
+    for (int sx = x0; sx < x1; ++sx) {
+      if (image.depth) {
+        image.depths.push_back(pipeline::read_depth(c.framebuffer.depth, sx, sy));
+        continue;
+      }
+      const Vec4 v = pipeline::read_color(c.framebuffer.color, sx, sy);
+      image.colors.push_back({clamp(v.x), clamp(v.y), clamp(v.z), clamp(v.w)});
+    }
+  const PixelState& pixel = c.state.pixel;
+  draw_pixel_rectangle(c, image,
+                       round_position(current.raster_position.x) + double{pixel.zoom_x} * (x0 - x),
+                       round_position(current.raster_position.y) + double{pixel.zoom_y} * (y0 - y));
+}
+
+void pixel_zoom(Context& c, float x, float y) {
+  if (reject_inside_begin_end(c)) return;
+  c.state.pixel.zoom_x = x;
+  c.state.pixel.zoom_y = y;
+}
+
+}  // namespace
+}  // namespace candela::gl
+
+using namespace candela::gl;
+
+extern "C" {
+
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
+  Context* context = entry_context();
+  if (!context) return;
+  std::shared_ptr<const DrawCommand> command =
+      make_draw_command({width, height, format, type}, context->client.pixel_store.unpack, pixels);
+  submit([=](Context& c) { draw_pixels(c, *command); });
+}
+
+void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {
+  submit([=](Context& c) { copy_pixels(c, x, y, width, height, type); });
+}
+
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
+  submit([=](Context& c) { pixel_zoom(c, xfactor, yfactor); });
+}
+
+}  // extern "C"

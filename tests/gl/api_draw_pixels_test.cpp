@@ -1,0 +1,295 @@
+// glDrawPixels, glCopyPixels and glPixelZoom on a real 16×8 OSMesa buffer:
+// placement at the rounded raster position, the conversions of the OSMesa
+// probe (llvmpipe) for each type, unpack modes, zoom, depth images, display
+// lists holding the pixels of compile time, and bad input (NaN zoom, huge
+// positions and sizes, NULL, inside glBegin) that must neither crash nor
+// write outside the buffer.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "osmesa_fixture.hpp"
+
+namespace candela::gl::testing {
+namespace {
+
+class DrawPixelsTest : public OsmesaTest {
+ protected:
+  DrawPixelsTest() {
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  }
+  const unsigned char* pixel(int x, int y) {
+    glFinish();
+    return &buffer[4 * (y * kWidth + x)];
+  }
+  int red(int x, int y) { return pixel(x, y)[0]; }
+  std::array<int, 4> rgba(int x, int y) {
+    const unsigned char* p = pixel(x, y);
+    return {p[0], p[1], p[2], p[3]};
+  }
+  int count_nonzero_red() {
+    glFinish();
+    int n = 0;
+    for (int i = 0; i < kWidth * kHeight; ++i) n += buffer[4 * i] != 0;
+    return n;
+  }
+};
+
+// A 4×3 luminance ramp, bottom row first: 16, 21, 26, …
+std::array<GLubyte, 12> ramp() {
+  std::array<GLubyte, 12> image{};
+  for (int i = 0; i < 12; ++i) image[static_cast<size_t>(i)] = static_cast<GLubyte>(16 + 5 * i);
+  return image;
+}
+
+TEST_F(DrawPixelsTest, StartsAtTheRasterPositionRoundedHalfUp) {
+  const auto image = ramp();
+  glWindowPos2f(2.3f, 1.0f);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(red(2, 1), 16);
+  EXPECT_EQ(red(5, 3), 16 + 5 * 11);
+  EXPECT_EQ(count_nonzero_red(), 12);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glWindowPos2f(2.5f, 1.0f);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(red(2, 1), 0);
+  EXPECT_EQ(red(3, 1), 16);
+}
+
+// The values Mesa gives (OSMesa probe, read back as RGBA bytes).
+TEST_F(DrawPixelsTest, ConvertsEachTypeAsMesa) {
+  glWindowPos2i(0, 0);
+  const GLbyte bytes[4] = {-128, -1, 64, 127};
+  glDrawPixels(1, 1, GL_RGBA, GL_BYTE, bytes);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{0, 0, 129, 255}));
+  const GLfloat floats[4] = {-0.5f, 0.25f, 1.5f, 0.5f};
+  glDrawPixels(1, 1, GL_RGBA, GL_FLOAT, floats);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{0, 64, 255, 128}));
+  const GLushort shorts[4] = {0, 0x8000, 0x1234, 0xFFFF};
+  glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_SHORT, shorts);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{0, 128, 18, 255}));
+  const GLint ints[4] = {-5, 0x40000000, 0x12345678, 0x7FFFFFFF};
+  glDrawPixels(1, 1, GL_RGBA, GL_INT, ints);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{0, 128, 36, 255}));
+  const GLubyte packed332 = 0xA5;
+  glDrawPixels(1, 1, GL_RGB, GL_UNSIGNED_BYTE_3_3_2, &packed332);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{182, 36, 85, 255}));
+  const GLuint packed1010102 = 0x12345678;
+  glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_INT_10_10_10_2, &packed1010102);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{18, 209, 103, 0}));
+  const GLuint packed8888 = 0x11223344;
+  glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8_REV, &packed8888);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{0x44, 0x33, 0x22, 0x11}));
+}
+
+TEST_F(DrawPixelsTest, FillsMissingComponentsAsTheSpecSays) {
+  glWindowPos2i(0, 0);
+  const GLubyte data[4] = {10, 20, 30, 40};
+  glDrawPixels(1, 1, GL_ALPHA, GL_UNSIGNED_BYTE, data);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{0, 0, 0, 10}));
+  glDrawPixels(1, 1, GL_GREEN, GL_UNSIGNED_BYTE, data);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{0, 10, 0, 255}));
+  glDrawPixels(1, 1, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, data);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{10, 10, 10, 20}));
+  glDrawPixels(1, 1, GL_BGRA, GL_UNSIGNED_BYTE, data);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{30, 20, 10, 40}));
+}
+
+TEST_F(DrawPixelsTest, HonoursUnpackModes) {
+  // A 2×2 window into an 8-pixel-wide image, skipping 1 row and 3 pixels,
+  // with swapped bytes of 16-bit luminance.
+  std::vector<GLushort> image(8 * 4, 0);
+  image[1 * 8 + 3] = 0x00FF;  // after the swap 0xFF00: 255 · 0xFF00 / 0xFFFF = 254
+  image[2 * 8 + 4] = 0xFFFF;
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 8);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 1);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 3);
+  glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_TRUE);
+  glWindowPos2i(5, 5);
+  glDrawPixels(2, 2, GL_LUMINANCE, GL_UNSIGNED_SHORT, image.data());
+  EXPECT_EQ(red(5, 5), 254);
+  EXPECT_EQ(red(6, 6), 255);
+  EXPECT_EQ(red(6, 5), 0);
+  EXPECT_EQ(count_nonzero_red(), 2);
+}
+
+TEST_F(DrawPixelsTest, ZoomStretchesAndMirrors) {
+  const auto image = ramp();
+  glWindowPos2i(6, 3);
+  glPixelZoom(2, 1);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(red(6, 3), 16);
+  EXPECT_EQ(red(7, 3), 16);
+  EXPECT_EQ(red(8, 3), 21);
+  EXPECT_EQ(red(13, 5), 16 + 5 * 11);
+  EXPECT_EQ(count_nonzero_red(), 24);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPixelZoom(-1, -2);  // columns to the left of x = 6, rows below y = 3
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(red(5, 2), 16);
+  EXPECT_EQ(red(5, 1), 16);
+  EXPECT_EQ(red(2, 2), 31);
+  EXPECT_EQ(red(5, 0), 36);  // row 1, whose second copy would be at y = -1
+  EXPECT_EQ(count_nonzero_red(), 12);
+  GLfloat zoom[2];
+  glGetFloatv(GL_ZOOM_X, &zoom[0]);
+  glGetFloatv(GL_ZOOM_Y, &zoom[1]);
+  EXPECT_EQ(zoom[0], -1.0f);
+  EXPECT_EQ(zoom[1], -2.0f);
+}
+
+TEST_F(DrawPixelsTest, DepthImagesWriteDepthInTheRasterColour) {
+  glEnable(GL_DEPTH_TEST);
+  glColor3f(1, 0, 0);
+  glWindowPos2i(0, 0);
+  const GLfloat depths[2] = {0.25f, 0.75f};
+  glDrawPixels(2, 1, GL_DEPTH_COMPONENT, GL_FLOAT, depths);
+  GLfloat read[2] = {};
+  glReadPixels(0, 0, 2, 1, GL_DEPTH_COMPONENT, GL_FLOAT, read);
+  EXPECT_NEAR(read[0], 0.25f, 1e-6f);
+  EXPECT_NEAR(read[1], 0.75f, 1e-6f);
+  EXPECT_EQ(rgba(0, 0), (std::array<int, 4>{255, 0, 0, 255}));
+  // A colour image at depth 0.5 passes GL_LESS only over the second pixel.
+  glWindowPos3f(0, 0, 0.5f);
+  const GLubyte green[8] = {0, 255, 0, 255, 0, 255, 0, 255};
+  glDrawPixels(2, 1, GL_RGBA, GL_UNSIGNED_BYTE, green);
+  EXPECT_EQ(red(0, 0), 255);
+  EXPECT_EQ(rgba(1, 0), (std::array<int, 4>{0, 255, 0, 255}));
+}
+
+TEST_F(DrawPixelsTest, ErrorsAsMesa) {
+  const GLubyte data[16] = {};
+  glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, data);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_VALUE});
+  glDrawPixels(1, 1, GL_RGBA + 100, GL_UNSIGNED_BYTE, data);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_ENUM});
+  glDrawPixels(1, 1, GL_RGBA, GL_RGBA, data);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_ENUM});
+  glDrawPixels(1, 1, GL_RGBA, GL_BITMAP, data);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_ENUM});
+  glDrawPixels(1, 1, GL_RGB, GL_UNSIGNED_SHORT_4_4_4_4, data);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_OPERATION});
+  glBegin(GL_POINTS);
+  glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, data);
+  glPixelZoom(2, 2);
+  glCopyPixels(0, 0, 1, 1, GL_COLOR);
+  glEnd();
+  EXPECT_EQ(error(), GLenum{GL_INVALID_OPERATION});
+  EXPECT_EQ(get_float(GL_ZOOM_X), 1.0f);
+  glCopyPixels(0, 0, -1, 1, GL_COLOR);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_VALUE});
+  glCopyPixels(0, 0, 1, 1, GL_RGBA);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_ENUM});
+  glCopyPixels(0, 0, 1, 1, GL_STENCIL);  // accepted (Mesa); no stencil buffer yet
+  EXPECT_EQ(error(), GLenum{GL_NO_ERROR});
+  create(OSMESA_RGBA, 0, GL_UNSIGNED_BYTE, 4);
+  glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, data);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_OPERATION});
+  glCopyPixels(0, 0, 1, 1, GL_DEPTH);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_OPERATION});
+}
+
+TEST_F(DrawPixelsTest, BadInputDrawsNothingAndStaysInsideTheBuffer) {
+  const auto image = ramp();
+  const float kNan = std::numeric_limits<float>::quiet_NaN();
+  const float kInf = std::numeric_limits<float>::infinity();
+  const float zooms[][2] = {{kNan, 1}, {1, kNan}, {kInf, 1}, {0, 1}, {1, -kInf}};
+  glWindowPos2i(3, 3);
+  for (const auto& z : zooms) {
+    glPixelZoom(z[0], z[1]);
+    glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+    glCopyPixels(0, 0, 4, 4, GL_COLOR);
+  }
+  EXPECT_EQ(count_nonzero_red(), 0);
+  EXPECT_EQ(error(), GLenum{GL_NO_ERROR});
+  // Huge zoom and positions: cut to the buffer, never a huge coordinate.
+  glPixelZoom(1e30f, 1e30f);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(count_nonzero_red(), kWidth * kHeight - 3 * kWidth - 3 * (kHeight - 3));
+  glClear(GL_COLOR_BUFFER_BIT);
+  glPixelZoom(1, 1);
+  for (float p : {1e30f, -1e30f, 3e9f, -3e9f}) {
+    glWindowPos2f(p, 2);
+    glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+    glWindowPos2f(2, p);
+    glCopyPixels(0, 0, kWidth, kHeight, GL_COLOR);
+  }
+  EXPECT_EQ(count_nonzero_red(), 0);
+  glWindowPos2i(0, 0);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, nullptr);  // Mesa: GL_OUT_OF_MEMORY
+  EXPECT_EQ(count_nonzero_red(), 0);
+  glDrawPixels(1 << 16, 1 << 16, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(error(), GLenum{GL_OUT_OF_MEMORY});
+  glCopyPixels(INT32_MAX - 2, INT32_MIN, INT32_MAX, INT32_MAX, GL_COLOR);
+  EXPECT_EQ(error(), GLenum{GL_NO_ERROR});
+}
+
+TEST_F(DrawPixelsTest, DisplayListsHoldThePixelsOfCompileTime) {
+  std::array<GLubyte, 4> image{200, 200, 200, 200};
+  const GLuint list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glDrawPixels(2, 2, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  glEndList();
+  image.fill(7);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 8);  // unpack modes of compile time too
+  glWindowPos2i(1, 1);
+  EXPECT_EQ(count_nonzero_red(), 0);
+  glCallList(list);
+  EXPECT_EQ(red(1, 1), 200);
+  EXPECT_EQ(red(2, 2), 200);
+  EXPECT_EQ(count_nonzero_red(), 4);
+  glDeleteLists(list, 1);
+}
+
+TEST_F(DrawPixelsTest, CopyPixelsCopiesOverlappingAndClippedRectangles) {
+  const auto image = ramp();
+  glWindowPos2i(0, 0);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  glWindowPos2i(2, 1);  // overlaps its source: read before written
+  glCopyPixels(0, 0, 4, 3, GL_COLOR);
+  EXPECT_EQ(red(2, 1), 16);
+  EXPECT_EQ(red(5, 3), 16 + 5 * 11);
+  EXPECT_EQ(red(0, 0), 16);
+  // A source partly left of the buffer: only its inside pixels arrive.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glWindowPos2i(0, 0);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  glWindowPos2i(10, 4);
+  glCopyPixels(-2, 0, 4, 1, GL_COLOR);
+  EXPECT_EQ(red(10, 4), 0);
+  EXPECT_EQ(red(12, 4), 16);
+  EXPECT_EQ(red(13, 4), 21);
+  EXPECT_EQ(count_nonzero_red(), 12 + 2);
+}
+
+TEST_F(DrawPixelsTest, CopyPixelsCopiesDepth) {
+  glEnable(GL_DEPTH_TEST);  // else the depth buffer is not written (§4.1.6)
+  glDepthFunc(GL_ALWAYS);
+  glWindowPos2i(0, 0);
+  const GLfloat depths[2] = {0.25f, 0.75f};
+  glDrawPixels(2, 1, GL_DEPTH_COMPONENT, GL_FLOAT, depths);
+  glWindowPos2i(4, 4);
+  glPixelZoom(1, 2);
+  glCopyPixels(0, 0, 2, 1, GL_DEPTH);
+  GLfloat read[2] = {};
+  glReadPixels(5, 4, 1, 2, GL_DEPTH_COMPONENT, GL_FLOAT, read);
+  EXPECT_NEAR(read[0], 0.75f, 1e-6f);
+  EXPECT_NEAR(read[1], 0.75f, 1e-6f);
+}
+
+TEST_F(DrawPixelsTest, PixelZoomIsPartOfThePixelModeAttributes) {
+  glPushAttrib(GL_PIXEL_MODE_BIT);
+  glPixelZoom(3, -0.5f);
+  EXPECT_EQ(get_float(GL_ZOOM_Y), -0.5f);
+  glPopAttrib();
+  EXPECT_EQ(get_float(GL_ZOOM_X), 1.0f);
+  EXPECT_EQ(get_float(GL_ZOOM_Y), 1.0f);
+}
+
+}  // namespace
+}  // namespace candela::gl::testing
