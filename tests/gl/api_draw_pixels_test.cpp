@@ -118,6 +118,18 @@ TEST_F(DrawPixelsTest, HonoursUnpackModes) {
   EXPECT_EQ(count_nonzero_red(), 2);
 }
 
+// The spec pads rows to the alignment whatever the row length (§3.6.4);
+// Mesa's glDrawPixels does so only with GL_UNPACK_ROW_LENGTH set.
+TEST_F(DrawPixelsTest, PadsRowsToTheAlignmentWithoutARowLength) {
+  std::array<GLubyte, 16> image{};
+  for (size_t i = 0; i < image.size(); ++i) image[i] = static_cast<GLubyte>(10 + i);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glWindowPos2i(0, 0);
+  glDrawPixels(3, 2, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(red(0, 1), 14);  // the second row starts at byte 4, not 3
+  EXPECT_EQ(red(2, 1), 16);
+}
+
 TEST_F(DrawPixelsTest, ZoomStretchesAndMirrors) {
   const auto image = ramp();
   glWindowPos2i(6, 3);
