@@ -65,7 +65,9 @@ double round_position(float v) {
 
 class QuadBatch {
  public:
-  QuadBatch(Context& c) : context_(c), state_(make_window_space_draw_state(c)) {}
+  explicit QuadBatch(Context& c) : context_(c), state_(make_window_space_draw_state(c)) {
+    vertices_.reserve(kBatchVertices);
+  }
   void add(float x0, float x1, float y0, float y1, float z, const Vec4& color,
            const pipeline::VertexInput& prototype) {
     if (x0 == x1 || y0 == y1) return;
