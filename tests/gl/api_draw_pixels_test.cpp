@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "osmesa_fixture.hpp"
@@ -153,6 +154,47 @@ TEST_F(DrawPixelsTest, ZoomStretchesAndMirrors) {
   glGetFloatv(GL_ZOOM_Y, &zoom[1]);
   EXPECT_EQ(zoom[0], -1.0f);
   EXPECT_EQ(zoom[1], -2.0f);
+}
+
+// Image column n covers the centres c with n <= (c - x) / zx < n + 1
+// (zx > 0) or n < (c - x) / zx <= n + 1 (zx < 0), rows likewise; pixels
+// whose centre lies within 0.01 of an edge (a tie the spec leaves open)
+// are not checked.
+int reference_index(double centre, double origin, double zoom, int count, bool& near_edge) {
+  const double t = (centre - origin) / zoom;
+  near_edge = std::fabs(t - std::round(t)) * std::fabs(zoom) < 0.01;
+  const double n = zoom > 0 ? std::floor(t) : std::ceil(t) - 1;
+  return n >= 0 && n < count ? static_cast<int>(n) : -1;
+}
+
+TEST_F(DrawPixelsTest, ZoomedPixelsMatchABruteForceReference) {
+  std::mt19937 rng(91213);
+  std::uniform_real_distribution<float> magnitude(0.3f, 3.5f);
+  std::uniform_int_distribution<int> position(-6, 20), sign(0, 1);
+  constexpr int kColumns = 5, kRows = 4;
+  std::array<GLubyte, kColumns * kRows> image{};
+  for (size_t i = 0; i < image.size(); ++i) image[i] = static_cast<GLubyte>(20 + 10 * i);
+  for (int round = 0; round < 300; ++round) {
+    const float zx = magnitude(rng) * (sign(rng) ? 1.0f : -1.0f);
+    const float zy = magnitude(rng) * (sign(rng) ? 1.0f : -1.0f);
+    const int x = position(rng), y = position(rng) / 2;
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPixelZoom(zx, zy);
+    glWindowPos2i(x, y);
+    glDrawPixels(kColumns, kRows, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+    glFinish();
+    for (int py = 0; py < kHeight; ++py)
+      for (int px = 0; px < kWidth; ++px) {
+        bool near_x = false, near_y = false;
+        const int n = reference_index(px + 0.5, x, zx, kColumns, near_x);
+        const int m = reference_index(py + 0.5, y, zy, kRows, near_y);
+        if (near_x || near_y) continue;
+        const int expected = n < 0 || m < 0 ? 0 : image[static_cast<size_t>(m * kColumns + n)];
+        ASSERT_EQ(buffer[4 * (py * kWidth + px)], expected)
+            << "zoom " << zx << ", " << zy << " at " << x << ", " << y << ": pixel " << px << ", "
+            << py;
+      }
+  }
 }
 
 TEST_F(DrawPixelsTest, DepthImagesWriteDepthInTheRasterColour) {
