@@ -60,6 +60,11 @@ TEST_F(DrawPixelsTest, StartsAtTheRasterPositionRoundedHalfUp) {
   glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
   EXPECT_EQ(red(2, 1), 0);
   EXPECT_EQ(red(3, 1), 16);
+  // Rounded exactly (0.49999997 + 0.5 would be 1 in float): pixel 0, as Mesa.
+  glClear(GL_COLOR_BUFFER_BIT);
+  glWindowPos2f(0.49999997f, 0.0f);
+  glDrawPixels(4, 3, GL_LUMINANCE, GL_UNSIGNED_BYTE, image.data());
+  EXPECT_EQ(red(0, 0), 16);
 }
 
 // The values Mesa gives (OSMesa probe, read back as RGBA bytes).
