@@ -109,6 +109,7 @@ void draw_pixel_rectangle(Context& c, const UnpackedImage& image, double x, doub
   const CurrentState& current = c.state.current;
   pipeline::VertexInput prototype;
   prototype.texcoords = current.raster_texcoords;
+  prototype.fog_coord = current.raster_distance;  // fogged as a bitmap (spec §3.10)
   QuadBatch batch(c);
   for (int j = j_begin; j < j_end; ++j) {
     const size_t row = static_cast<size_t>(j) * static_cast<size_t>(image.width);
