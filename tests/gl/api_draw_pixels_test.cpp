@@ -221,6 +221,26 @@ TEST_F(DrawPixelsTest, DepthImagesWriteDepthInTheRasterColour) {
   EXPECT_EQ(rgba(1, 0), (std::array<int, 4>{0, 255, 0, 255}));
 }
 
+// The raster position's eye distance is the fog coordinate of the image's
+// fragments (spec §3.10), as for bitmaps; Mesa does not fog them.
+TEST_F(DrawPixelsTest, FragmentsAreFoggedByTheRasterDistance) {
+  const GLfloat fog_color[4] = {0.0f, 1.0f, 0.0f, 1.0f};
+  glEnable(GL_FOG);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogf(GL_FOG_START, 0.0f);
+  glFogf(GL_FOG_END, 4.0f);
+  glFogfv(GL_FOG_COLOR, fog_color);
+  glMatrixMode(GL_PROJECTION);
+  glOrtho(-8, 8, -4, 4, -10, 10);
+  glRasterPos3f(0, 0, -3);  // eye distance 3: fog factor (4 − 3) / 4
+  const GLubyte white[4] = {255, 255, 255, 255};
+  glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
+  const auto p = rgba(8, 4);
+  EXPECT_NEAR(p[0], 64, 1);
+  EXPECT_NEAR(p[1], 255, 1);
+  EXPECT_NEAR(p[2], 64, 1);
+}
+
 TEST_F(DrawPixelsTest, ErrorsAsMesa) {
   const GLubyte data[16] = {};
   glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, data);

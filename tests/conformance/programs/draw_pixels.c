@@ -5,12 +5,14 @@
  * ("types"), the unpack modes ("unpack": row length, skips, alignment,
  * swapped bytes), depth images and colour images against the depth buffer
  * ("depth"), the scissor, colour mask and a display list ("state"), and
- * images cut by the window edges ("clip"). Stencil and colour-index images
- * are left out: Candela has no stencil buffer yet. Left out where Mesa
- * departs from the spec (§3.6.4): with GL_UNPACK_ROW_LENGTH 0, llvmpipe's
- * glDrawPixels ignores GL_UNPACK_ALIGNMENT (rows of 7 luminance bytes at
- * alignment 4 are read 7 bytes apart, not 8; OSMesa probe, Mesa 22.3), so
- * the alignments here come with a row length; Candela's gl tests check
+ * images cut by the window edges ("clip"), and the per-fragment operations
+ * on their fragments: blending, alpha test, stencil test ("fragment"; not
+ * fog: Mesa does not fog pixel rectangles with the raster distance, as it
+ * does not fog bitmaps, so the spec's fog is checked by Candela's gl tests). Stencil and
+ * colour-index images are left out: Candela has no stencil buffer yet. Left out where Mesa departs
+ * from the spec (§3.6.4): with GL_UNPACK_ROW_LENGTH 0, llvmpipe's glDrawPixels ignores
+ * GL_UNPACK_ALIGNMENT (rows of 7 luminance bytes at alignment 4 are read 7 bytes apart, not 8;
+ * OSMesa probe, Mesa 22.3), so the alignments here come with a row length; Candela's gl tests check
  * the spec's padding without one. */
 // conformance-class: exact
 // conformance-case: 64x64
@@ -19,6 +21,7 @@
 // conformance-case: 72x72 depth
 // conformance-case: 80x60 state
 // conformance-case: 50x40 clip
+// conformance-case: 80x64 fragment
 #define GL_GLEXT_PROTOTYPES 1 /* glWindowPos (GL 1.4) */
 #include <string.h>
 
@@ -171,6 +174,43 @@ static void draw_clipped(const Harness* h) {
   }
 }
 
+static void draw_fragment_ops(const Harness* h) {
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  /* Stencil 1 inside a diamond (colour masked off), then images where it is 1. */
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glBegin(GL_QUADS);
+  glVertex2f(20, 2);
+  glVertex2f(38, 20);
+  glVertex2f(20, 38);
+  glVertex2f(2, 20);
+  glEnd();
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glStencilFunc(GL_EQUAL, 1, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glPixelZoom(3, 3);
+  glWindowPos2i(2, 2);
+  glDrawPixels(12, 10, GL_RGB, GL_UNSIGNED_BYTE, image);
+  glPixelZoom(1, 1);
+  glDisable(GL_STENCIL_TEST);
+  /* Blended over a quad, and alpha-tested. */
+  glColor3f(0.8f, 0.8f, 0.8f);
+  glRectf(42, 2, (float)h->width - 2, 30);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glWindowPos2i(46, 6);
+  glDrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, image);
+  glDisable(GL_BLEND);
+  glEnable(GL_ALPHA_TEST);
+  glAlphaFunc(GL_GREATER, 0.7f);
+  glWindowPos2i(62, 6);
+  glDrawPixels(12, 10, GL_RGBA, GL_UNSIGNED_BYTE, image);
+  glDisable(GL_ALPHA_TEST);
+}
+
 int main(int argc, char** argv) {
   Harness h;
   harness_parse(&h, argc, argv);
@@ -189,6 +229,8 @@ int main(int argc, char** argv) {
     draw_state();
   else if (harness_variant(&h, "clip"))
     draw_clipped(&h);
+  else if (harness_variant(&h, "fragment"))
+    draw_fragment_ops(&h);
   else
     draw_formats();
   return harness_finish(&h);
