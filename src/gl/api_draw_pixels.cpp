@@ -15,9 +15,12 @@
 // _mesa_CopyPixels (OSMesa probe: positions 2.3 and 2.5 start at pixels 2
 // and 3).
 //
-// Not done: colour-index and stencil images (accepted without error and
-// drawn as nothing: there is no stencil buffer yet), glPixelTransfer and
-// glPixelMap. A NULL image draws nothing (Mesa records GL_OUT_OF_MEMORY).
+// Stencil images (glDrawPixels GL_STENCIL_INDEX, glCopyPixels GL_STENCIL)
+// write the stencil buffer directly, through the scissor and the stencil
+// write mask only. Not done: colour-index images (accepted without error
+// and drawn as nothing), glPixelTransfer and glPixelMap (index shift and
+// offset included). A NULL image draws nothing (Mesa records
+// GL_OUT_OF_MEMORY).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -95,6 +98,46 @@ class QuadBatch {
   std::vector<pipeline::VertexInput> vertices_;
 };
 
+// The pixels [begin, end) whose centres lie between edges n and n + 1.
+void covered_pixels(const ZoomAxis& axis, int n, int& begin, int& end) {
+  const float a = axis.edge(n), b = axis.edge(n + 1);
+  begin = static_cast<int>(std::ceil(std::min(a, b) - 0.5f));
+  end = static_cast<int>(std::ceil(std::max(a, b) - 0.5f));
+}
+
+// Stencil indices go straight to the stencil buffer: of the per-fragment
+// operations only the scissor test and the stencil write mask apply (spec
+// §4.3.1, "Stencil indices … are written to the stencil buffer"; Mesa's
+// draw_stencil_pixels likewise), the index masked to the buffer's 8 bits.
+void draw_stencil_rectangle(Context& c, const UnpackedImage& image, const ZoomAxis& horizontal,
+                            const ZoomAxis& vertical) {
+  c.pipeline.finish();
+  pipeline::StencilTarget& stencil = c.framebuffer.stencil;
+  raster::PixelRect rect = c.framebuffer.bounds();
+  if (c.state.scissor.test) rect = raster::intersect(rect, make_draw_state(c).scissor);
+  const uint32_t mask = c.state.stencil.write_mask & 0xFFu;
+  int i_begin, i_end, j_begin, j_end;
+  horizontal.visible(image.width, i_begin, i_end);
+  vertical.visible(image.height, j_begin, j_end);
+  for (int j = j_begin; j < j_end; ++j) {
+    int y0, y1;
+    covered_pixels(vertical, j, y0, y1);
+    for (int i = i_begin; i < i_end; ++i) {
+      int x0, x1;
+      covered_pixels(horizontal, i, x0, x1);
+      const uint32_t index =
+          image.indices[static_cast<size_t>(j) * static_cast<size_t>(image.width) +
+                        static_cast<size_t>(i)];
+      for (int py = std::max(y0, rect.y_begin); py < std::min(y1, rect.y_end); ++py)
+        for (int px = std::max(x0, rect.x_begin); px < std::min(x1, rect.x_end); ++px) {
+          uint8_t& s = stencil.values[static_cast<size_t>(py) * static_cast<size_t>(stencil.width) +
+                                      static_cast<size_t>(px)];
+          s = static_cast<uint8_t>((s & ~mask) | (index & mask));
+        }
+    }
+  }
+}
+
 // The fragments of `image` whose pixel (0, 0) has its corner at (x, y).
 void draw_pixel_rectangle(Context& c, const UnpackedImage& image, double x, double y) {
   const PixelState& pixel = c.state.pixel;
@@ -103,6 +146,7 @@ void draw_pixel_rectangle(Context& c, const UnpackedImage& image, double x, doub
     return;
   const ZoomAxis horizontal{x, pixel.zoom_x, c.framebuffer.width()};
   const ZoomAxis vertical{y, pixel.zoom_y, c.framebuffer.height()};
+  if (image.stencil) return draw_stencil_rectangle(c, image, horizontal, vertical);
   int i_begin, i_end, j_begin, j_end;
   horizontal.visible(image.width, i_begin, i_end);
   vertical.visible(image.height, j_begin, j_end);
@@ -144,6 +188,8 @@ void draw_pixels(Context& c, const DrawCommand& command) {
   if (command.error) return record_error(c, command.error);
   if (command.request.format == GL_DEPTH_COMPONENT && c.framebuffer.depth.bits == 0)
     return record_error(c, GL_INVALID_OPERATION);
+  if (command.request.format == GL_STENCIL_INDEX && c.framebuffer.stencil.bits == 0)
+    return record_error(c, GL_INVALID_OPERATION);
   if (command.too_large) return record_error(c, GL_OUT_OF_MEMORY);
   const CurrentState& current = c.state.current;
   if (!current.raster_position_valid || command.image.width == 0) return;
@@ -178,10 +224,12 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
     return record_error(c, GL_INVALID_ENUM);
   if (type == GL_DEPTH && c.framebuffer.depth.bits == 0)
     return record_error(c, GL_INVALID_OPERATION);
+  if (type == GL_STENCIL && c.framebuffer.stencil.bits == 0)
+    return record_error(c, GL_INVALID_OPERATION);
   if (type == GL_COLOR && c.state.pixel.read_buffer == GL_NONE)
     return record_error(c, GL_INVALID_OPERATION);
   const CurrentState& current = c.state.current;
-  if (type == GL_STENCIL || !current.raster_position_valid) return;
+  if (!current.raster_position_valid) return;
   const raster::PixelRect bounds = c.framebuffer.bounds();
   const auto x0 = static_cast<int>(std::clamp<int64_t>(x, 0, bounds.x_end));
   const auto y0 = static_cast<int>(std::clamp<int64_t>(y, 0, bounds.y_end));
@@ -193,9 +241,17 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   image.width = x1 - x0;
   image.height = y1 - y0;
   image.depth = type == GL_DEPTH;
+  image.stencil = type == GL_STENCIL;
   auto clamp = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };
+  const pipeline::StencilTarget& stencil = c.framebuffer.stencil;
   for (int sy = y0; sy < y1; ++sy)
     for (int sx = x0; sx < x1; ++sx) {
+      if (image.stencil) {
+        image.indices.push_back(
+            stencil.values[static_cast<size_t>(sy) * static_cast<size_t>(stencil.width) +
+                           static_cast<size_t>(sx)]);
+        continue;
+      }
       if (image.depth) {
         image.depths.push_back(pipeline::read_depth(c.framebuffer.depth, sx, sy));
         continue;

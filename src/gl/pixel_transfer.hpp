@@ -79,12 +79,16 @@ GLenum validate_unpack(const UnpackRequest& request);
 struct UnpackedImage {
   int width = 0, height = 0;
   bool depth = false;
+  bool stencil = false;  // GL_STENCIL_INDEX: `indices`, as unsigned integers
   std::vector<Vec4> colors;
   std::vector<float> depths;
+  std::vector<uint32_t> indices;
 };
 
 // Unpacks a request that passed validate_unpack with the unpack modes;
-// nothing for formats without colour or depth (colour index, stencil).
+// nothing for colour-index images. Stencil indices are the integers as
+// stored (signed types in two's complement, floats truncated toward zero,
+// GL_BITMAP bits 0 or 1), for the caller to mask to the buffer's bits.
 UnpackedImage unpack_pixels(const UnpackRequest& request, const PixelStoreModes& modes,
                             const void* pixels);
 

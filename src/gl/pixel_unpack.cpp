@@ -118,6 +118,50 @@ Vec4 to_rgba(GLenum format, const std::array<float, 4>& c) {
   return {clamp_unit(v.x), clamp_unit(v.y), clamp_unit(v.z), clamp_unit(v.w)};
 }
 
+// A stencil index of a scalar type: the integer as stored; a float
+// truncated toward zero (clamped, NaN 0).
+uint32_t element_to_index(uint32_t bits, GLenum type) {
+  switch (type) {
+    case GL_BYTE:
+      return static_cast<uint32_t>(static_cast<int32_t>(static_cast<int8_t>(bits)));
+    case GL_SHORT:
+      return static_cast<uint32_t>(static_cast<int32_t>(static_cast<int16_t>(bits)));
+    case GL_FLOAT: {
+      float f;
+      std::memcpy(&f, &bits, 4);
+      if (!(std::fabs(f) < 2147483648.0f)) return 0;
+      return static_cast<uint32_t>(static_cast<int32_t>(f));
+    }
+    default:
+      return bits;
+  }
+}
+
+void unpack_indices(const UnpackRequest& r, const PixelStoreModes& modes, const void* pixels,
+                    UnpackedImage& image) {
+  image.stencil = true;
+  image.indices.resize(static_cast<size_t>(r.width) * static_cast<size_t>(r.height));
+  const auto* bytes = static_cast<const unsigned char*>(pixels);
+  const PixelLayout layout = pixel_layout(r.format, r.type, r.width, modes);
+  for (int j = 0; j < r.height; ++j)
+    for (int i = 0; i < r.width; ++i) {
+      uint32_t index = 0;
+      if (r.type == GL_BITMAP) {
+        const BitAddress a = bitmap_address(modes, r.width, j, i);
+        index = (bytes[a.byte] >> a.bit) & 1u;
+      } else {
+        const int size = static_cast<int>(layout.bytes_per_element);
+        const unsigned char* p = bytes + layout.first_pixel +
+                                 static_cast<size_t>(j) * layout.row_stride +
+                                 static_cast<size_t>(i) * layout.bytes_per_element;
+        index = element_to_index(load_element(p, size, modes.swap_bytes), r.type);
+      }
+      image
+          .indices[static_cast<size_t>(j) * static_cast<size_t>(r.width) + static_cast<size_t>(i)] =
+          index;
+    }
+}
+
 }  // namespace
 
 GLenum validate_unpack(const UnpackRequest& r) {
@@ -140,9 +184,13 @@ UnpackedImage unpack_pixels(const UnpackRequest& r, const PixelStoreModes& modes
                             const void* pixels) {
   UnpackedImage image;
   if (!pixels || r.width <= 0 || r.height <= 0) return image;
-  if (r.format == GL_COLOR_INDEX || r.format == GL_STENCIL_INDEX) return image;
+  if (r.format == GL_COLOR_INDEX) return image;
   image.width = r.width;
   image.height = r.height;
+  if (r.format == GL_STENCIL_INDEX) {
+    unpack_indices(r, modes, pixels, image);
+    return image;
+  }
   image.depth = r.format == GL_DEPTH_COMPONENT;
   const size_t count = static_cast<size_t>(r.width) * static_cast<size_t>(r.height);
   if (image.depth)

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <vector>
@@ -264,8 +265,10 @@ TEST_F(DrawPixelsTest, ErrorsAsMesa) {
   EXPECT_EQ(error(), GLenum{GL_INVALID_VALUE});
   glCopyPixels(0, 0, 1, 1, GL_RGBA);
   EXPECT_EQ(error(), GLenum{GL_INVALID_ENUM});
-  glCopyPixels(0, 0, 1, 1, GL_STENCIL);  // accepted (Mesa); no stencil buffer yet
-  EXPECT_EQ(error(), GLenum{GL_NO_ERROR});
+  glCopyPixels(0, 0, 1, 1, GL_STENCIL);  // this context has no stencil buffer
+  EXPECT_EQ(error(), GLenum{GL_INVALID_OPERATION});
+  glDrawPixels(1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, data);
+  EXPECT_EQ(error(), GLenum{GL_INVALID_OPERATION});
   create(OSMESA_RGBA, 0, GL_UNSIGNED_BYTE, 4);
   glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, data);
   EXPECT_EQ(error(), GLenum{GL_INVALID_OPERATION});
@@ -359,6 +362,43 @@ TEST_F(DrawPixelsTest, CopyPixelsCopiesDepth) {
   glReadPixels(5, 4, 1, 2, GL_DEPTH_COMPONENT, GL_FLOAT, read);
   EXPECT_NEAR(read[0], 0.75f, 1e-6f);
   EXPECT_NEAR(read[1], 0.75f, 1e-6f);
+}
+
+// Stencil indices reach the stencil buffer through the scissor and the
+// write mask (not the stencil or depth test); read back with the stencil
+// test drawing a full-screen rectangle where the stencil equals 5.
+TEST_F(DrawPixelsTest, StencilIndicesWriteTheStencilBuffer) {
+  destroy();
+  handle = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  buffer_bytes = 4 * kWidth * kHeight;
+  buffer = static_cast<unsigned char*>(std::calloc(buffer_bytes, 1));
+  ASSERT_TRUE(OSMesaMakeCurrent(handle, buffer, GL_UNSIGNED_BYTE, kWidth, kHeight));
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glClearStencil(0);
+  glClear(GL_STENCIL_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_NEVER, 0, 0xFF);  // does not apply to stencil images
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, 6, kHeight);
+  const GLshort indices[4] = {5, 5 + 256, -251, 6};  // 5, 5 and 5 in 8 bits, then 6
+  glWindowPos2i(3, 1);
+  glPixelZoom(1, 2);
+  glDrawPixels(4, 1, GL_STENCIL_INDEX, GL_SHORT, indices);
+  glPixelZoom(1, 1);
+  glDisable(GL_SCISSOR_TEST);
+  glWindowPos2i(0, 0);
+  glStencilMask(0x0F);
+  glCopyPixels(3, 1, 1, 1, GL_STENCIL);  // 5 into the low bits of pixel (0, 0)
+  glStencilFunc(GL_EQUAL, 5, 0xFF);
+  glColor3f(1, 0, 0);
+  glRectf(-1, -1, 1, 1);  // the whole buffer (identity matrices)
+  EXPECT_EQ(red(0, 0), 255);
+  EXPECT_EQ(red(3, 1), 255);
+  EXPECT_EQ(red(5, 2), 255);
+  EXPECT_EQ(red(6, 1), 0);  // cut by the scissor box
+  EXPECT_EQ(red(3, 3), 0);
+  EXPECT_EQ(count_nonzero_red(), 1 + 3 * 2);
+  EXPECT_EQ(error(), GLenum{GL_NO_ERROR});
 }
 
 TEST_F(DrawPixelsTest, PixelZoomIsPartOfThePixelModeAttributes) {

@@ -6,7 +6,10 @@
  * swapped bytes), depth images and colour images against the depth buffer
  * ("depth"), the scissor, colour mask and a display list ("state"), and
  * images cut by the window edges ("clip"), and the per-fragment operations
- * on their fragments: blending, alpha test, stencil test ("fragment"; not
+ * on their fragments: blending, alpha test, stencil test; stencil images
+ * (GL_STENCIL_INDEX of bytes and floats, zoomed, through the scissor and
+ * the stencil write mask, and glCopyPixels(GL_STENCIL)) shown by stencil
+ * tests ("stencil"); ("fragment"; not
  * fog: Mesa does not fog pixel rectangles with the raster distance, as it
  * does not fog bitmaps, so the spec's fog is checked by Candela's gl tests). Stencil and
  * colour-index images are left out: Candela has no stencil buffer yet. Left out where Mesa departs
@@ -22,6 +25,7 @@
 // conformance-case: 80x60 state
 // conformance-case: 50x40 clip
 // conformance-case: 80x64 fragment
+// conformance-case: 64x64 stencil
 #define GL_GLEXT_PROTOTYPES 1 /* glWindowPos (GL 1.4) */
 #include <string.h>
 
@@ -211,6 +215,41 @@ static void draw_fragment_ops(const Harness* h) {
   glDisable(GL_ALPHA_TEST);
 }
 
+static void draw_stencil(const Harness* h) {
+  GLubyte indices[12 * 10];
+  GLfloat float_indices[6 * 5];
+  for (int i = 0; i < 12 * 10; ++i) indices[i] = (GLubyte)((i * 7 + i / 12) % 4);
+  for (int i = 0; i < 6 * 5; ++i) float_indices[i] = (float)(i % 3) + 0.75f;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glClearStencil(0);
+  glClear(GL_STENCIL_BUFFER_BIT);
+  glPixelZoom(2, 2);
+  glWindowPos2i(2, 2);
+  glDrawPixels(12, 10, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, indices);
+  glPixelZoom(-3, 2);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(30, 0, h->width - 36, h->height);
+  glWindowPos2i(h->width - 2, 4);
+  glDrawPixels(6, 5, GL_STENCIL_INDEX, GL_FLOAT, float_indices);
+  glDisable(GL_SCISSOR_TEST);
+  glPixelZoom(1, 1);
+  glStencilMask(0x02);
+  glWindowPos2i(4, h->height - 18);
+  glCopyPixels(2, 2, 24, 16, GL_STENCIL);
+  glStencilMask(0xFF);
+  /* Each stencil value in its own colour. */
+  glEnable(GL_STENCIL_TEST);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  static const float colors[4][3] = {
+      {0.2f, 0.2f, 0.3f}, {0.9f, 0.3f, 0.2f}, {0.2f, 0.9f, 0.3f}, {0.3f, 0.4f, 0.9f}};
+  for (int v = 0; v < 4; ++v) {
+    glStencilFunc(GL_EQUAL, v, 0xFF);
+    glColor3fv(colors[v]);
+    glRectf(0, 0, (float)h->width, (float)h->height);
+  }
+  glDisable(GL_STENCIL_TEST);
+}
+
 int main(int argc, char** argv) {
   Harness h;
   harness_parse(&h, argc, argv);
@@ -231,6 +270,8 @@ int main(int argc, char** argv) {
     draw_clipped(&h);
   else if (harness_variant(&h, "fragment"))
     draw_fragment_ops(&h);
+  else if (harness_variant(&h, "stencil"))
+    draw_stencil(&h);
   else
     draw_formats();
   return harness_finish(&h);

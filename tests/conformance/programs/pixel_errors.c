@@ -5,10 +5,11 @@
  * of the wrong format, depth images without a depth buffer, glCopyPixels'
  * bad types, every one between glBegin and glEnd, inside display lists,
  * and the values of GL_ZOOM_X/Y and GL_ACCUM_*_BITS (NaN and infinite
- * zooms are stored as given). Left out: NULL images (Mesa records
- * GL_OUT_OF_MEMORY, Candela draws nothing), stencil and colour-index
- * images (accepted by both, drawn only by Mesa: Candela has no stencil
- * buffer yet). Prints one line per check; the outputs must be identical. */
+ * zooms are stored as given), stencil images with and without a stencil
+ * buffer. Left out: NULL images (Mesa records GL_OUT_OF_MEMORY, Candela
+ * draws nothing), colour-index images (accepted by both, drawn only by
+ * Mesa), stencil images of GL_BITMAP type (llvmpipe loops printing
+ * "Unsupported format/type"). Prints one line per check; the outputs must be identical. */
 // conformance-class: text
 // conformance-case: 16x16
 #define GL_GLEXT_PROTOTYPES 1 /* glWindowPos (GL 1.4) */
@@ -88,6 +89,9 @@ static void check_pixels(void) {
   CHECK(glCopyPixels(0, 0, 2, 2, GL_RGBA));
   CHECK(glCopyPixels(0, 0, 2, 2, GL_DEPTH_COMPONENT));
   CHECK(glCopyPixels(-100, -100, 1000, 1000, GL_COLOR));
+  CHECK(glDrawPixels(2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, data));
+  CHECK(glDrawPixels(2, 2, GL_STENCIL_INDEX, GL_FLOAT, data));
+  CHECK(glCopyPixels(0, 0, 2, 2, GL_STENCIL));
   CHECK(glPixelZoom(NAN, INFINITY));
   report_state("after NaN zoom");
   CHECK(glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, data));
@@ -121,7 +125,7 @@ int main(int argc, char** argv) {
   report_state("initial, no accumulation buffer");
   check_accum();
   check_pixels();
-  /* The same buffer on a context with an accumulation buffer and no depth. */
+  /* The same buffer on a context with an accumulation buffer, no depth or stencil. */
   OSMesaDestroyContext(h.context);
   h.context = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 16, NULL);
   if (!h.context || !OSMesaMakeCurrent(h.context, h.buffer, GL_UNSIGNED_BYTE, h.width, h.height))
