@@ -32,7 +32,7 @@ static inline void accum_jitter(int k, int n, float* dx, float* dy) {
  * pixel_dy) pixels and the eye by (eye_dx, eye_dy) with the focal plane at
  * distance `focus` kept fixed. */
 static inline void accum_frustum(const Harness* h, float pixel_dx, float pixel_dy, float eye_dx,
-                          float eye_dy, float focus) {
+                                 float eye_dy, float focus) {
   const float near_z = 1.0f, far_z = 20.0f;
   const float top = 0.57735f * near_z, right = top * (float)h->width / (float)h->height;
   const float sx = pixel_dx * 2.0f * right / (float)h->width + eye_dx * near_z / focus;
