@@ -106,6 +106,12 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glWindowPos3d),
     CANDELA_ENTRY(glWindowPos3dv),
     CANDELA_ENTRY(glBitmap),
+    // api_accum.cpp
+    CANDELA_ENTRY(glAccum),
+    // api_draw_pixels.cpp
+    CANDELA_ENTRY(glDrawPixels),
+    CANDELA_ENTRY(glCopyPixels),
+    CANDELA_ENTRY(glPixelZoom),
     // api_fragment_ops.cpp
     CANDELA_ENTRY(glAlphaFunc),
     CANDELA_ENTRY(glStencilFunc),
