@@ -58,8 +58,7 @@ void clear(Context& c, GLbitfield mask) {
   request.color = (mask & GL_COLOR_BUFFER_BIT) && c.state.color_buffer.draw_buffer != GL_NONE;
   request.depth = (mask & GL_DEPTH_BUFFER_BIT) && c.framebuffer.depth.bits > 0;
   request.stencil = (mask & GL_STENCIL_BUFFER_BIT) && c.framebuffer.stencil.bits > 0;
-  // The accumulation buffer joins with its part of the issue; clearing it
-  // is accepted and does nothing yet.
+  // (The accumulation buffer, context-owned, is cleared above: gl/api_accum.hpp.)
   if (!request.color && !request.depth && !request.stencil) return;
   // Mesa keeps the clear colour as given and clamps it for fixed-point
   // buffers only: a float buffer is cleared to (2, −1, …) if asked.
