@@ -2,8 +2,9 @@
 // Errors as Mesa gives them: a bad name or mode GL_INVALID_ENUM, a negative
 // density GL_INVALID_VALUE; the colour is clamped to [0, 1] when set. The
 // fog itself is pipeline/fragment_ops.hpp fog_span.
-#include <algorithm>
+#include <array>
 
+#include "gl/component_conversion.hpp"
 #include "gl/dispatch.hpp"
 
 namespace candela::gl {
@@ -63,11 +64,9 @@ void fog_scalar(Context& c, GLenum pname, float value) {
   fog(c, pname, values);
 }
 
-void submit_fog_vector(GLenum pname, const float (&values)[4]) {
-  struct Values {
-    float v[4];
-  } copy{{values[0], values[1], values[2], values[3]}};
-  submit([=](Context& c) { fog(c, pname, copy.v); });
+// The values are read at the call, so a display list holds copies.
+void submit_fog_vector(GLenum pname, std::array<float, 4> values) {
+  submit([=](Context& c) { fog(c, pname, values.data()); });
 }
 
 // How many values glFog*v reads for `pname` (1, or 4 for the colour).
@@ -90,15 +89,15 @@ void glFogi(GLenum pname, GLint param) {
 }
 void glFogfv(GLenum pname, const GLfloat* params) {
   if (!params) return;
-  float values[4] = {params[0], 0, 0, 0};
-  for (int i = 1; i < fog_value_count(pname); ++i) values[i] = params[i];
+  std::array<float, 4> values{params[0], 0, 0, 0};
+  for (int i = 1; i < fog_value_count(pname); ++i) values[static_cast<size_t>(i)] = params[i];
   submit_fog_vector(pname, values);
 }
 void glFogiv(GLenum pname, const GLint* params) {
   if (!params) return;
-  float values[4] = {static_cast<float>(params[0]), 0, 0, 0};
+  std::array<float, 4> values{static_cast<float>(params[0]), 0, 0, 0};
   if (pname == GL_FOG_COLOR)  // integer colours are normalised (table 2.9)
-    for (int i = 0; i < 4; ++i) values[i] = static_cast<float>(params[i] / 2147483647.0);
+    for (size_t i = 0; i < 4; ++i) values[i] = normalized_to_float(params[i]);
   submit_fog_vector(pname, values);
 }
 
