@@ -29,9 +29,9 @@
 
 namespace {
 
-const std::vector<std::string> kWorkloads = {"small_triangles", "large_triangles",
-                                             "mesh_elements",   "lines",
-                                             "display_list",    "pixel_rectangles"};
+const std::vector<std::string> kWorkloads = {
+    "small_triangles", "large_triangles",  "mesh_elements",    "lines",
+    "display_list",    "pixel_rectangles", "blended_triangles"};
 
 struct Options {
   int runs = 7;
