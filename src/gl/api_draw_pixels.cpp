@@ -1,11 +1,13 @@
 // glDrawPixels, glCopyPixels and glPixelZoom (spec 1.5 §3.6.4–3.6.5,
 // §4.3.3): pixel rectangles drawn at the current raster position.
 //
-// The fragments go through the one rasterizer, as glBitmap's
-// (api_bitmap.cpp): image pixel (i, j) covers the window rectangle with
-// corners (x + zx·i, y + zy·j) and (x + zx·(i+1), y + zy·(j+1)), and each
-// run of equal pixels in a row becomes one window-space quad drawn with
-// make_window_space_draw_state, flat coloured. So every per-fragment
+// The fragments go through the one rasterizer: image pixel (i, j) covers
+// the window rectangle with corners (x + zx·i, y + zy·j) and
+// (x + zx·(i+1), y + zy·(j+1)). A colour image is one set-up rectangle
+// whose fragments fetch their image pixel (pipeline::PixelImage, with the
+// window-to-image maps computed here); a depth image becomes one
+// window-space quad per run of equal depths, flat coloured with the raster
+// colour; both are drawn with make_window_space_draw_state. So every per-fragment
 // operation (scissor, depth, masks, and those still landing) applies, and a
 // fragment's centre belongs to exactly one image pixel (adjacent quads share
 // their edges). Colour images give fragments the pixel's colour and the
@@ -138,8 +140,53 @@ void draw_stencil_rectangle(Context& c, const UnpackedImage& image, const ZoomAx
   }
 }
 
+// Which image column (or row) covers each window column (row) of the
+// framebuffer that any does: the same pixels covered_pixels gives each
+// quad of the per-run path. Returns the first window index; `map` holds
+// the columns from there (−1 where none covers).
+int window_to_image(const ZoomAxis& axis, int count, std::vector<int32_t>& map) {
+  int begin, end;
+  axis.visible(count, begin, end);
+  std::vector<int32_t> all(static_cast<size_t>(axis.limit), -1);
+  int first = axis.limit, last = 0;
+  for (int n = begin; n < end; ++n) {
+    int p0, p1;
+    covered_pixels(axis, n, p0, p1);
+    for (int p = std::max(p0, 0); p < std::min(p1, axis.limit); ++p) {
+      all[static_cast<size_t>(p)] = n;
+      first = std::min(first, p);
+      last = std::max(last, p + 1);
+    }
+  }
+  map.clear();
+  if (first >= last) return 0;
+  map.assign(all.begin() + first, all.begin() + last);
+  return first;
+}
+
+// A colour image in one piece (pipeline/pixel_image.hpp): two set-up
+// triangles for the whole rectangle instead of two per run of pixels.
+void draw_color_image(Context& c, const UnpackedImage& image,
+                      const std::shared_ptr<const void>& owner, const ZoomAxis& horizontal,
+                      const ZoomAxis& vertical) {
+  auto pixels = std::make_shared<pipeline::PixelImage>();
+  pixels->x0 = window_to_image(horizontal, image.width, pixels->columns);
+  pixels->y0 = window_to_image(vertical, image.height, pixels->rows);
+  if (pixels->columns.empty() || pixels->rows.empty()) return;
+  pixels->width = image.width;
+  pixels->height = image.height;
+  pixels->colors = image.colors.data();
+  pixels->owner = owner;
+  const CurrentState& current = c.state.current;
+  pixels->depth = current.raster_position.z;
+  pixels->fog = current.raster_distance;  // fogged as a bitmap (spec §3.10)
+  c.pipeline.draw_image(make_window_space_draw_state(c), std::move(pixels), c.framebuffer);
+}
+
 // The fragments of `image` whose pixel (0, 0) has its corner at (x, y).
-void draw_pixel_rectangle(Context& c, const UnpackedImage& image, double x, double y) {
+// `owner` keeps `image` alive until the pipeline has drawn it.
+void draw_pixel_rectangle(Context& c, const UnpackedImage& image,
+                          const std::shared_ptr<const void>& owner, double x, double y) {
   const PixelState& pixel = c.state.pixel;
   if (!std::isfinite(pixel.zoom_x) || !std::isfinite(pixel.zoom_y) || pixel.zoom_x == 0 ||
       pixel.zoom_y == 0 || !std::isfinite(x) || !std::isfinite(y))
@@ -147,6 +194,8 @@ void draw_pixel_rectangle(Context& c, const UnpackedImage& image, double x, doub
   const ZoomAxis horizontal{x, pixel.zoom_x, c.framebuffer.width()};
   const ZoomAxis vertical{y, pixel.zoom_y, c.framebuffer.height()};
   if (image.stencil) return draw_stencil_rectangle(c, image, horizontal, vertical);
+  if (!image.depth) return draw_color_image(c, image, owner, horizontal, vertical);
+  // Depth images: a quad per run of equal depths.
   int i_begin, i_end, j_begin, j_end;
   horizontal.visible(image.width, i_begin, i_end);
   vertical.visible(image.height, j_begin, j_end);
@@ -183,7 +232,8 @@ struct DrawCommand {
   UnpackedImage image;
 };
 
-void draw_pixels(Context& c, const DrawCommand& command) {
+void draw_pixels(Context& c, const std::shared_ptr<const DrawCommand>& owner) {
+  const DrawCommand& command = *owner;
   if (reject_inside_begin_end(c)) return;
   if (command.error) return record_error(c, command.error);
   if (command.request.format == GL_DEPTH_COMPONENT && c.framebuffer.depth.bits == 0)
@@ -193,7 +243,7 @@ void draw_pixels(Context& c, const DrawCommand& command) {
   if (command.too_large) return record_error(c, GL_OUT_OF_MEMORY);
   const CurrentState& current = c.state.current;
   if (!current.raster_position_valid || command.image.width == 0) return;
-  draw_pixel_rectangle(c, command.image, round_position(current.raster_position.x),
+  draw_pixel_rectangle(c, command.image, owner, round_position(current.raster_position.x),
                        round_position(current.raster_position.y));
 }
 
@@ -237,7 +287,8 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   const auto y1 = static_cast<int>(std::clamp<int64_t>(int64_t{y} + height, 0, bounds.y_end));
   if (x0 >= x1 || y0 >= y1) return;
   c.pipeline.finish();
-  UnpackedImage image;
+  auto owned = std::make_shared<UnpackedImage>();
+  UnpackedImage& image = *owned;
   image.width = x1 - x0;
   image.height = y1 - y0;
   image.depth = type == GL_DEPTH;
@@ -260,7 +311,7 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
       image.colors.push_back({clamp(v.x), clamp(v.y), clamp(v.z), clamp(v.w)});
     }
   const PixelState& pixel = c.state.pixel;
-  draw_pixel_rectangle(c, image,
+  draw_pixel_rectangle(c, image, owned,
                        round_position(current.raster_position.x) + double{pixel.zoom_x} * (x0 - x),
                        round_position(current.raster_position.y) + double{pixel.zoom_y} * (y0 - y));
 }
@@ -283,7 +334,7 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, con
   if (!context) return;
   std::shared_ptr<const DrawCommand> command =
       make_draw_command({width, height, format, type}, context->client.pixel_store.unpack, pixels);
-  submit([=](Context& c) { draw_pixels(c, *command); });
+  submit([=](Context& c) { draw_pixels(c, command); });
 }
 
 void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {

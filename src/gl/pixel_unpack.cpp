@@ -201,6 +201,19 @@ UnpackedImage unpack_pixels(const UnpackRequest& r, const PixelStoreModes& modes
   const size_t pixel_bytes =
       layout.bytes_per_element * static_cast<size_t>(layout.elements_per_pixel);
   const auto* base = static_cast<const unsigned char*>(pixels) + layout.first_pixel;
+  // The common image, RGBA bytes: the same values (byte / 255) by a table,
+  // without the per-pixel dispatch on format and type.
+  if (r.format == GL_RGBA && r.type == GL_UNSIGNED_BYTE) {
+    std::array<float, 256> unit{};
+    for (size_t v = 0; v < unit.size(); ++v) unit[v] = element_to_float(uint32_t(v), r.type);
+    for (int j = 0; j < r.height; ++j) {
+      const unsigned char* p = base + static_cast<size_t>(j) * layout.row_stride;
+      Vec4* out = image.colors.data() + static_cast<size_t>(j) * static_cast<size_t>(r.width);
+      for (int i = 0; i < r.width; ++i, p += 4)
+        out[i] = {unit[p[0]], unit[p[1]], unit[p[2]], unit[p[3]]};
+    }
+    return image;
+  }
   for (int j = 0; j < r.height; ++j) {
     const unsigned char* row = base + static_cast<size_t>(j) * layout.row_stride;
     for (int i = 0; i < r.width; ++i) {

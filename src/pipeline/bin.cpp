@@ -24,6 +24,11 @@ uint32_t Scene::add_phong_triangle(const PhongTriangle& triangle) {
   return static_cast<uint32_t>(phong_triangles_.size() - 1);
 }
 
+uint32_t Scene::add_image(std::shared_ptr<const PixelImage> image) {
+  images_.push_back(std::move(image));
+  return static_cast<uint32_t>(images_.size() - 1);
+}
+
 void Scene::add_triangle(const SetupTriangle& triangle) {
   const auto index = static_cast<uint32_t>(triangles_.size());
   triangles_.push_back(triangle);
@@ -50,6 +55,7 @@ void Scene::clear() {
   states_.clear();
   phong_triangles_.clear();
   phong_lightings_.clear();
+  images_.clear();
 }
 
 }  // namespace candela::pipeline

@@ -12,10 +12,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "pipeline/fragment.hpp"
 #include "pipeline/fragment_phong.hpp"
+#include "pipeline/pixel_image.hpp"
 #include "pipeline/setup.hpp"
 #include "raster/triangle_traverse.hpp"
 
@@ -31,6 +33,8 @@ class Scene {
   // kept beside the triangles so that the others stay small.
   uint32_t add_phong_lighting(const PhongLighting& lighting);
   uint32_t add_phong_triangle(const PhongTriangle& triangle);
+  // A pixel rectangle's image, kept alive until the scene is rasterized.
+  uint32_t add_image(std::shared_ptr<const PixelImage> image);
   void clear();
 
   bool empty() const { return triangles_.empty(); }
@@ -45,6 +49,7 @@ class Scene {
   const FragmentState& state(uint32_t index) const { return states_[index]; }
   const PhongTriangle& phong_triangle(uint32_t index) const { return phong_triangles_[index]; }
   const PhongLighting& phong_lighting(uint32_t index) const { return phong_lightings_[index]; }
+  const PixelImage& image(uint32_t index) const { return *images_[index]; }
 
  private:
   int tiles_x_ = 0, tiles_y_ = 0;
@@ -54,6 +59,7 @@ class Scene {
   std::vector<FragmentState> states_;
   std::vector<PhongTriangle> phong_triangles_;
   std::vector<PhongLighting> phong_lightings_;
+  std::vector<std::shared_ptr<const PixelImage>> images_;
 };
 
 }  // namespace candela::pipeline

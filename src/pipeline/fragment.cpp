@@ -121,7 +121,8 @@ uint64_t stipple_mask(const std::array<uint32_t, 32>& rows, int x0, int y, int c
   return count >= 64 ? pattern : pattern & ((uint64_t{1} << count) - 1);
 }
 
-FragmentState make_fragment_state(const DrawState& state, const Framebuffer& framebuffer) {
+FragmentState make_fragment_state(const DrawState& state, const Framebuffer& framebuffer,
+                                  bool general) {
   FragmentState f;
   f.clip = framebuffer.bounds();
   if (state.scissor_enabled) f.clip = raster::intersect(f.clip, state.scissor);
@@ -149,8 +150,8 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
                       framebuffer.stencil.height == framebuffer.height();
   f.blend = state.blend;
   f.logic_op = state.logic_op;
-  f.general = f.fog.enabled || f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled ||
-              f.logic_op.enabled;
+  f.general = general || f.fog.enabled || f.alpha_test.enabled || f.stencil.enabled ||
+              f.blend.enabled || f.logic_op.enabled;
   const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
   const bool smooth = state.shade_model != ShadeModel::kFlat;
   // GL_PHONG_WIN without lighting shades like GL_SMOOTH (docs/extensions.md).

@@ -73,7 +73,10 @@ struct FragmentState {
   PhongSpanFunction phong_span = nullptr;  // lit draws under GL_PHONG_WIN only
 };
 
-FragmentState make_fragment_state(const DrawState& state, const Framebuffer& framebuffer);
+// `general`: take the general route (fragment_ops.hpp) whatever the state,
+// as pixel rectangles do.
+FragmentState make_fragment_state(const DrawState& state, const Framebuffer& framebuffer,
+                                  bool general = false);
 
 // The polygon stipple bits of pixels x0 … x0 + count − 1 of row y (bit i for
 // pixel x0 + i): pattern bit (x mod 32, y mod 32), MSB first in each row.

@@ -215,7 +215,7 @@ void fog_span(const SetupTriangle& triangle, const Fog& fog, int y, int x0, uint
   const float range = fog.end - fog.start;
   const float scale = -1.0f / range;
   const float bias = fog.end / range;
-  constexpr float kLog2E = 1.44269504f;                          // exp(x) = 2^(x·log2 e)
+  constexpr float kLog2E = 1.44269504f;  // exp(x) = 2^(x·log2 e)
   const float exp_scale = fog.density * kLog2E;
   const float exp2_scale = fog.density * 1.20112241f;  // sqrt(log2 e)
   for_each_fragment(mask, [&](int i) {
@@ -311,6 +311,36 @@ void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, int cou
       *channels[c] = static_cast<float>(apply_logic_op(op, s, dst) & top) / static_cast<float>(top);
     }
   });
+}
+
+void image_span(const SetupTriangle& triangle, const PixelImage& image, const FragmentState& state,
+                Framebuffer& framebuffer, int y, int x0, int x1) {
+  const int row_index = y - image.y0;
+  if (row_index < 0 || row_index >= static_cast<int>(image.rows.size())) return;
+  const int32_t row = image.rows[static_cast<size_t>(row_index)];
+  if (row < 0) return;
+  const int count = x1 - x0;
+  SpanColors colors;
+  uint64_t mask = 0;
+  const Vec4* pixels = image.colors + static_cast<size_t>(row) * static_cast<size_t>(image.width);
+  for (int i = 0; i < count; ++i) {
+    const int k = x0 + i - image.x0;
+    const int32_t column = k >= 0 && k < static_cast<int>(image.columns.size())
+                               ? image.columns[static_cast<size_t>(k)]
+                               : -1;
+    const auto p = static_cast<size_t>(i);
+    if (column < 0) {
+      colors.r[p] = colors.g[p] = colors.b[p] = colors.a[p] = 0.0f;
+      continue;
+    }
+    const Vec4 c = pixels[column];
+    colors.r[p] = c.x;
+    colors.g[p] = c.y;
+    colors.b[p] = c.z;
+    colors.a[p] = c.w;
+    mask |= uint64_t{1} << i;
+  }
+  if (mask != 0) complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
 }
 
 void complete_span(const SetupTriangle& triangle, const FragmentState& state,

@@ -20,6 +20,7 @@
 #include <cstdint>
 
 #include "pipeline/fragment.hpp"
+#include "pipeline/pixel_image.hpp"
 
 namespace candela::pipeline {
 
@@ -49,6 +50,11 @@ void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, in
                 uint64_t mask, SpanColors& colors);
 void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, int count, uint64_t mask,
                    SpanColors& colors);
+
+// A span of a pixel rectangle (pixel_image.hpp): each fragment the colour
+// of the image pixel over its centre, then complete_span.
+void image_span(const SetupTriangle& triangle, const PixelImage& image, const FragmentState& state,
+                Framebuffer& framebuffer, int y, int x0, int x1);
 
 // Everything after colouring, for fragments `mask` of the span with
 // `colors`: tests, blend or logic op, colour mask, write.

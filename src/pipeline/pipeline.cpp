@@ -478,6 +478,46 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
   if (!impl.batching) impl.flush();
 }
 
+void Pipeline::draw_image(const DrawState& state, std::shared_ptr<const PixelImage> image,
+                          Framebuffer& framebuffer) {
+  Impl& impl = *impl_;
+  if (!image || image->colors == nullptr || image->columns.empty() || image->rows.empty() ||
+      framebuffer.color.pixels == nullptr || framebuffer.width() <= 0 || framebuffer.height() <= 0)
+    return;
+  impl.bind(framebuffer);
+  const FragmentState fragment = make_fragment_state(state, framebuffer, /*general=*/true);
+  if (fragment.clip.empty()) return;
+  SetupTriangle shared;
+  shared.z_origin = image->depth;
+  shared.inverse_w = constant_plane(1.0f);
+  shared.fog_over_w = constant_plane(image->fog);
+  const auto x0 = static_cast<float>(image->x0), x1 = static_cast<float>(image->x1());
+  const auto y0 = static_cast<float>(image->y0), y1 = static_cast<float>(image->y1());
+  // Corners on pixel boundaries: no centre lies on an edge.
+  std::array<SetupTriangle, 2> setups;
+  int count = 0;
+  for (const auto& t : {std::array<Vec2, 3>{Vec2{x0, y0}, Vec2{x1, y0}, Vec2{x1, y1}},
+                        std::array<Vec2, 3>{Vec2{x0, y0}, Vec2{x1, y1}, Vec2{x0, y1}}}) {
+    std::optional<raster::TriangleSetup> edges =
+        raster::setup_triangle(t[0], t[1], t[2], fragment.clip);
+    if (!edges) continue;
+    setups[static_cast<size_t>(count)] = shared;
+    setups[static_cast<size_t>(count++)].edges = *edges;
+  }
+  if (count == 0) return;
+  if (impl.scene.triangle_count() + 2 >= kSceneTriangleLimit) impl.flush();
+  const uint32_t state_index = impl.scene.add_state(fragment);
+  const uint32_t image_index = impl.scene.add_image(std::move(image));
+  impl.state_in_scene = Impl::kNoState;  // the next draw brings its own
+  for (int i = 0; i < count; ++i) {
+    SetupTriangle& t = setups[static_cast<size_t>(i)];
+    t.state = state_index;
+    t.image = image_index;
+    impl.scene.add_triangle(t);
+  }
+  if (!impl.batching) impl.flush();
+}
+
 void Pipeline::clear(const ClearRequest& request, Framebuffer& framebuffer) {
   impl_->bind(framebuffer);
   impl_->flush();

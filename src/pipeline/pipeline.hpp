@@ -18,6 +18,7 @@
 
 #include "pipeline/draw_state.hpp"
 #include "pipeline/framebuffer.hpp"
+#include "pipeline/pixel_image.hpp"
 #include "pipeline/vertex.hpp"
 
 namespace candela::pipeline {
@@ -34,6 +35,11 @@ class Pipeline {
   // primitives are dropped, e.g. a trailing vertex of GL_LINES).
   void draw(const DrawState& state, Primitive primitive, std::span<const VertexInput> vertices,
             Framebuffer& framebuffer);
+
+  // A pixel rectangle (pixel_image.hpp: glDrawPixels, glCopyPixels) with
+  // the state's per-fragment operations; the image is kept until drawn.
+  void draw_image(const DrawState& state, std::shared_ptr<const PixelImage> image,
+                  Framebuffer& framebuffer);
 
   // glClear through the same queue as draws, so it lands in order.
   void clear(const ClearRequest& request, Framebuffer& framebuffer);

@@ -1,5 +1,7 @@
 #include "pipeline/raster.hpp"
 
+#include "pipeline/fragment_ops.hpp"
+
 namespace candela::pipeline {
 namespace {
 
@@ -15,6 +17,16 @@ namespace {
   });
 }
 
+// A pixel rectangle (pixel_image.hpp), its colours fetched per fragment.
+[[gnu::noinline]] void rasterize_image_triangle(const Scene& scene, const SetupTriangle& triangle,
+                                                const FragmentState& state, raster::TileCoord tile,
+                                                Framebuffer& framebuffer) {
+  const PixelImage& image = scene.image(triangle.image);
+  raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
+    image_span(triangle, image, state, framebuffer, y, x0, x1);
+  });
+}
+
 }  // namespace
 
 void rasterize_tile(const Scene& scene, int tile_index, Framebuffer& framebuffer) {
@@ -22,8 +34,11 @@ void rasterize_tile(const Scene& scene, int tile_index, Framebuffer& framebuffer
   for (uint32_t index : scene.bin(tile_index)) {
     const SetupTriangle& triangle = scene.triangle(index);
     const FragmentState& state = scene.state(triangle.state);
-    if (triangle.phong != kNoPhong) [[unlikely]] {
-      rasterize_phong_triangle(scene, triangle, state, tile, framebuffer);
+    if ((triangle.phong & triangle.image) != kNoPhong) [[unlikely]] {  // either is set
+      if (triangle.phong != kNoPhong)
+        rasterize_phong_triangle(scene, triangle, state, tile, framebuffer);
+      else
+        rasterize_image_triangle(scene, triangle, state, tile, framebuffer);
       continue;
     }
     raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
