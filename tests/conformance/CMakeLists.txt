@@ -41,6 +41,18 @@ target_include_directories(compare_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The shared C helper, compiled once per side (it calls GL and OSMesa).
 set(harness_sources ${CMAKE_CURRENT_SOURCE_DIR}/programs/harness.c)
+# The sanitizer build (CANDELA_SANITIZE) runs every case's Candela program
+# under ASan + UBSan and checks that it exits 0 with an output, without the
+# Mesa side: the comparison itself is the release build's job in the same
+# CI run (`make test`), its result does not depend on the instrumentation,
+# and skipping Mesa there halves the sanitizer job (no oracle programs to
+# build, no llvmpipe start-up per case).
+if(CANDELA_SANITIZE)
+  set(CONFORMANCE_COMPARE OFF)
+else()
+  set(CONFORMANCE_COMPARE ON)
+endif()
+
 add_library(conformance_harness_mesa STATIC ${harness_sources})
 add_library(conformance_harness_candela STATIC ${harness_sources})
 foreach(side mesa candela)
@@ -90,11 +102,15 @@ foreach(source ${conformance_programs})
     set(ext txt)
   endif()
 
-  add_executable(${name}_mesa ${source})
-  target_link_libraries(${name}_mesa PRIVATE conformance_harness_mesa conformance_c_warnings m)
-  # Lets a program work around a known Mesa bug on the oracle side only
-  # (each use says which bug and why the workaround keeps the test honest).
-  target_compile_definitions(${name}_mesa PRIVATE CONFORMANCE_ORACLE_IS_MESA=1)
+  set(mesa_exe "")
+  if(CONFORMANCE_COMPARE)
+    add_executable(${name}_mesa ${source})
+    target_link_libraries(${name}_mesa PRIVATE conformance_harness_mesa conformance_c_warnings m)
+    # Lets a program work around a known Mesa bug on the oracle side only
+    # (each use says which bug and why the workaround keeps the test honest).
+    target_compile_definitions(${name}_mesa PRIVATE CONFORMANCE_ORACLE_IS_MESA=1)
+    set(mesa_exe $<TARGET_FILE:${name}_mesa>)
+  endif()
   add_executable(${name}_candela ${source})
   target_link_libraries(${name}_candela PRIVATE conformance_harness_candela conformance_c_warnings
                         candela_sanitize m)
@@ -112,7 +128,7 @@ foreach(source ${conformance_programs})
     endif()
     add_test(NAME conformance.${case_name}
              COMMAND ${CMAKE_COMMAND}
-                     -DMESA_EXE=$<TARGET_FILE:${name}_mesa>
+                     -DMESA_EXE=${mesa_exe}
                      -DCANDELA_EXE=$<TARGET_FILE:${name}_candela>
                      -DCOMPARE_EXE=$<TARGET_FILE:compare_images>
                      -DOUT_DIR=${conformance_out} -DCASE=${case_name} -DSIZE=${size}
@@ -124,6 +140,7 @@ foreach(source ${conformance_programs})
 endforeach()
 
 # The comparison can fail (an assertion that cannot fail proves nothing).
+if(CONFORMANCE_COMPARE)
 add_test(NAME conformance.self_check
          COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:clear_color_mesa>
                  -DCOMPARE_EXE=$<TARGET_FILE:compare_images> -DOUT_DIR=${conformance_out}
@@ -133,6 +150,7 @@ set_tests_properties(conformance.self_check PROPERTIES
 
 # Known differences from Mesa, expected to fail until fixed.
 include(${CMAKE_CURRENT_SOURCE_DIR}/known_differences.cmake)
+endif()
 
 # ---- GLUT programs (issue 5) ----------------------------------------------
 # Each examples/glut/NAME.c is a textbook GLUT program, built twice: against
@@ -146,6 +164,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/known_differences.cmake)
 # _OUTPUT set, then compares the last frames. Tests are
 # conformance.glut.PROGRAM.NAME.
 file(GLOB glut_adapter_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/glut/*.cpp)
+if(CONFORMANCE_COMPARE)
 add_library(glut_over_mesa STATIC ${glut_adapter_sources} ${CANDELA_GLUT_FONT_DATA}
   ${PROJECT_SOURCE_DIR}/src/core/png_io.cpp ${PROJECT_SOURCE_DIR}/src/core/file_io.cpp)
 add_dependencies(glut_over_mesa candela-glut-font-data)
@@ -153,6 +172,7 @@ target_include_directories(glut_over_mesa PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # Never instrumented, like the rest of Mesa's side: it is the oracle.
 target_link_libraries(glut_over_mesa PUBLIC ${conformance_osmesa} ${CONFORMANCE_GLU_LIBRARY}
   PNG::PNG Threads::Threads)
+endif()
 
 file(GLOB conformance_glut_programs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/glut/*.c)
 foreach(source ${conformance_glut_programs})
@@ -163,8 +183,12 @@ foreach(source ${conformance_glut_programs})
     message(FATAL_ERROR "${source}: declare '// conformance-class:' and at least one '// glut-case:'")
   endif()
   string(REGEX REPLACE "^// conformance-class: *([a-z]+).*" "\\1" class "${class_lines}")
-  add_executable(glut_${name}_mesa ${source})
-  target_link_libraries(glut_${name}_mesa PRIVATE glut_over_mesa conformance_c_warnings m)
+  set(mesa_exe "")
+  if(CONFORMANCE_COMPARE)
+    add_executable(glut_${name}_mesa ${source})
+    target_link_libraries(glut_${name}_mesa PRIVATE glut_over_mesa conformance_c_warnings m)
+    set(mesa_exe $<TARGET_FILE:glut_${name}_mesa>)
+  endif()
   add_executable(glut_${name}_candela ${source})
   target_link_libraries(glut_${name}_candela PRIVATE candela-glut conformance_c_warnings
                         candela_sanitize m)
@@ -180,7 +204,7 @@ foreach(source ${conformance_glut_programs})
     endif()
     add_test(NAME conformance.glut.${name}.${case_name}
              COMMAND ${CMAKE_COMMAND}
-                     -DMESA_EXE=$<TARGET_FILE:glut_${name}_mesa>
+                     -DMESA_EXE=${mesa_exe}
                      -DCANDELA_EXE=$<TARGET_FILE:glut_${name}_candela>
                      -DCOMPARE_EXE=$<TARGET_FILE:compare_images>
                      -DOUT_DIR=${conformance_out} -DCASE=glut.${name}.${case_name}

@@ -9,6 +9,19 @@ foreach(var MESA_EXE CANDELA_EXE COMPARE_EXE OUT_DIR CASE SIZE VARIANT CLASS EXT
 endforeach()
 
 file(MAKE_DIRECTORY ${OUT_DIR} ${OUT_DIR}/failures)
+# No Mesa side (the sanitizer build, CMakeLists.txt): the Candela program
+# must run cleanly and write its output; nothing is compared.
+if(MESA_EXE STREQUAL "")
+  set(candela_out ${OUT_DIR}/${CASE}.candela.${EXT})
+  file(REMOVE ${candela_out})
+  execute_process(COMMAND ${CANDELA_EXE} ${candela_out} ${SIZE} ${VARIANT}
+                  RESULT_VARIABLE candela_rc TIMEOUT 60)
+  if(NOT candela_rc EQUAL 0 OR NOT EXISTS ${candela_out})
+    message(FATAL_ERROR "FAIL: the Candela build exited with '${candela_rc}' or wrote nothing: "
+                        "${CANDELA_EXE} ${candela_out} ${SIZE} ${VARIANT}")
+  endif()
+  return()
+endif()
 set(mesa_out ${OUT_DIR}/${CASE}.mesa.${EXT})
 set(candela_out ${OUT_DIR}/${CASE}.candela.${EXT})
 set(failure_png ${OUT_DIR}/failures/${CASE}.png)

@@ -23,6 +23,15 @@ function(run_side side exe output)
     message(FATAL_ERROR "FAIL: the ${side} build exited with '${rc}': ${exe}\n${err}")
   endif()
 endfunction()
+# No Mesa side (the sanitizer build, CMakeLists.txt): the Candela program
+# must run cleanly and write its frame; nothing is compared.
+if(MESA_EXE STREQUAL "")
+  run_side(Candela ${CANDELA_EXE} ${candela_out})
+  if(NOT EXISTS ${candela_out})
+    message(FATAL_ERROR "FAIL: the Candela build wrote no frame: ${CANDELA_EXE}")
+  endif()
+  return()
+endif()
 run_side(Mesa ${MESA_EXE} ${mesa_out})
 run_side(Candela ${CANDELA_EXE} ${candela_out})
 
