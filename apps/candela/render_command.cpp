@@ -133,16 +133,16 @@ int run_render(const RenderOptions& options) {
   render::RasterResult result = render::render_raster(*scene, raster);
   for (const std::string& warning : result.warnings)
     std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());
-  const std::string what = std::string("raster ") + render::shading_name(raster.shading) + ", " +
-                           std::to_string(result.triangles) + " triangles, " +
-                           std::to_string(result.lights_used) + " lights" +
-                           (options.aa > 1 ? ", " + std::to_string(options.aa) + "x" +
-                                                 std::to_string(options.aa) + " samples"
-                                           : "") +
-                           (options.samples > 1 ? ", " + std::to_string(options.samples) +
-                                                      " jittered samples (seed " +
-                                                      std::to_string(options.seed) + ")"
-                                                : "");
+  const std::string what =
+      std::string("raster ") + render::shading_name(raster.shading) + ", " +
+      std::to_string(result.triangles) + " triangles, " + std::to_string(result.lights_used) +
+      " lights" +
+      (options.aa > 1
+           ? ", " + std::to_string(options.aa) + "x" + std::to_string(options.aa) + " samples"
+           : "") +
+      (options.samples > 1 ? ", " + std::to_string(options.samples) + " jittered samples (seed " +
+                                 std::to_string(options.seed) + ")"
+                           : "");
   return write_and_summarize(options.output, result.image, display.value(), what, started);
 }
 

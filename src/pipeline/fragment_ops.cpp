@@ -242,9 +242,8 @@ void fog_span(const SetupTriangle& triangle, const Fog& fog, int y, int x0, uint
   });
 }
 
-uint64_t alpha_test_span(const AlphaTest& test, bool unorm8, const SpanColors& colors, int count,
+uint64_t alpha_test_span(const AlphaTest& test, bool unorm8, const SpanColors& colors,
                          uint64_t mask) {
-  static_cast<void>(count);
   uint64_t passed = 0;
   const uint32_t reference8 = float_to_unorm(test.reference, 8);
   for_each_fragment(mask, [&](int i) {
@@ -280,18 +279,16 @@ uint64_t stencil_and_depth_span(const SetupTriangle& triangle, const FragmentSta
   return depth_passed;
 }
 
-void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, int count,
-                uint64_t mask, SpanColors& colors) {
-  static_cast<void>(count);
+void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, uint64_t mask,
+                SpanColors& colors) {
   if (is_unorm8_format(target.format))
     blend_span_unorm8(blend, target, y, x0, mask, colors);
   else
     blend_span_float(blend, target, y, x0, mask, colors);
 }
 
-void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, int count, uint64_t mask,
+void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, uint64_t mask,
                    SpanColors& colors) {
-  static_cast<void>(count);
   if (is_float_format(target.format)) return;  // logic ops apply to fixed-point buffers only
   const std::array<int, 4> bits = color_channel_bits(target.format);
   const bool unorm8 = is_unorm8_format(target.format);
@@ -348,15 +345,15 @@ void complete_span(const SetupTriangle& triangle, const FragmentState& state,
                    SpanColors& colors) {
   if (state.fog.enabled) fog_span(triangle, state.fog, y, x0, mask, colors);
   if (state.alpha_test.enabled)
-    mask = alpha_test_span(state.alpha_test, is_unorm8_format(framebuffer.color.format), colors,
-                           count, mask);
+    mask =
+        alpha_test_span(state.alpha_test, is_unorm8_format(framebuffer.color.format), colors, mask);
   if (mask == 0) return;
   mask = stencil_and_depth_span(triangle, state, framebuffer, y, x0, count, mask);
   if (mask == 0) return;
   if (state.logic_op.enabled)
-    logic_op_span(state.logic_op.op, framebuffer.color, y, x0, count, mask, colors);
+    logic_op_span(state.logic_op.op, framebuffer.color, y, x0, mask, colors);
   else if (state.blend.enabled)
-    blend_span(state.blend, framebuffer.color, y, x0, count, mask, colors);
+    blend_span(state.blend, framebuffer.color, y, x0, mask, colors);
   state.write_color(framebuffer.color, y, x0, count, mask, colors, state.color_mask);
 }
 

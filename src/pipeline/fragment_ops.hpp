@@ -36,7 +36,7 @@ void fog_span(const SetupTriangle& triangle, const Fog& fog, int y, int x0, uint
 // buffer's precision, as llvmpipe tests (lp_bld_alpha.c: "alpha testing
 // needs to be done in the color buffer precision"): alpha and reference
 // converted to 8 bits first for 8-bit layouts (`unorm8`), in float otherwise.
-uint64_t alpha_test_span(const AlphaTest& test, bool unorm8, const SpanColors& colors, int count,
+uint64_t alpha_test_span(const AlphaTest& test, bool unorm8, const SpanColors& colors,
                          uint64_t mask);
 
 // Stencil test and actions, then the draw's depth test (which writes the
@@ -46,9 +46,9 @@ uint64_t stencil_and_depth_span(const SetupTriangle& triangle, const FragmentSta
 
 // Replace the colours of the fragments in `mask` by the blended ones, or by
 // the logic op of source and destination.
-void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, int count,
-                uint64_t mask, SpanColors& colors);
-void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, int count, uint64_t mask,
+void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, uint64_t mask,
+                SpanColors& colors);
+void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, uint64_t mask,
                    SpanColors& colors);
 
 // A span of a pixel rectangle (pixel_image.hpp): each fragment the colour

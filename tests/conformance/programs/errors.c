@@ -9,32 +9,8 @@
 // conformance-case: 32x32
 #include <math.h>
 
+#include "error_report.h"
 #include "harness.h"
-
-static FILE* out;
-
-static void report(const char* what) {
-  GLenum first = glGetError();
-  GLenum second = glGetError();
-  fprintf(out, "%-72s 0x%04x", what, first);
-  if (second != GL_NO_ERROR) fprintf(out, " then 0x%04x", second);
-  fprintf(out, "\n");
-}
-
-#define CHECK(call) \
-  do {              \
-    call;           \
-    report(#call);  \
-  } while (0)
-
-/* A call made between glBegin and glEnd; the error is read after glEnd. */
-#define CHECK_IN_BEGIN(call)        \
-  do {                              \
-    glBegin(GL_POINTS);             \
-    call;                           \
-    glEnd();                        \
-    report("in Begin/End: " #call); \
-  } while (0)
 
 int main(int argc, char** argv) {
   Harness h;

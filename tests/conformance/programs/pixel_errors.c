@@ -16,31 +16,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "error_report.h"
 #include "harness.h"
-
-static FILE* out;
-
-static void report(const char* what) {
-  GLenum first = glGetError();
-  GLenum second = glGetError();
-  fprintf(out, "%-72s 0x%04x", what, first);
-  if (second != GL_NO_ERROR) fprintf(out, " then 0x%04x", second);
-  fprintf(out, "\n");
-}
-
-#define CHECK(call) \
-  do {              \
-    call;           \
-    report(#call);  \
-  } while (0)
-
-#define CHECK_IN_BEGIN(call)        \
-  do {                              \
-    glBegin(GL_POINTS);             \
-    call;                           \
-    glEnd();                        \
-    report("in Begin/End: " #call); \
-  } while (0)
 
 static void report_state(const char* what) {
   GLfloat zoom[2];
