@@ -9,6 +9,8 @@
 
 #include "core/mat.hpp"
 #include "core/vec.hpp"
+#include "pipeline/texture.hpp"
+#include "pipeline/vertex.hpp"
 #include "raster/cull.hpp"
 #include "raster/depth.hpp"
 #include "raster/pixel_rect.hpp"
@@ -205,6 +207,12 @@ struct DrawState {
   LineStipple line_stipple;
   PolygonStipple polygon_stipple;
   bool from_display_list = false;  // the draw replays a display list (assemble.hpp QuadSplit)
+
+  // Texturing (§3.8): the units in order, each applied to the previous
+  // one's result (§3.8.15); coordinate generation and the texture matrix
+  // run in the vertex stage. All off for window-space draws (bitmaps, pixel
+  // rectangles).
+  std::array<TextureUnit, kMaxTextureUnits> textures{};
 
   Fog fog;  // §3.10, applied to the fragment's colour before §4.1
 
