@@ -24,6 +24,11 @@ uint32_t Scene::add_phong_triangle(const PhongTriangle& triangle) {
   return static_cast<uint32_t>(phong_triangles_.size() - 1);
 }
 
+uint32_t Scene::add_textured_triangle(const TexturedTriangle& triangle) {
+  textured_triangles_.push_back(triangle);
+  return static_cast<uint32_t>(textured_triangles_.size() - 1);
+}
+
 uint32_t Scene::add_image(std::shared_ptr<const PixelImage> image) {
   images_.push_back(std::move(image));
   return static_cast<uint32_t>(images_.size() - 1);
@@ -54,6 +59,7 @@ void Scene::clear() {
   triangles_.clear();
   states_.clear();
   phong_triangles_.clear();
+  textured_triangles_.clear();
   phong_lightings_.clear();
   images_.clear();
 }

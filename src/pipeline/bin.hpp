@@ -17,6 +17,7 @@
 
 #include "pipeline/fragment.hpp"
 #include "pipeline/fragment_phong.hpp"
+#include "pipeline/fragment_texture.hpp"
 #include "pipeline/pixel_image.hpp"
 #include "pipeline/setup.hpp"
 #include "raster/triangle_traverse.hpp"
@@ -33,6 +34,8 @@ class Scene {
   // kept beside the triangles so that the others stay small.
   uint32_t add_phong_lighting(const PhongLighting& lighting);
   uint32_t add_phong_triangle(const PhongTriangle& triangle);
+  // A textured triangle's coordinate planes, beside it as Phong planes are.
+  uint32_t add_textured_triangle(const TexturedTriangle& triangle);
   // A pixel rectangle's image, kept alive until the scene is rasterized.
   uint32_t add_image(std::shared_ptr<const PixelImage> image);
   void clear();
@@ -50,6 +53,9 @@ class Scene {
   const PhongTriangle& phong_triangle(uint32_t index) const { return phong_triangles_[index]; }
   const PhongLighting& phong_lighting(uint32_t index) const { return phong_lightings_[index]; }
   const PixelImage& image(uint32_t index) const { return *images_[index]; }
+  const TexturedTriangle& textured_triangle(uint32_t index) const {
+    return textured_triangles_[index];
+  }
 
  private:
   int tiles_x_ = 0, tiles_y_ = 0;
@@ -59,6 +65,7 @@ class Scene {
   std::vector<FragmentState> states_;
   std::vector<PhongTriangle> phong_triangles_;
   std::vector<PhongLighting> phong_lightings_;
+  std::vector<TexturedTriangle> textured_triangles_;
   std::vector<std::shared_ptr<const PixelImage>> images_;
 };
 

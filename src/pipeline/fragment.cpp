@@ -10,6 +10,7 @@
 #include "pipeline/fragment_depth.hpp"
 #include "pipeline/fragment_ops.hpp"
 #include "pipeline/fragment_phong.hpp"
+#include "pipeline/fragment_texture.hpp"
 
 namespace candela::pipeline {
 namespace {
@@ -95,6 +96,22 @@ void process_span_general(const SetupTriangle& triangle, const FragmentState& st
   complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
 }
 
+// A textured triangle's span: colour, then each unit's texture function
+// (§3.8), then the rest of the general route (fog first).
+template <bool kSmooth>
+void process_span_textured(const SetupTriangle& triangle, const TexturedTriangle& textured,
+                           const FragmentState& state, Framebuffer& framebuffer, int y, int x0,
+                           int x1) {
+  const int count = x1 - x0;
+  const uint64_t mask =
+      surviving_fragments<DepthKey::kNoDepthTest>(triangle, state, framebuffer.depth, y, x0, count);
+  if (mask == 0) return;
+  SpanColors colors;
+  shade_span<kSmooth>(triangle, y, x0, count, colors);
+  texture_span(triangle, textured, *state.texturing, y, x0, count, mask, colors);
+  complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
+}
+
 DepthSpanFunction choose_depth_test(DepthKey key) {
   if (key == DepthKey::kNoDepthTest) return nullptr;
   return with_depth_key(key,
@@ -150,14 +167,17 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
                       framebuffer.stencil.height == framebuffer.height();
   f.blend = state.blend;
   f.logic_op = state.logic_op;
-  f.general = general || f.fog.enabled || f.alpha_test.enabled || f.stencil.enabled ||
-              f.blend.enabled || f.logic_op.enabled;
+  if (!general) f.texturing = make_fragment_texturing(state.textures);
+  f.general = general || f.texturing || f.fog.enabled || f.alpha_test.enabled ||
+              f.stencil.enabled || f.blend.enabled || f.logic_op.enabled;
   const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
   const bool smooth = state.shade_model != ShadeModel::kFlat;
   // GL_PHONG_WIN without lighting shades like GL_SMOOTH (docs/extensions.md).
   if (f.general) {
     f.depth_span = choose_depth_test(key);
     f.triangle_span = smooth ? process_span_general<true> : process_span_general<false>;
+    if (f.texturing)
+      f.textured_span = smooth ? process_span_textured<true> : process_span_textured<false>;
   } else {
     f.triangle_span = smooth ? choose_depth<true>(key) : choose_depth<false>(key);
   }

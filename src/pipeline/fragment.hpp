@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include "pipeline/draw_state.hpp"
 #include "pipeline/framebuffer.hpp"
@@ -39,14 +40,22 @@ namespace candela::pipeline {
 struct FragmentState;
 struct PhongTriangle;
 struct PhongLighting;
+struct FragmentTexturing;
+struct TexturedTriangle;
 
 using SpanFunction = void (*)(const SetupTriangle& triangle, const FragmentState& state,
                               Framebuffer& framebuffer, int y, int x0, int x1);
 using DepthSpanFunction = uint64_t (*)(const SetupTriangle& triangle, const FragmentState& state,
                                        DepthTarget& depth, int y, int x0, int count, uint64_t mask);
+// `textured`: the triangle's texture planes when the draw is textured (the
+// general route then textures the lit colours), else null.
 using PhongSpanFunction = void (*)(const SetupTriangle& triangle, const PhongTriangle& phong,
-                                   const PhongLighting& lighting, const FragmentState& state,
-                                   Framebuffer& framebuffer, int y, int x0, int x1);
+                                   const PhongLighting& lighting, const TexturedTriangle* textured,
+                                   const FragmentState& state, Framebuffer& framebuffer, int y,
+                                   int x0, int x1);
+using TexturedSpanFunction = void (*)(const SetupTriangle& triangle,
+                                      const TexturedTriangle& textured, const FragmentState& state,
+                                      Framebuffer& framebuffer, int y, int x0, int x1);
 
 struct FragmentState {
   raster::PixelRect clip;  // framebuffer ∩ scissor
@@ -71,6 +80,10 @@ struct FragmentState {
   ColorSpanWriter write_color = nullptr;
   SpanFunction triangle_span = nullptr;
   PhongSpanFunction phong_span = nullptr;  // lit draws under GL_PHONG_WIN only
+  // Texturing (fragment_texture.hpp): null when no unit is enabled; textured
+  // draws take the general route, their triangles `textured_span`.
+  std::shared_ptr<const FragmentTexturing> texturing;
+  TexturedSpanFunction textured_span = nullptr;
 };
 
 // `general`: take the general route (fragment_ops.hpp) whatever the state,

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pipeline/fragment_ops.hpp"
+#include "pipeline/fragment_texture.hpp"
 
 namespace candela::pipeline {
 namespace {
@@ -62,8 +63,9 @@ void phong_colors(const SetupTriangle& triangle, const PhongTriangle& phong,
 // colour interpolation; the other steps are the same.
 template <DepthKey kKey>
 void process_phong_span(const SetupTriangle& triangle, const PhongTriangle& phong,
-                        const PhongLighting& lighting, const FragmentState& state,
-                        Framebuffer& framebuffer, int y, int x0, int x1) {
+                        const PhongLighting& lighting, const TexturedTriangle* /*textured*/,
+                        const FragmentState& state, Framebuffer& framebuffer, int y, int x0,
+                        int x1) {
   const int count = x1 - x0;
   const uint64_t mask = surviving_fragments<kKey>(triangle, state, framebuffer.depth, y, x0, count);
   if (mask == 0) return;
@@ -74,14 +76,17 @@ void process_phong_span(const SetupTriangle& triangle, const PhongTriangle& phon
 
 // The general route (fragment_ops.hpp) with per-fragment lighting.
 void process_phong_span_general(const SetupTriangle& triangle, const PhongTriangle& phong,
-                                const PhongLighting& lighting, const FragmentState& state,
-                                Framebuffer& framebuffer, int y, int x0, int x1) {
+                                const PhongLighting& lighting, const TexturedTriangle* textured,
+                                const FragmentState& state, Framebuffer& framebuffer, int y, int x0,
+                                int x1) {
   const int count = x1 - x0;
   const uint64_t mask =
       surviving_fragments<DepthKey::kNoDepthTest>(triangle, state, framebuffer.depth, y, x0, count);
   if (mask == 0) return;
   SpanColors colors{};
   phong_colors(triangle, phong, lighting, y, x0, mask, colors);
+  if (textured && state.texturing)
+    texture_span(triangle, *textured, *state.texturing, y, x0, count, mask, colors);
   complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "pipeline/cull.hpp"
 #include "pipeline/fragment.hpp"
 #include "pipeline/fragment_phong.hpp"
+#include "pipeline/fragment_texture.hpp"
 #include "pipeline/raster.hpp"
 #include "pipeline/setup.hpp"
 #include "pipeline/setup_line.hpp"
@@ -68,6 +70,7 @@ struct DrawContext {
   bool outlines = false;                 // some polygon mode is LINE or POINT: track edge flags
   bool outline_in_vertex_order = false;  // GL_POLYGON: see outline_polygon
   bool phong = false;                    // filled polygons are lit per fragment
+  uint32_t texture_units = 0;            // bit i: texture unit i is enabled
 };
 
 Vec4 color_of(const ClipSpaceVertex& v, int first = kVaryingColor) {
@@ -121,6 +124,27 @@ void stipple_segment(const LineStipple& stipple, LineStippleCounter& counter, co
   counter.counter += std::ceil(length);  // one per step taken (matches llvmpipe strips)
 }
 
+// The texture coordinate planes of a line from `p` to `q` with
+// coordinates `a` and `b`: the line set-up's own planes (setup_line.hpp,
+// smooth, as colours are interpolated along a line), one unit at a time
+// through the colour channels. A plane along the whole segment also serves
+// its stippled pieces (the coordinates are linear along the line).
+TexturedTriangle line_texture_planes(const DrawContext& draw, WindowVertex p, WindowVertex q,
+                                     const TextureVertex& a, const TextureVertex& b) {
+  TexturedTriangle planes;
+  LineSetupOptions options = draw.line;
+  options.flat = false;
+  std::array<SetupTriangle, 2> quad;
+  for (uint32_t bits = draw.texture_units; bits != 0; bits &= bits - 1) {
+    const auto unit = static_cast<size_t>(std::countr_zero(bits));
+    p.color = a[unit];
+    q.color = b[unit];
+    if (setup_window_line(p, q, options, draw.clip, {}, quad) > 0)
+      planes.over_w[unit] = quad[0].color_over_w;
+  }
+  return planes;
+}
+
 }  // namespace
 
 struct Pipeline::Impl {
@@ -151,9 +175,17 @@ struct Pipeline::Impl {
 
   void draw_triangle(const DrawContext& draw, const AssembledTriangle& triangle);
   void fill_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
-                    PolygonMode mode, const PhongVertex* phong, bool back_material);
+                    PolygonMode mode, const PhongVertex* phong, const TextureVertex* textures,
+                    bool back_material);
   void outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
-                       std::span<const bool> boundary, PolygonMode mode);
+                       std::span<const bool> boundary, PolygonMode mode,
+                       const TextureVertex* textures);
+  // Queues the quads of a line or point, with texture planes when textured.
+  void add_quads(const DrawContext& draw, std::span<const SetupTriangle> quads,
+                 const std::optional<TexturedTriangle>& textured) {
+    if (!textured) return add(draw, quads);
+    for (const SetupTriangle& quad : quads) add_with_planes(draw, quad, nullptr, &*textured);
+  }
   void draw_line(const DrawContext& draw, const ClipSpaceVertex& a, const ClipSpaceVertex& b,
                  const Vec4* flat_color, float z_offset, LineStippleCounter* stipple_counter);
   void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
@@ -182,16 +214,21 @@ struct Pipeline::Impl {
     }
   }
 
-  // The same for a triangle lit per fragment, with its planes; the draw's
-  // lighting enters the scene with its first such triangle.
-  void add_phong(const DrawContext& draw, SetupTriangle setup, PhongTriangle phong) {
+  // The same for a triangle lit per fragment or textured, with its planes
+  // (either may be null); the draw's lighting enters the scene with its
+  // first Phong triangle.
+  void add_with_planes(const DrawContext& draw, SetupTriangle setup, PhongTriangle* phong,
+                       const TexturedTriangle* textured) {
     if (scene.triangle_count() >= kSceneTriangleLimit) flush();
     if (state_in_scene == kNoState) state_in_scene = scene.add_state(draw.fragment);
-    if (phong_lighting_in_scene == kNoState)
-      phong_lighting_in_scene = scene.add_phong_lighting(phong_lighting);
-    phong.lighting = phong_lighting_in_scene;
     setup.state = state_in_scene;
-    setup.phong = scene.add_phong_triangle(phong);
+    if (phong) {
+      if (phong_lighting_in_scene == kNoState)
+        phong_lighting_in_scene = scene.add_phong_lighting(phong_lighting);
+      phong->lighting = phong_lighting_in_scene;
+      setup.phong = scene.add_phong_triangle(*phong);
+    }
+    if (textured) setup.texture = scene.add_textured_triangle(*textured);
     scene.add_triangle(setup);
   }
 
@@ -211,21 +248,31 @@ struct Pipeline::Impl {
   std::vector<AssembledLine> lines;
 };
 
-// `phong` (null unless draw.phong): the Phong varyings of each polygon vertex.
+// `phong` (null unless draw.phong): the Phong varyings of each polygon
+// vertex; `textures` (null unless the draw is textured): their texture
+// coordinates.
 void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
-                                  PolygonMode mode, const PhongVertex* phong, bool back_material) {
+                                  PolygonMode mode, const PhongVertex* phong,
+                                  const TextureVertex* textures, bool back_material) {
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   for (size_t k = 1; k + 1 < polygon.size(); ++k) {
     std::optional<SetupTriangle> setup =
         setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset,
                               draw.state.shade_model == ShadeModel::kFlat);
     if (!setup) continue;
-    if (phong)
-      add_phong(draw, *setup,
-                setup_phong_triangle({&polygon[0], &polygon[k], &polygon[k + 1]},
-                                     {&phong[0], &phong[k], &phong[k + 1]}, back_material));
-    else
+    if (!phong && !textures) {
       add(draw, {&*setup, 1});
+      continue;
+    }
+    const std::array<const WindowVertex*, 3> corners{&polygon[0], &polygon[k], &polygon[k + 1]};
+    std::optional<PhongTriangle> lit;
+    if (phong)
+      lit = setup_phong_triangle(corners, {&phong[0], &phong[k], &phong[k + 1]}, back_material);
+    std::optional<TexturedTriangle> textured;
+    if (textures)
+      textured = setup_textured_triangle(corners, {&textures[0], &textures[k], &textures[k + 1]},
+                                         draw.texture_units);
+    add_with_planes(draw, *setup, lit ? &*lit : nullptr, textured ? &*textured : nullptr);
   }
 }
 
@@ -240,10 +287,14 @@ void Pipeline::Impl::draw_line(const DrawContext& draw, const ClipSpaceVertex& a
   p.z += z_offset;
   q.z += z_offset;
   if (flat_color) p.color = q.color = *flat_color;
+  std::optional<TexturedTriangle> textured;
+  if (draw.texture_units != 0)
+    textured = line_texture_planes(draw, p, q, texture_vertex_of((*clipped)[0]),
+                                   texture_vertex_of((*clipped)[1]));
   std::array<SetupTriangle, 2> quad;
   auto emit = [&](const WindowVertex& from, const WindowVertex& to) {
     const int count = setup_window_line(from, to, draw.line, draw.clip, {}, quad);
-    add(draw, {quad.data(), static_cast<size_t>(count)});
+    add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
   };
   if (draw.state.line_stipple.enabled && stipple_counter)
     stipple_segment(draw.state.line_stipple, *stipple_counter, p, q, emit);
@@ -259,7 +310,10 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   p.z += z_offset;
   std::array<SetupTriangle, 2> quad;
   const int count = setup_window_point(p, draw.state.point_size, draw.clip, {}, quad);
-  add(draw, {quad.data(), static_cast<size_t>(count)});
+  std::optional<TexturedTriangle> textured;
+  if (draw.texture_units != 0)
+    textured = constant_textured_triangle(texture_vertex_of(v), 1.0f, draw.texture_units);
+  add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
 }
 
 // Polygon mode LINE / POINT (§3.5.4): the boundary edges of the clipped
@@ -267,7 +321,8 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
 // through the line and point rasterizers, with the polygon's offset (its
 // slope) and, when flat, its provoking colour (already in the vertices).
 void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
-                                     std::span<const bool> boundary, PolygonMode mode) {
+                                     std::span<const bool> boundary, PolygonMode mode,
+                                     const TextureVertex* textures) {
   float z_offset = 0;
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   if (offset.enabled && polygon.size() >= 3) {
@@ -292,21 +347,25 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
     WindowVertex from = polygon[i];
     from.z += z_offset;
     int quads = 0;
+    std::optional<TexturedTriangle> textured;
     if (mode == PolygonMode::kPoint) {
       quads = setup_window_point(from, draw.state.point_size, draw.clip, {}, quad);
+      if (textures) textured = constant_textured_triangle(textures[i], 1.0f, draw.texture_units);
     } else {
       WindowVertex to = polygon[(i + 1) % n];
       to.z += z_offset;
+      if (textures)
+        textured = line_texture_planes(draw, from, to, textures[i], textures[(i + 1) % n]);
       auto emit = [&](const WindowVertex& p, const WindowVertex& q) {
         const int count = setup_window_line(p, q, draw.line, draw.clip, {}, quad);
-        add(draw, {quad.data(), static_cast<size_t>(count)});
+        add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
       };
       if (draw.state.line_stipple.enabled)
         stipple_segment(draw.state.line_stipple, stipple, from, to, emit);
       else
         emit(from, to);
     }
-    add(draw, {quad.data(), static_cast<size_t>(quads)});
+    add_quads(draw, {quad.data(), static_cast<size_t>(quads)}, textured);
   }
 }
 
@@ -321,6 +380,9 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   std::array<Vec4, ClippedPolygon::kCapacity> back{};
   // Phong shading: each vertex's per-fragment lighting varyings.
   std::array<PhongVertex, ClippedPolygon::kCapacity> phong;
+  // Texturing: each vertex's texture coordinates (clipping interpolated them).
+  const bool textured = draw.texture_units != 0;
+  std::array<TextureVertex, ClippedPolygon::kCapacity> textures;
   size_t count = 0;
   if (triangle_inside(a, b, c, draw.planes)) {
     window[0] = to_window(draw.window, a);
@@ -336,6 +398,11 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       phong[1] = phong_vertices[triangle.vertices[1]];
       phong[2] = phong_vertices[triangle.vertices[2]];
     }
+    if (textured) {
+      textures[0] = texture_vertex_of(a);
+      textures[1] = texture_vertex_of(b);
+      textures[2] = texture_vertex_of(c);
+    }
     for (size_t i = 0; i < 3; ++i) boundary[i] = (triangle.boundary_edges >> i) & 1u;
     count = 3;
   } else if (draw.outlines) {
@@ -347,6 +414,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       boundary[count] = v.edge_flag;
       back[count] = color_of(v, kVaryingBackColor);
       if (draw.phong) phong[count] = clipped_phong_vertex(v, triangle);
+      if (textured) textures[count] = texture_vertex_of(v);
       window[count++] = to_window(draw.window, v);
     }
   } else {
@@ -355,6 +423,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
     for (const ClipSpaceVertex& v : clipped.vertices()) {
       back[count] = color_of(v, kVaryingBackColor);
       if (draw.phong) phong[count] = clipped_phong_vertex(v, triangle);
+      if (textured) textures[count] = texture_vertex_of(v);
       window[count++] = to_window(draw.window, v);
     }
   }
@@ -374,10 +443,12 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const PolygonMode mode =
       facing.front ? draw.state.polygon_mode_front : draw.state.polygon_mode_back;
   if (mode == PolygonMode::kFill) {
-    fill_polygon(draw, polygon, mode, draw.phong ? phong.data() : nullptr, use_back);
+    fill_polygon(draw, polygon, mode, draw.phong ? phong.data() : nullptr,
+                 textured ? textures.data() : nullptr, use_back);
   } else {
     if (triangle.restart_stipple) stipple = {};
-    outline_polygon(draw, polygon, {boundary.data(), count}, mode);
+    outline_polygon(draw, polygon, {boundary.data(), count}, mode,
+                    textured ? textures.data() : nullptr);
   }
 }
 
@@ -461,7 +532,8 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
                    line_options,
                    outlines,
                    primitive == Primitive::kPolygon,
-                   transform.phong && triangles};
+                   transform.phong && triangles,
+                   fragment.texturing ? fragment.texturing->enabled_units : 0u};
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);

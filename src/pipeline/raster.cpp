@@ -12,8 +12,10 @@ namespace {
                                                 Framebuffer& framebuffer) {
   const PhongTriangle& phong = scene.phong_triangle(triangle.phong);
   const PhongLighting& lighting = scene.phong_lighting(phong.lighting);
+  const TexturedTriangle* textured =
+      triangle.texture != kNoTexture ? &scene.textured_triangle(triangle.texture) : nullptr;
   raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
-    state.phong_span(triangle, phong, lighting, state, framebuffer, y, x0, x1);
+    state.phong_span(triangle, phong, lighting, textured, state, framebuffer, y, x0, x1);
   });
 }
 
@@ -27,6 +29,18 @@ namespace {
   });
 }
 
+// A textured triangle (fragment_texture.hpp), with its coordinate planes.
+[[gnu::noinline]] void rasterize_textured_triangle(const Scene& scene,
+                                                   const SetupTriangle& triangle,
+                                                   const FragmentState& state,
+                                                   raster::TileCoord tile,
+                                                   Framebuffer& framebuffer) {
+  const TexturedTriangle& textured = scene.textured_triangle(triangle.texture);
+  raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
+    state.textured_span(triangle, textured, state, framebuffer, y, x0, x1);
+  });
+}
+
 }  // namespace
 
 void rasterize_tile(const Scene& scene, int tile_index, Framebuffer& framebuffer) {
@@ -34,9 +48,12 @@ void rasterize_tile(const Scene& scene, int tile_index, Framebuffer& framebuffer
   for (uint32_t index : scene.bin(tile_index)) {
     const SetupTriangle& triangle = scene.triangle(index);
     const FragmentState& state = scene.state(triangle.state);
-    if ((triangle.phong & triangle.image) != kNoPhong) [[unlikely]] {  // either is set
+    // Any of the side arrays is used (the "none" values are all ones).
+    if ((triangle.phong & triangle.image & triangle.texture) != kNoPhong) [[unlikely]] {
       if (triangle.phong != kNoPhong)
         rasterize_phong_triangle(scene, triangle, state, tile, framebuffer);
+      else if (triangle.texture != kNoTexture)
+        rasterize_textured_triangle(scene, triangle, state, tile, framebuffer);
       else
         rasterize_image_triangle(scene, triangle, state, tile, framebuffer);
       continue;

@@ -74,6 +74,7 @@ struct Plane {
 
 inline constexpr uint32_t kNoPhong = ~uint32_t{0};
 inline constexpr uint32_t kNoImage = ~uint32_t{0};
+inline constexpr uint32_t kNoTexture = ~uint32_t{0};
 
 // What the rasterizer and the fragment stage need of one triangle: coverage
 // (edges) and the interpolants. Lines and points are set up as triangles too
@@ -97,6 +98,9 @@ struct SetupTriangle {
   // A pixel rectangle's (Pipeline::draw_image): its PixelImage in the scene,
   // or kNoImage for every other triangle.
   uint32_t image = kNoImage;
+  // A textured draw's: its TexturedTriangle in the scene (fragment_texture.hpp),
+  // or kNoTexture.
+  uint32_t texture = kNoTexture;
   // A filled polygon's (§3.5.2: the polygon stipple masks polygons only, not
   // the lines and points of polygon mode LINE / POINT or of line primitives).
   bool filled_polygon = false;

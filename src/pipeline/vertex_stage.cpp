@@ -18,8 +18,8 @@ void store_color(ClipSpaceVertex& out, int first, Vec4 color) {
 
 Vec3 eye_normal(const VertexTransform& transform, Vec3 normal) {
   Vec3 n = transform.normal_matrix * normal;
-  if (transform.lighting->rescale_normal) n = n * transform.rescale;
-  if (transform.lighting->normalize) {
+  if (transform.rescale_normal) n = n * transform.rescale;
+  if (transform.normalize) {
     const float len = length(n);
     if (len > 0.0f) n = n * (1.0f / len);
   }
@@ -73,19 +73,42 @@ void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit,
             shade::evaluate_lighting(p, back, position, Vec3{-n.x, -n.y, -n.z}), separate);
 }
 
+// §2.11.4 and the texture matrices, for the units that need them.
+[[gnu::noinline]] void generate_texture_coordinates(const VertexTransform& transform,
+                                                    const VertexInput& input,
+                                                    ClipSpaceVertex& out) {
+  const TextureCoordinateStage& stage = transform.textures;
+  const Vec3 n = stage.needs_normal ? eye_normal(transform, input.normal) : Vec3{};
+  for (int unit = 0; unit < kMaxTextureUnits; ++unit) {
+    if (!((stage.active_units >> unit) & 1u)) continue;
+    const auto u = static_cast<size_t>(unit);
+    const Vec4 t =
+        texture_coordinates((*stage.units)[u], input.texcoords[u], input.position, out.eye, n);
+    for (int c = 0; c < 4; ++c)
+      out.varyings[static_cast<size_t>(kVaryingTexcoord0 + 4 * unit + c)] = t[c];
+  }
+}
+
 }  // namespace
 
 VertexTransform make_vertex_transform(const DrawState& state, bool phong_fills_only) {
-  VertexTransform t{state.modelview, state.projection * state.modelview};
+  VertexTransform t;
+  t.modelview = state.modelview;
+  t.modelview_projection = state.projection * state.modelview;
   t.fog_from_coord = state.fog.from_fog_coord;
-  if (state.lighting.enabled) {
-    t.lighting = &state.lighting;
+  t.normalize = state.lighting.normalize;
+  t.rescale_normal = state.lighting.rescale_normal;
+  t.textures = make_texture_coordinate_stage(state.textures);
+  if (state.lighting.enabled || t.textures.needs_normal) {
     t.normal_matrix = inverse_transpose(state.modelview);
     // §2.11.3: f = 1 / sqrt(m31² + m32² + m33²), the third row of M⁻¹, which
     // is the third column of its transpose.
     const Vec3 row3 = t.normal_matrix.column(2);
     const float len = length(row3);
     t.rescale = len > 0.0f ? 1.0f / len : 1.0f;
+  }
+  if (state.lighting.enabled) {
+    t.lighting = &state.lighting;
     t.phong = state.shade_model == ShadeModel::kPhong;
     t.vertex_colors = !(t.phong && phong_fills_only);
   }
@@ -105,6 +128,8 @@ ClipSpaceVertex transform_vertex(const VertexTransform& transform, const VertexI
     for (int c = 0; c < 4; ++c)
       out.varyings[static_cast<size_t>(kVaryingTexcoord0 + 4 * unit + c)] = t[c];
   }
+  if (transform.textures.active_units != 0) [[unlikely]]
+    generate_texture_coordinates(transform, input, out);
   // The fog coordinate: glFogCoord's, or the eye-space depth |z_e| (the
   // spec's allowed approximation of the distance, which Mesa uses).
   out.varyings[kVaryingFog] = transform.fog_from_coord ? input.fog_coord : std::abs(out.eye.z);

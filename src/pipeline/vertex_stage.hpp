@@ -28,6 +28,7 @@
 
 #include "core/mat.hpp"
 #include "pipeline/draw_state.hpp"
+#include "pipeline/texture_coordinates.hpp"
 #include "pipeline/vertex.hpp"
 
 namespace candela::pipeline {
@@ -47,6 +48,12 @@ struct VertexTransform {
   bool phong = false;
   bool vertex_colors = true;
   bool fog_from_coord = false;  // the fog varying is glFogCoord's value, not |z_eye|
+  // GL_NORMALIZE, GL_RESCALE_NORMAL: they apply to the normals of texture
+  // coordinate generation too, with or without lighting.
+  bool normalize = false, rescale_normal = false;
+  // Texture coordinate generation and texture matrices (units.active_units
+  // 0: the current coordinates pass unchanged, the common case).
+  TextureCoordinateStage textures;
 };
 
 // `phong_fills_only`: the draw rasterizes filled polygons only (no lines,

@@ -1,0 +1,133 @@
+#include "pipeline/fragment_texture.hpp"
+
+#include <bit>
+
+#include "pipeline/texture_env.hpp"
+#include "pipeline/texture_sample.hpp"
+
+namespace candela::pipeline {
+namespace {
+
+struct Coordinates {
+  float s = 0, t = 0;
+};
+
+// (s/q, t/q) of `unit` at the centre of pixel (x, y).
+Coordinates coordinates_at(const SetupTriangle& triangle, const std::array<Plane, 4>& planes, int x,
+                           int y) {
+  const float w = 1.0f / triangle.inverse_w.at(x, y);
+  const float s = planes[0].at(x, y) * w, t = planes[1].at(x, y) * w, q = planes[3].at(x, y) * w;
+  if (q == 1.0f) return {s, t};
+  const float inverse_q = 1.0f / q;
+  return {s * inverse_q, t * inverse_q};
+}
+
+// λ of the 2×2 quad whose lower-left pixel is (qx, qy).
+float quad_lod(const SetupTriangle& triangle, const std::array<Plane, 4>& planes,
+               const TextureUnit& unit, int qx, int qy) {
+  const Coordinates c00 = coordinates_at(triangle, planes, qx, qy);
+  const Coordinates c10 = coordinates_at(triangle, planes, qx + 1, qy);
+  const Coordinates c01 = coordinates_at(triangle, planes, qx, qy + 1);
+  return texture_lod(*unit.image, unit.sampler, c10.s - c00.s, c10.t - c00.t, c01.s - c00.s,
+                     c01.t - c00.t);
+}
+
+}  // namespace
+
+TextureVertex texture_vertex_of(const ClipSpaceVertex& vertex) {
+  TextureVertex coords;
+  for (size_t unit = 0; unit < coords.size(); ++unit) {
+    const size_t first = static_cast<size_t>(kVaryingTexcoord0) + 4 * unit;
+    coords[unit] = {vertex.varyings[first], vertex.varyings[first + 1], vertex.varyings[first + 2],
+                    vertex.varyings[first + 3]};
+  }
+  return coords;
+}
+
+std::shared_ptr<const FragmentTexturing> make_fragment_texturing(
+    const std::array<TextureUnit, kMaxTextureUnits>& units) {
+  uint32_t enabled = 0, lod = 0;
+  for (int i = 0; i < kMaxTextureUnits; ++i) {
+    const TextureUnit& unit = units[static_cast<size_t>(i)];
+    if (!unit.enabled()) continue;
+    enabled |= 1u << i;
+    if (texture_needs_lod(unit.sampler)) lod |= 1u << i;
+  }
+  if (enabled == 0) return nullptr;
+  auto texturing = std::make_shared<FragmentTexturing>();
+  texturing->units = units;
+  texturing->enabled_units = enabled;
+  texturing->lod_units = lod;
+  return texturing;
+}
+
+TexturedTriangle setup_textured_triangle(const std::array<const WindowVertex*, 3>& window,
+                                         const std::array<const TextureVertex*, 3>& coords,
+                                         uint32_t enabled_units) {
+  const std::array<Vec2d, 3> p{Vec2d{window[0]->x, window[0]->y}, Vec2d{window[1]->x, window[1]->y},
+                               Vec2d{window[2]->x, window[2]->y}};
+  TexturedTriangle t;
+  for (uint32_t bits = enabled_units; bits != 0; bits &= bits - 1) {
+    const auto unit = static_cast<size_t>(std::countr_zero(bits));
+    for (int k = 0; k < 4; ++k) {
+      std::array<double, 3> over_w;
+      for (size_t v = 0; v < 3; ++v)
+        over_w[v] = static_cast<double>((*coords[v])[unit][k]) * window[v]->inverse_w;
+      t.over_w[unit][static_cast<size_t>(k)] = to_float_plane(plane_through(p, over_w));
+    }
+  }
+  return t;
+}
+
+TexturedTriangle constant_textured_triangle(const TextureVertex& coords, float inverse_w,
+                                            uint32_t enabled_units) {
+  TexturedTriangle t;
+  for (uint32_t bits = enabled_units; bits != 0; bits &= bits - 1) {
+    const auto unit = static_cast<size_t>(std::countr_zero(bits));
+    for (int k = 0; k < 4; ++k)
+      t.over_w[unit][static_cast<size_t>(k)] = constant_plane(coords[unit][k] * inverse_w);
+  }
+  return t;
+}
+
+void texture_span(const SetupTriangle& triangle, const TexturedTriangle& textured,
+                  const FragmentTexturing& texturing, int y, int x0, int count, uint64_t mask,
+                  SpanColors& colors) {
+  (void)count;
+  std::array<Vec4, kMaxTextureUnits> texels{};
+  std::array<float, kMaxTextureUnits> lods{};
+  int lod_quad_x = -1;  // the quad whose λ `lods` holds
+  const int quad_y = y & ~1;
+  for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
+    const int i = std::countr_zero(bits);
+    const int x = x0 + i;
+    const int quad_x = x & ~1;
+    const bool new_quad = quad_x != lod_quad_x;
+    lod_quad_x = quad_x;
+    for (uint32_t units = texturing.enabled_units; units != 0; units &= units - 1) {
+      const int unit_index = std::countr_zero(units);
+      const auto u = static_cast<size_t>(unit_index);
+      const TextureUnit& unit = texturing.units[u];
+      const std::array<Plane, 4>& planes = textured.over_w[u];
+      if (new_quad && ((texturing.lod_units >> unit_index) & 1u))
+        lods[u] = quad_lod(triangle, planes, unit, quad_x, quad_y);
+      const Coordinates c = coordinates_at(triangle, planes, x, y);
+      texels[u] = sample_texture(*unit.image, unit.sampler, c.s, c.t, lods[u]);
+    }
+    const auto p = static_cast<size_t>(i);
+    const Vec4 primary{colors.r[p], colors.g[p], colors.b[p], colors.a[p]};
+    Vec4 color = primary;
+    for (uint32_t units = texturing.enabled_units; units != 0; units &= units - 1) {
+      const int unit_index = std::countr_zero(units);
+      const TextureUnit& unit = texturing.units[static_cast<size_t>(unit_index)];
+      color = apply_texture_env(unit, unit.image->format,
+                                {color, primary, {texels.data(), texels.size()}, unit_index});
+    }
+    colors.r[p] = color.x;
+    colors.g[p] = color.y;
+    colors.b[p] = color.z;
+    colors.a[p] = color.w;
+  }
+}
+
+}  // namespace candela::pipeline

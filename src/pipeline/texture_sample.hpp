@@ -1,0 +1,46 @@
+// Texture sampling (OpenGL 1.5 spec §3.8.7–§3.8.9): wrap modes, the level
+// of detail, the minification and magnification filters and mipmap level
+// selection, for one texture coordinate.
+//
+// Consumes: a TextureImage and its TextureSampler (texture.hpp), the
+//   coordinates (s, t) after the division by q, and the level of detail λ
+//   (texture_lod below) of the fragment.
+// Produces: the filtered texel τ as RGBA in [0, 1] (texels are 8-bit and
+//   already expanded from their base format, texture.hpp).
+//
+// The equations, as the spec writes them, with u = s·w, v = t·h:
+// - λ' = log2 ρ + bias, ρ = max(√((∂u/∂x)² + (∂v/∂x)²), √((∂u/∂y)² +
+//   (∂v/∂y)²)) (equation 3.17 and the "max" of 3.18's choice), clamped to
+//   [TEXTURE_MIN_LOD, TEXTURE_MAX_LOD]; λ > c is minification, with c = 0.5
+//   when the magnification filter is LINEAR and the minification filter
+//   NEAREST_MIPMAP_NEAREST or NEAREST_MIPMAP_LINEAR, else c = 0 (§3.8.9);
+// - NEAREST: the texel (⌊u⌋, ⌊v⌋) after wrapping; LINEAR: the 2×2 texels
+//   around (u − ½, v − ½) weighted by the fractions α, β (equation 3.21),
+//   texels outside the image (CLAMP, CLAMP_TO_BORDER) being the border
+//   texel or, without one, the border colour;
+// - *_MIPMAP_NEAREST: level d = base + ⌈λ + ½⌉ − 1 (base for λ ≤ ½),
+//   *_MIPMAP_LINEAR: levels ⌊λ⌋ and ⌊λ⌋ + 1 blended by frac λ, each level
+//   clamped to max_level (equations 3.22–3.23).
+// Like llvmpipe's sampler for 8-bit textures, the filter weights are
+// quantised to 8 bits (1/256 steps) before they are applied.
+#pragma once
+
+#include "core/vec.hpp"
+#include "pipeline/texture.hpp"
+
+namespace candela::pipeline {
+
+// ρ in texels of the base level from the screen-space derivatives of s and
+// t, then λ (before the bias and the clamp).
+float texture_lod(const TextureImage& image, const TextureSampler& sampler, float ds_dx,
+                  float dt_dx, float ds_dy, float dt_dy);
+
+// Whether λ is needed: the filters differ or a mipmap filter is used.
+bool texture_needs_lod(const TextureSampler& sampler);
+
+// τ for (s, t) at level of detail `lod` (texture_lod's value; bias and
+// clamps are applied here). NaN coordinates sample texel 0 of each axis.
+Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, float s, float t,
+                    float lod);
+
+}  // namespace candela::pipeline
