@@ -116,3 +116,15 @@ target_include_directories(candela-scene PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # header's classes depend on it): images are not decoded.
 target_compile_definitions(candela-scene PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE
   TINYGLTF_NO_EXTERNAL_IMAGE)
+# tinygltf's implementation is a third-party parser that reads a file once
+# per render: optimising it buys nothing and cost most of the scene
+# library's build (measured on one core: -O3 22 s, -O1 14 s; under
+# AddressSanitizer + UBSan at -O1 -g1 79 s, -O0 without them 9 s). So it
+# compiles at -O1, and the sanitizer build leaves it uninstrumented: our
+# code that calls it and everything it returns are still checked.
+set(tinygltf_options -O1)
+if(CANDELA_SANITIZE)
+  set(tinygltf_options -O0 -g0 -fno-sanitize=all)
+endif()
+set_source_files_properties(scene/tinygltf_implementation.cpp PROPERTIES
+  COMPILE_OPTIONS "${tinygltf_options}")
