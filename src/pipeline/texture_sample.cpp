@@ -156,6 +156,21 @@ struct LevelSampler {
   }
 };
 
+// log2 x as llvmpipe's sampler takes it (lp_build_fast_log2): the exponent
+// plus the mantissa's fraction, exact at powers of two and linear between
+// them. An OSMesa probe of LINEAR-blended mipmaps at 1.5, 2.5, 3 and 3.5
+// texels per pixel (any rotation) gives blends of 143, 183, 112 and 60 out
+// of 255: 0.5 · fast_log2(ρ²) predicts all four, the exact log2 none. The
+// spec lets λ be approximated (§3.8.8). Zero (a constant coordinate) and
+// NaN give a very negative λ: magnification.
+float fast_log2(float x) {
+  if (!(x > 0.0f)) return -1000.0f;
+  if (std::isinf(x)) return 1000.0f;
+  int exponent = 0;
+  const float mantissa = std::frexp(x, &exponent);  // x = mantissa · 2^exponent, mantissa ∈ [½, 1)
+  return static_cast<float>(exponent - 1) + (2.0f * mantissa - 1.0f);
+}
+
 bool is_mipmap_filter(TextureFilter f) {
   return f != TextureFilter::kNearest && f != TextureFilter::kLinear;
 }
@@ -175,7 +190,7 @@ float texture_lod(const TextureImage& image, const TextureSampler& sampler, floa
   const float h = image.target == TextureTarget::k1d ? 0.0f : static_cast<float>(level.height);
   const float du_dx = ds_dx * w, dv_dx = dt_dx * h, du_dy = ds_dy * w, dv_dy = dt_dy * h;
   const float rho_squared = std::max(du_dx * du_dx + dv_dx * dv_dx, du_dy * du_dy + dv_dy * dv_dy);
-  return 0.5f * std::log2(rho_squared);  // log2 √x; −∞ for a constant coordinate
+  return 0.5f * fast_log2(rho_squared);  // log2 √x
 }
 
 Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, float s, float t,

@@ -147,6 +147,8 @@ TEST(TextureSample, MipmapLevelSelection) {
   EXPECT_NEAR(sample_texture(image, s, 0.5f, 0.5f, 1.5f).x, (40.0f + 80.0f) / 2 / 255.0f, 1e-6);
   // ρ of a 16-texel texture stepping 1/4 of it per pixel is 4: λ = 2.
   EXPECT_FLOAT_EQ(texture_lod(image, s, 0.25f, 0, 0, 0), 2.0f);
+  // Between powers of two, llvmpipe's linear log2 of ρ²: ρ = 1.5 → ½ · (1 + 0.125).
+  EXPECT_FLOAT_EQ(texture_lod(image, s, 1.5f / 16, 0, 0, 0), 0.5625f);
   // NaN coordinates and λ never leave the texture.
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const Vec4 v = sample_texture(image, s, nan, nan, nan);
