@@ -30,8 +30,8 @@
 namespace {
 
 const std::vector<std::string> kWorkloads = {
-    "small_triangles", "large_triangles",  "mesh_elements",    "lines",
-    "display_list",    "pixel_rectangles", "blended_triangles"};
+    "small_triangles", "large_triangles",  "mesh_elements",     "lines",
+    "display_list",    "pixel_rectangles", "blended_triangles", "textured_triangles"};
 
 struct Options {
   int runs = 7;
