@@ -1,13 +1,46 @@
 // glPushAttrib / glPopAttrib (spec §6.1.14, the "attribute" column of
 // tables 6.5–6.36). A push saves the whole server state; a pop restores the
 // groups named by the mask of its push. GL_ENABLE_BIT restores the flags
-// of gl/capabilities.hpp (for every texture unit), wherever they live.
+// of gl/capabilities.hpp (for every texture unit), wherever they live;
+// GL_TEXTURE_BIT also the parameters of the texture objects bound then.
 #include "gl/capabilities.hpp"
 #include "gl/dispatch.hpp"
 #include "gl/lighting_state.hpp"
+#include "gl/texture_objects.hpp"
 
 namespace candela::gl {
 namespace {
+
+// GL_TEXTURE_BIT saves the parameters of every bound object, each unit
+// and target (§6.1.14: "texture objects bound to the texture units").
+std::vector<SavedTextureParameters> save_bound_parameters(Context& c) {
+  std::vector<SavedTextureParameters> saved;
+  for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
+    for (int t = 0; t < kTextureBindingTargets; ++t) {
+      const GLuint name =
+          c.state.texture.unit_state[static_cast<size_t>(unit)].bindings[static_cast<size_t>(t)];
+      const auto found = c.textures.named.find(name);
+      const std::shared_ptr<TextureObject>& object =
+          found != c.textures.named.end() ? found->second
+                                          : c.textures.defaults[static_cast<size_t>(t)];
+      saved.push_back({object, object->parameters});
+    }
+  return saved;
+}
+
+// The bindings come back with TextureState; a name deleted since the push
+// reverts to the default texture. Objects still alive get their
+// parameters back.
+void restore_textures(Context& c, const AttribStackEntry& entry) {
+  for (TextureUnitState& unit : c.state.texture.unit_state)
+    for (GLuint& name : unit.bindings)
+      if (name != 0 && !c.textures.named.contains(name)) name = 0;
+  for (const SavedTextureParameters& saved : entry.texture_parameters)
+    if (std::shared_ptr<TextureObject> object = saved.object.lock()) {
+      object->parameters = saved.parameters;
+      sync_image_format(*object);
+    }
+}
 
 void push_attrib(Context& c, GLbitfield mask) {
   if (reject_inside_begin_end(c)) return;
@@ -17,7 +50,9 @@ void push_attrib(Context& c, GLbitfield mask) {
   // current colour (read lazily): write them in, so the saved material is
   // what the spec's (and Mesa's) material holds at the push.
   latch_color_material(c);
-  c.attrib_stack.push_back({mask, c.state, c.lists.list_base, c.active_texture});
+  AttribStackEntry entry{mask, c.state, c.lists.list_base, c.active_texture, {}};
+  if (mask & GL_TEXTURE_BIT) entry.texture_parameters = save_bound_parameters(c);
+  c.attrib_stack.push_back(std::move(entry));
 }
 
 void restore_enables(Context& c, const ServerState& saved) {
@@ -72,6 +107,7 @@ void pop_attrib(Context& c) {
   restore(m, GL_EVAL_BIT, s.eval, saved.eval);
   restore(m, GL_TEXTURE_BIT, s.texture, saved.texture);
   restore(m, GL_TEXTURE_BIT, c.active_texture, entry.active_texture);
+  if (m & GL_TEXTURE_BIT) restore_textures(c, entry);
   restore(m, GL_SCISSOR_BIT, s.scissor, saved.scissor);
   restore(m, GL_MULTISAMPLE_BIT, s.multisample, saved.multisample);
   restore(m, GL_LIST_BIT, c.lists.list_base, entry.list_base);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -38,12 +39,21 @@ struct BeginEndState {
   size_t vertices_at_material = 0;  // vertices.size() when `material` was set
 };
 
+// A bound object's parameters as glPushAttrib(GL_TEXTURE_BIT) saw them.
+struct SavedTextureParameters {
+  std::weak_ptr<TextureObject> object;
+  TextureParameters parameters;
+};
+
 // The attribute stacks (glPushAttrib / glPushClientAttrib).
 struct AttribStackEntry {
   GLbitfield mask = 0;
   ServerState saved;
   GLuint list_base = 0;                 // GL_LIST_BIT (lives in DisplayListState)
   GLenum active_texture = GL_TEXTURE0;  // GL_TEXTURE_BIT (lives in Context)
+  // GL_TEXTURE_BIT: the parameters of the objects bound at the push, per
+  // unit and target (the objects live in Context::textures).
+  std::vector<SavedTextureParameters> texture_parameters;
 };
 struct ClientAttribStackEntry {
   GLbitfield mask = 0;
@@ -75,6 +85,7 @@ struct Context {
        {{Mat4::identity()}, kMaxTextureStackDepth},
        {{Mat4::identity()}, kMaxTextureStackDepth}}};
   GLenum active_texture = GL_TEXTURE0;
+  TextureObjects textures;  // gl/texture_state.hpp, gl/texture_objects.hpp
   std::vector<AttribStackEntry> attrib_stack;
   std::vector<ClientAttribStackEntry> client_attrib_stack;
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "core/transform.hpp"
+#include "gl/texture_draw_state.hpp"
 
 namespace candela::gl {
 namespace {
@@ -198,6 +199,8 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.color_mask = s.color_buffer.mask;
   // glDrawBuffer(GL_NONE): fragments reach no colour buffer (spec §4.2.1).
   if (s.color_buffer.draw_buffer == GL_NONE) d.color_mask = {false, false, false, false};
+  for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
+    d.textures[static_cast<size_t>(unit)] = make_texture_unit(context, unit);
   return d;
 }
 
@@ -217,6 +220,13 @@ pipeline::DrawState make_window_space_draw_state(const Context& context) {
   d.polygon_stipple.enabled = false;
   d.from_display_list = false;
   d.fog.from_fog_coord = true;  // the vertices carry the raster distance (§3.10)
+  // The vertices carry the raster position's texture coordinates, already
+  // generated and transformed when the raster position was set (§2.13).
+  for (pipeline::TextureUnit& unit : d.textures) {
+    for (pipeline::TexGenCoordinate& gen : unit.texgen) gen.enabled = false;
+    unit.matrix = Mat4::identity();
+    unit.matrix_is_identity = true;
+  }
   return d;
 }
 

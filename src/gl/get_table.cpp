@@ -304,6 +304,16 @@ constexpr std::array kGetTable {
       CANDELA_CONSTANT(GL_NAME_STACK_DEPTH, K::kInteger, 0),
       CANDELA_CONSTANT(GL_RENDER_MODE, K::kInteger, GL_RENDER),
       CANDELA_GET(GL_ACTIVE_TEXTURE, K::kInteger, 1, v[0] = c.active_texture),
+
+      // Texture bindings of the active unit (table 6.19).
+      CANDELA_GET(GL_TEXTURE_BINDING_1D, K::kInteger, 1,
+                  v[0] = c.state.texture.unit_state[active_unit(c)].bindings[0]),
+      CANDELA_GET(GL_TEXTURE_BINDING_2D, K::kInteger, 1,
+                  v[0] = c.state.texture.unit_state[active_unit(c)].bindings[1]),
+      CANDELA_GET(GL_TEXTURE_BINDING_3D, K::kInteger, 1,
+                  v[0] = c.state.texture.unit_state[active_unit(c)].bindings[2]),
+      CANDELA_GET(GL_TEXTURE_BINDING_CUBE_MAP, K::kInteger, 1,
+                  v[0] = c.state.texture.unit_state[active_unit(c)].bindings[3]),
 };
 
 #undef CANDELA_GET

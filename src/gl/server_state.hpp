@@ -10,6 +10,7 @@
 #include "core/mat.hpp"
 #include "core/vec.hpp"
 #include "gl/gl_headers.hpp"
+#include "gl/texture_state.hpp"
 #include "pipeline/draw_state.hpp"
 #include "pipeline/vertex.hpp"
 #include "shade/material.hpp"
@@ -140,13 +141,16 @@ struct AccumState {
   Vec4 clear_value{0, 0, 0, 0};
 };
 
-// GL_TEXTURE_BIT enables per texture unit (the texture issue adds the rest).
+// GL_TEXTURE_BIT enables per texture unit.
 struct TextureUnitEnables {
   bool texture_1d = false, texture_2d = false, texture_3d = false, texture_cube_map = false;
   bool gen_s = false, gen_t = false, gen_r = false, gen_q = false;  // GL_TEXTURE_GEN_*
 };
+// GL_TEXTURE_BIT: the enables, and each unit's bindings, environment and
+// coordinate generation (gl/texture_state.hpp).
 struct TextureState {
   std::array<TextureUnitEnables, pipeline::kMaxTextureUnits> units{};
+  std::array<TextureUnitState, pipeline::kMaxTextureUnits> unit_state{};
 };
 
 // GL_EVAL_BIT enables (evaluators: the map issue).

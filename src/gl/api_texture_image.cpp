@@ -1,0 +1,185 @@
+// The texture image entry points (OpenGL 1.5 spec §3.8.1–3.8.2, §6.1.4):
+// glTexImage*, glTexSubImage*, glCopyTexImage*, glCopyTexSubImage* (their
+// work in texture_image_commands.cpp), glGetTexImage and
+// glGetTexLevelParameter. A proxy glTexImage runs at once, never compiled
+// into a display list (§5.4); the queries are never compiled either.
+#include <memory>
+
+#include "gl/dispatch.hpp"
+#include "gl/pixel_transfer.hpp"
+#include "gl/texture_formats.hpp"
+#include "gl/texture_image_commands.hpp"
+#include "gl/texture_objects.hpp"
+
+namespace candela::gl {
+namespace {
+
+bool is_proxy(GLenum target) {
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+}
+
+void submit_tex_image(const TexImageArgs& args, const void* pixels) {
+  Context* context = entry_context();
+  if (!context) return;
+  if (is_proxy(args.target)) return tex_image(*context, args, TexelUpload{});
+  auto upload = std::make_shared<TexelUpload>();
+  upload->error = validate_tex_image(args);
+  if (!upload->error)
+    *upload = unpack_texels(args.width, args.height, args.format, args.type,
+                            context->client.pixel_store.unpack, pixels);
+  submit([=](Context& c) { tex_image(c, args, *upload); });
+}
+
+void submit_tex_sub_image(const TexSubImageArgs& args, GLenum format, GLenum type,
+                          const void* pixels) {
+  Context* context = entry_context();
+  if (!context) return;
+  auto upload = std::make_shared<TexelUpload>();
+  upload->error = validate_texel_format(format, type);
+  if (!upload->error && args.width >= 0 && args.height >= 0)
+    *upload = unpack_texels(args.width, args.height, format, type,
+                            context->client.pixel_store.unpack, pixels);
+  submit([=](Context& c) { tex_sub_image(c, args, *upload); });
+}
+
+// The level glGetTexImage / glGetTexLevelParameter read, or nullptr.
+const pipeline::TextureLevel* query_level(const TextureObject& object, GLint level) {
+  const auto index = static_cast<size_t>(level);
+  if (index >= object.image->levels.size() || object.image->levels[index].width == 0)
+    return nullptr;
+  return &object.image->levels[index];
+}
+
+void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum type,
+                   void* pixels) {
+  if (reject_inside_begin_end(c)) return;
+  const std::optional<TextureBindingTarget> which =
+      target == GL_TEXTURE_1D || target == GL_TEXTURE_2D ? binding_target(target) : std::nullopt;
+  if (!which) return record_error(c, GL_INVALID_ENUM);
+  if (level < 0 || level >= kMaxTextureLevels) return record_error(c, GL_INVALID_VALUE);
+  if (GLenum error = validate_texel_format(format, type)) return record_error(c, error);
+  const TextureObject& object = bound_texture(c, active_unit(c), *which);
+  const pipeline::TextureLevel* l = query_level(object, level);
+  if (!l || !pixels) return;
+  // Pack through glReadPixels' packer: the level as an RGBA8 framebuffer.
+  const pipeline::TextureBaseFormat base = object.level_formats[static_cast<size_t>(level)].base;
+  const int rows = static_cast<int>(l->texels.size()) / l->stored_width();
+  std::vector<uint32_t> rgba(l->texels.size());
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = texel_for_readback(base, l->texels[i]);
+  pipeline::Framebuffer source;
+  source.color = {rgba.data(), l->stored_width(), rows, 0, true, pipeline::ColorFormat::kRgba8};
+  pack_pixels(source, {0, 0, l->stored_width(), rows, format, type}, c.client.pixel_store.pack,
+              pixels);
+}
+
+// One value of glGetTexLevelParameter, or nothing for an unknown pname.
+std::optional<double> level_parameter(int width, int height, int border, TextureLevelFormat format,
+                                      GLenum pname) {
+  switch (pname) {
+    case GL_TEXTURE_WIDTH:
+      return width;
+    case GL_TEXTURE_HEIGHT:
+      return height;
+    case GL_TEXTURE_DEPTH:
+      return width > 0 ? 1 : 0;
+    case GL_TEXTURE_BORDER:
+      return border;
+    case GL_TEXTURE_INTERNAL_FORMAT:  // == GL_TEXTURE_COMPONENTS
+      return format.internal_format != 0 ? format.internal_format : 1;
+    case GL_TEXTURE_COMPRESSED:
+      return 0;
+    default:
+      if (format.internal_format == 0)
+        return texture_component_size(pipeline::TextureBaseFormat::kRgba, pname) ? 0 : -1;
+      if (std::optional<int> size = texture_component_size(format.base, pname)) return *size;
+      return std::nullopt;
+  }
+}
+
+std::optional<double> get_level_parameter(Context& c, GLenum target, GLint level, GLenum pname) {
+  if (reject_inside_begin_end(c)) return std::nullopt;
+  const bool proxy = is_proxy(target);
+  if (!proxy && target != GL_TEXTURE_1D && target != GL_TEXTURE_2D)
+    return record_error(c, GL_INVALID_ENUM), std::nullopt;
+  if (level < 0 || level >= kMaxTextureLevels)
+    return record_error(c, GL_INVALID_VALUE), std::nullopt;
+  std::optional<double> value;
+  if (proxy) {
+    const ProxyTexture& p =
+        target == GL_PROXY_TEXTURE_1D ? c.textures.proxy_1d : c.textures.proxy_2d;
+    ProxyTextureLevel l;
+    if (static_cast<size_t>(level) < p.levels.size()) l = p.levels[static_cast<size_t>(level)];
+    value = level_parameter(l.width, l.height, l.border, l.format, pname);
+  } else {
+    const TextureObject& object = bound_texture(c, active_unit(c), *binding_target(target));
+    const pipeline::TextureLevel* l = query_level(object, level);
+    const bool one_d = target == GL_TEXTURE_1D;
+    value = l ? level_parameter(l->stored_width(), one_d ? 1 : l->height + 2 * l->border, l->border,
+                                object.level_formats[static_cast<size_t>(level)], pname)
+              : level_parameter(0, 0, 0, {}, pname);
+  }
+  if (!value || *value < 0) return record_error(c, GL_INVALID_ENUM), std::nullopt;
+  return value;
+}
+
+}  // namespace
+}  // namespace candela::gl
+
+using namespace candela::gl;
+
+extern "C" {
+
+void glTexImage1D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLint border,
+                  GLenum format, GLenum type, const GLvoid* pixels) {
+  submit_tex_image({1, target, level, internalformat, width, 1, border, format, type}, pixels);
+}
+void glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
+  submit_tex_image({2, target, level, internalformat, width, height, border, format, type}, pixels);
+}
+void glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width, GLenum format,
+                     GLenum type, const GLvoid* pixels) {
+  submit_tex_sub_image({1, target, level, xoffset, 0, width, 1}, format, type, pixels);
+}
+void glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                     GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
+  submit_tex_sub_image({2, target, level, xoffset, yoffset, width, height}, format, type, pixels);
+}
+void glCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                      GLsizei width, GLint border) {
+  const TexImageArgs args{1, target, level, GLint(internalformat), width, 1, border, 0, 0};
+  submit([=](Context& c) { copy_tex_image(c, args, x, y); });
+}
+void glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x, GLint y,
+                      GLsizei width, GLsizei height, GLint border) {
+  const TexImageArgs args{2, target, level, GLint(internalformat), width, height, border, 0, 0};
+  submit([=](Context& c) { copy_tex_image(c, args, x, y); });
+}
+void glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y,
+                         GLsizei width) {
+  const TexSubImageArgs args{1, target, level, xoffset, 0, width, 1};
+  submit([=](Context& c) { copy_tex_sub_image(c, args, x, y); });
+}
+void glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                         GLsizei width, GLsizei height) {
+  const TexSubImageArgs args{2, target, level, xoffset, yoffset, width, height};
+  submit([=](Context& c) { copy_tex_sub_image(c, args, x, y); });
+}
+
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
+  with_context([=](Context& c) { get_tex_image(c, target, level, format, type, pixels); });
+}
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
+  with_context([=](Context& c) {
+    if (std::optional<double> v = get_level_parameter(c, target, level, pname); v && params)
+      *params = static_cast<GLint>(*v);
+  });
+}
+void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
+  with_context([=](Context& c) {
+    if (std::optional<double> v = get_level_parameter(c, target, level, pname); v && params)
+      *params = static_cast<GLfloat>(*v);
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,89 @@
+#include "gl/texture_upload.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+
+#include "gl/pixel_transfer.hpp"
+#include "gl/texture_formats.hpp"
+
+namespace candela::gl {
+namespace {
+
+// Rows unpacked at a time: the unpacked floats of a band (16 bytes a
+// pixel) stay near a megabyte.
+constexpr int64_t kBandPixels = int64_t{1} << 16;
+
+uint32_t unit_to_byte(float v) {
+  // The unpacked components are already clamped to [0, 1] (NaN to 0).
+  return static_cast<uint32_t>(std::lround(v * 255.0f));
+}
+
+uint32_t rgba8_of(Vec4 c) {
+  return pack_rgba8(unit_to_byte(c.x), unit_to_byte(c.y), unit_to_byte(c.z), unit_to_byte(c.w));
+}
+
+}  // namespace
+
+GLenum validate_texel_format(GLenum format, GLenum type) {
+  if (GLenum error = validate_unpack({0, 0, format, type})) return error;
+  if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX)
+    return type == GL_BITMAP ? GL_INVALID_ENUM : GL_INVALID_OPERATION;
+  if (type == GL_BITMAP) return GL_INVALID_ENUM;
+  return GL_NO_ERROR;
+}
+
+TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
+                          const PixelStoreModes& modes, const void* pixels) {
+  TexelUpload upload;
+  if (!pixels) {
+    upload.null_data = true;
+    return upload;
+  }
+  if (int64_t{width} * height > kMaxTextureTexels) {
+    upload.error = GL_OUT_OF_MEMORY;
+    return upload;
+  }
+  try {
+    upload.texels.width = width;
+    upload.texels.height = height;
+    upload.texels.rgba.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
+    const int band_rows =
+        static_cast<int>(std::clamp<int64_t>(kBandPixels / std::max(width, 1), 1, height));
+    for (int row = 0; row < height; row += band_rows) {
+      const int rows = std::min(band_rows, height - row);
+      PixelStoreModes band = modes;
+      band.skip_rows += row;  // the same layout, starting `row` rows further
+      const UnpackedImage image = unpack_pixels({width, rows, format, type}, band, pixels);
+      uint32_t* out = upload.texels.rgba.data() + static_cast<size_t>(row) * size_t(width);
+      for (size_t i = 0; i < image.colors.size(); ++i) out[i] = rgba8_of(image.colors[i]);
+    }
+  } catch (const std::bad_alloc&) {
+    upload = {};
+    upload.error = GL_OUT_OF_MEMORY;
+  }
+  return upload;
+}
+
+TexelRectangle read_framebuffer_texels(const pipeline::Framebuffer& framebuffer, int x, int y,
+                                       int width, int height) {
+  TexelRectangle texels;
+  texels.width = width;
+  texels.height = height;
+  texels.rgba.assign(static_cast<size_t>(width) * static_cast<size_t>(height), 0u);
+  const int64_t fb_width = framebuffer.width(), fb_height = framebuffer.height();
+  for (int j = 0; j < height; ++j) {
+    const int64_t wy = int64_t{y} + j;
+    if (wy < 0 || wy >= fb_height) continue;
+    for (int i = 0; i < width; ++i) {
+      const int64_t wx = int64_t{x} + i;
+      if (wx < 0 || wx >= fb_width) continue;
+      Vec4 v = pipeline::read_color(framebuffer.color, static_cast<int>(wx), static_cast<int>(wy));
+      for (int k = 0; k < 4; ++k) v[k] = v[k] > 0.0f ? (v[k] < 1.0f ? v[k] : 1.0f) : 0.0f;
+      texels.rgba[static_cast<size_t>(j) * size_t(width) + static_cast<size_t>(i)] = rgba8_of(v);
+    }
+  }
+  return texels;
+}
+
+}  // namespace candela::gl
