@@ -85,7 +85,8 @@ std::optional<double> level_parameter(int width, int height, int border, Texture
     case GL_TEXTURE_BORDER:
       return border;
     case GL_TEXTURE_INTERNAL_FORMAT:  // == GL_TEXTURE_COMPONENTS
-      return format.internal_format != 0 ? format.internal_format : 1;
+      // An unspecified level reports GL_RGBA, as Mesa and GL 3 (GL 1.x: 1).
+      return format.internal_format != 0 ? format.internal_format : GL_RGBA;
     case GL_TEXTURE_COMPRESSED:
       return 0;
     default:

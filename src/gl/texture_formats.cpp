@@ -101,7 +101,7 @@ uint32_t texel_for_readback(pipeline::TextureBaseFormat base, uint32_t texel) {
     case Base::kLuminanceAlpha:
       return pack_rgba8(r, 0, 0, a);
     case Base::kIntensity:
-      return pack_rgba8(r, 0, 0, r);
+      return pack_rgba8(r, 0, 0, 255);
     default:
       return texel;  // alpha and RGB(A) texels already hold 0 and 1 where absent
   }

@@ -25,7 +25,7 @@ std::optional<pipeline::TextureBaseFormat> base_format_of(GLint internal_format)
 uint32_t texel_of_base_format(pipeline::TextureBaseFormat base, uint32_t rgba);
 
 // A stored texel's components as glGetTexImage assigns them (table 6.1):
-// L → R, I → R and A, the absent ones 0 (alpha 1).
+// L and I → R, the absent ones 0 (alpha 1), as Mesa reads them back.
 uint32_t texel_for_readback(pipeline::TextureBaseFormat base, uint32_t texel);
 
 // GL_TEXTURE_RED_SIZE … GL_TEXTURE_INTENSITY_SIZE: 8 for a component the
