@@ -1,6 +1,6 @@
 // The parts of GLU 1.3 Candela does not implement yet: the NURBS renderer
-// (§7), the polygon tessellator (§5) and the mipmap/image helpers (§3.1,
-// which need textures). They are defined so that programs which only
+// (§7), the polygon tessellator (§5) and the 3D mipmap helpers (§3.1,
+// Candela has no 3D textures). They are defined so that programs which only
 // reference them link; a call prints one clear line on stderr per function
 // (once) and does nothing: the constructors return NULL, which GLU's own
 // functions accept, and the image helpers return GLU_INVALID_OPERATION.
@@ -31,7 +31,7 @@ void tess(const char* function) {
   report_unimplemented(function, "tessellator");
 }
 GLint image(const char* function) {
-  report_unimplemented(function, "image and mipmap helpers (textures are not implemented yet)");
+  report_unimplemented(function, "3D mipmap helpers (3D textures are not implemented)");
   return GLU_INVALID_OPERATION;
 }
 
@@ -141,29 +141,11 @@ GLAPI void GLAPIENTRY gluEndPolygon(GLUtesselator*) {
   tess("gluEndPolygon");
 }
 
-// Images and mipmaps (§3.1).
-GLAPI GLint GLAPIENTRY gluScaleImage(GLenum, GLsizei, GLsizei, GLenum, const void*, GLsizei,
-                                     GLsizei, GLenum, GLvoid*) {
-  return image("gluScaleImage");
-}
-GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum, GLint, GLsizei, GLenum, GLenum, const void*) {
-  return image("gluBuild1DMipmaps");
-}
-GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum,
-                                         const void*) {
-  return image("gluBuild2DMipmaps");
-}
+// 3D mipmaps (§3.1; Candela samples no 3D textures; the rest of §3.1 is
+// gl/glu_mipmap.cpp).
 GLAPI GLint GLAPIENTRY gluBuild3DMipmaps(GLenum, GLint, GLsizei, GLsizei, GLsizei, GLenum, GLenum,
                                          const void*) {
   return image("gluBuild3DMipmaps");
-}
-GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum, GLint, GLsizei, GLenum, GLenum, GLint, GLint,
-                                              GLint, const void*) {
-  return image("gluBuild1DMipmapLevels");
-}
-GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum,
-                                              GLint, GLint, GLint, const void*) {
-  return image("gluBuild2DMipmapLevels");
 }
 GLAPI GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum, GLint, GLsizei, GLsizei, GLsizei, GLenum,
                                               GLenum, GLint, GLint, GLint, const void*) {

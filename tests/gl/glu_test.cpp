@@ -300,7 +300,7 @@ TEST(GluUnimplemented, ConstructorsReturnNullAndImageHelpersFail) {
   EXPECT_EQ(gluNewNurbsRenderer(), nullptr);
   gluTessVertex(nullptr, nullptr, nullptr);  // accepted, does nothing
   unsigned char pixels[4] = {};
-  EXPECT_EQ(gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixels),
+  EXPECT_EQ(gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixels),
             GLU_INVALID_OPERATION);
 }
 

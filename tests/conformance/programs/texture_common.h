@@ -9,7 +9,7 @@
 
 /* A w x h RGBA checker of cells `cell` texels wide in colours a and b,
  * with a gradient in alpha so alpha-using modes show something. */
-static void texture_checker(GLubyte* rgba, int w, int h, int cell, const GLubyte a[3],
+static inline void texture_checker(GLubyte* rgba, int w, int h, int cell, const GLubyte a[3],
                             const GLubyte b[3]) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -22,7 +22,7 @@ static void texture_checker(GLubyte* rgba, int w, int h, int cell, const GLubyte
 
 /* A smooth RGBA image: red along x, green along y, blue a diagonal, alpha
  * a radial falloff; texel values avoid exact halves. */
-static void texture_gradient(GLubyte* rgba, int w, int h) {
+static inline void texture_gradient(GLubyte* rgba, int w, int h) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       GLubyte* p = rgba + 4 * (y * w + x);
@@ -36,7 +36,7 @@ static void texture_gradient(GLubyte* rgba, int w, int h) {
 /* A checker texture of `size` (a power of two) with every mipmap level
  * specified by glTexImage2D: level n a checker in colour n of a fixed list,
  * so which levels minification picks and blends shows in the image. */
-static void texture_level_colors(int size) {
+static inline void texture_level_colors(int size) {
   static const GLubyte colors[][3] = {{230, 40, 40},  {40, 200, 60},  {50, 80, 230},
                                       {230, 210, 40}, {200, 60, 210}, {40, 210, 210},
                                       {240, 140, 30}, {250, 250, 250}};
@@ -54,7 +54,7 @@ static void texture_level_colors(int size) {
  * samples exactly on a texel edge would flip as a whole between two
  * renderers' rounding), texture repeated `repeat` times across and along
  * it. Sets and leaves the projection. */
-static void texture_floor(float repeat) {
+static inline void texture_floor(float repeat) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   glFrustum(-0.5, 0.5, -0.4, 0.4, 1, 40);
@@ -72,7 +72,7 @@ static void texture_floor(float repeat) {
 
 /* A quad over [x0, x1] x [y0, y1] in NDC with texture coordinates
  * [s0, s1] x [t0, t1], the matrices left as they are. */
-static void texture_quad(float x0, float y0, float x1, float y1, float s0, float t0, float s1,
+static inline void texture_quad(float x0, float y0, float x1, float y1, float s0, float t0, float s1,
                          float t1) {
   glBegin(GL_QUADS);
   glTexCoord2f(s0, t0), glVertex2f(x0, y0);

@@ -24,9 +24,10 @@
 #include "harness.h"
 
 static void print_parameters(GLenum target) {
-  static const GLenum names[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S,
-                                 GL_TEXTURE_WRAP_T,     GL_TEXTURE_WRAP_R,     GL_TEXTURE_BASE_LEVEL,
-                                 GL_TEXTURE_MAX_LEVEL,  GL_TEXTURE_RESIDENT,   GL_GENERATE_MIPMAP};
+  static const GLenum names[] = {
+      GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S,
+      GL_TEXTURE_WRAP_T,     GL_TEXTURE_WRAP_R,     GL_TEXTURE_BASE_LEVEL,
+      GL_TEXTURE_MAX_LEVEL,  GL_TEXTURE_RESIDENT,   GL_GENERATE_MIPMAP};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
     GLint v = -7;
     glGetTexParameteriv(target, names[i], &v);
@@ -49,11 +50,11 @@ static void print_parameters(GLenum target) {
 }
 
 static void print_env(void) {
-  static const GLenum names[] = {GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB,     GL_COMBINE_ALPHA,
-                                 GL_SOURCE0_RGB,      GL_SOURCE1_RGB,     GL_SOURCE2_RGB,
-                                 GL_SOURCE0_ALPHA,    GL_SOURCE1_ALPHA,   GL_SOURCE2_ALPHA,
-                                 GL_OPERAND0_RGB,     GL_OPERAND1_RGB,    GL_OPERAND2_RGB,
-                                 GL_OPERAND0_ALPHA,   GL_OPERAND1_ALPHA,  GL_OPERAND2_ALPHA,
+  static const GLenum names[] = {GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB,    GL_COMBINE_ALPHA,
+                                 GL_SOURCE0_RGB,      GL_SOURCE1_RGB,    GL_SOURCE2_RGB,
+                                 GL_SOURCE0_ALPHA,    GL_SOURCE1_ALPHA,  GL_SOURCE2_ALPHA,
+                                 GL_OPERAND0_RGB,     GL_OPERAND1_RGB,   GL_OPERAND2_RGB,
+                                 GL_OPERAND0_ALPHA,   GL_OPERAND1_ALPHA, GL_OPERAND2_ALPHA,
                                  GL_RGB_SCALE,        GL_ALPHA_SCALE};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
     GLint v = -7;
@@ -133,8 +134,9 @@ static void objects(void) {
 }
 
 static void images(void) {
-  static const GLint formats[] = {GL_RGBA, GL_RGB, 3, 4, 1, 2, GL_LUMINANCE, GL_ALPHA,
-                                  GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGBA8, GL_RGB8};
+  static const GLint formats[] = {
+      GL_RGBA,      GL_RGB,   3,      4, 1, 2, GL_LUMINANCE, GL_ALPHA, GL_LUMINANCE_ALPHA,
+      GL_INTENSITY, GL_RGBA8, GL_RGB8};
   GLubyte texels[4 * 10 * 10];
   for (int i = 0; i < 400; ++i) texels[i] = (GLubyte)(i * 7);
   for (size_t i = 0; i < sizeof formats / sizeof formats[0]; ++i) {
@@ -301,7 +303,8 @@ static void in_begin_end(void) {
   CHECK_IN_BEGIN(glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR));
   CHECK_IN_BEGIN(glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_ADD));
   CHECK_IN_BEGIN(glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR));
-  CHECK_IN_BEGIN(glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel));
+  CHECK_IN_BEGIN(
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel));
   CHECK_IN_BEGIN(glGenTextures(1, &name));
   CHECK_IN_BEGIN(glActiveTexture(GL_TEXTURE0));
 }
