@@ -5,6 +5,8 @@
 #ifndef CANDELA_CONFORMANCE_TEXTURE_COMMON_H
 #define CANDELA_CONFORMANCE_TEXTURE_COMMON_H
 
+#include <stdlib.h>
+
 #include "harness.h"
 
 /* A w x h RGBA checker of cells `cell` texels wide in colours a and b,
