@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
   if (harness_variant(&h, "functions")) {
     static const GLenum rgb[8] = {GL_REPLACE,     GL_MODULATE, GL_ADD,      GL_ADD_SIGNED,
                                   GL_INTERPOLATE, GL_SUBTRACT, GL_DOT3_RGB, GL_DOT3_RGBA};
-    static const GLenum alpha[8] = {GL_MODULATE, GL_ADD,      GL_ADD_SIGNED, GL_INTERPOLATE,
-                                    GL_SUBTRACT, GL_REPLACE,  GL_MODULATE,  GL_ADD};
+    static const GLenum alpha[8] = {GL_MODULATE, GL_ADD,     GL_ADD_SIGNED, GL_INTERPOLATE,
+                                    GL_SUBTRACT, GL_REPLACE, GL_MODULATE,   GL_ADD};
     for (int i = 0; i < 8; ++i) {
       combine(rgb[i], alpha[i]);
       shaded_quad(-0.98f + 0.245f * i, -0.98f + 0.245f * i + 0.21f);

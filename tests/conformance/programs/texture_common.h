@@ -12,7 +12,7 @@
 /* A w x h RGBA checker of cells `cell` texels wide in colours a and b,
  * with a gradient in alpha so alpha-using modes show something. */
 static inline void texture_checker(GLubyte* rgba, int w, int h, int cell, const GLubyte a[3],
-                            const GLubyte b[3]) {
+                                   const GLubyte b[3]) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const GLubyte* c = ((x / cell + y / cell) & 1) ? b : a;
@@ -74,8 +74,8 @@ static inline void texture_floor(float repeat) {
 
 /* A quad over [x0, x1] x [y0, y1] in NDC with texture coordinates
  * [s0, s1] x [t0, t1], the matrices left as they are. */
-static inline void texture_quad(float x0, float y0, float x1, float y1, float s0, float t0, float s1,
-                         float t1) {
+static inline void texture_quad(float x0, float y0, float x1, float y1, float s0, float t0,
+                                float s1, float t1) {
   glBegin(GL_QUADS);
   glTexCoord2f(s0, t0), glVertex2f(x0, y0);
   glTexCoord2f(s1, t0), glVertex2f(x1, y0);

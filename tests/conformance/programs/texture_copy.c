@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 64, 64, 0);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    draw_copy(-1, -1, 0, 0);     /* the whole window at half size */
+    draw_copy(-1, -1, 0, 0); /* the whole window at half size */
     draw_copy(0.1f, 0.1f, 0.9f, 0.9f);
   }
   if (harness_variant(&h, "formats")) {

@@ -18,8 +18,11 @@
 static const struct {
   const char* name;
   GLenum mode;
-} kModes[] = {{"modulate", GL_MODULATE}, {"decal", GL_DECAL}, {"replace", GL_REPLACE},
-              {"blend", GL_BLEND},       {"add", GL_ADD}};
+} kModes[] = {{"modulate", GL_MODULATE},
+              {"decal", GL_DECAL},
+              {"replace", GL_REPLACE},
+              {"blend", GL_BLEND},
+              {"add", GL_ADD}};
 static const GLenum kFormats[6] = {GL_ALPHA,     GL_LUMINANCE, GL_LUMINANCE_ALPHA,
                                    GL_INTENSITY, GL_RGB,       GL_RGBA};
 
