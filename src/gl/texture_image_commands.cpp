@@ -104,6 +104,7 @@ void tex_image(Context& c, const TexImageArgs& a, const TexelUpload& upload) {
   const ImageTarget target = *image_target(a.target, a.dimensions);
   if (target.proxy) return set_proxy_level(c, a, size_ok);
   if (upload.error) return record_error(c, upload.error);
+  if (int64_t{a.width} * a.height > kMaxTextureTexels) return record_error(c, GL_OUT_OF_MEMORY);
   TextureObject& object = bound_texture(c, active_unit(c), target.target);
   const pipeline::TextureBaseFormat base = *base_format_of(a.internal_format);
   try {
