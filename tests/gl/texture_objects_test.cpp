@@ -100,7 +100,7 @@ TEST_F(TextureObjectsTest, BorderTexelsAreKept) {
   EXPECT_EQ(width, 4);
   EXPECT_EQ(border, 1);
   // Sub-images address the border at offset -1.
-  const uint8_t white[4] = {255, 255, 255, 255};
+  const uint8_t white[8] = {255, 255, 255, 255, 255, 255, 255, 255};
   glTexSubImage2D(GL_TEXTURE_2D, 0, -1, -1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
   EXPECT_EQ(bound_2d(context).image->levels[0].texels[0], 0xFFFFFFFFu);
   glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
