@@ -36,6 +36,11 @@ void submit_tex_sub_image(const TexSubImageArgs& args, GLenum format, GLenum typ
   if (!context) return;
   auto upload = std::make_shared<TexelUpload>();
   upload->error = validate_texel_format(format, type);
+  // Executed at once, a call that will fail reads no client memory (the
+  // pointer may not hold the rectangle it names); a list records the call
+  // and checks it when it runs.
+  if (!upload->error && !context->lists.is_compiling())
+    upload->error = check_tex_sub_image(*context, args);
   if (!upload->error && args.width >= 0 && args.height >= 0)
     *upload = unpack_texels(args.width, args.height, format, type,
                             context->client.pixel_store.unpack, pixels);

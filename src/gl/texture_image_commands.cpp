@@ -138,27 +138,32 @@ void copy_tex_image(Context& c, const TexImageArgs& a, GLint x, GLint y) {
   tex_image(c, a, upload);
 }
 
-namespace {
+namespace {}  // namespace
 
-// The level a sub-image command changes, after its checks: the object's
-// level or nullptr (an error recorded).
-TextureObject* sub_image_object(Context& c, const TexSubImageArgs& a) {
+GLenum check_tex_sub_image(const Context& c, const TexSubImageArgs& a) {
   const std::optional<ImageTarget> target = image_target(a.target, a.dimensions);
-  if (!target || target->proxy) return record_error(c, GL_INVALID_ENUM), nullptr;
-  if (!level_in_range(a.level) || a.width < 0 || a.height < 0)
-    return record_error(c, GL_INVALID_VALUE), nullptr;
-  TextureObject& object = bound_texture(c, active_unit(c), target->target);
+  if (!target || target->proxy) return GL_INVALID_ENUM;
+  if (!level_in_range(a.level) || a.width < 0 || a.height < 0) return GL_INVALID_VALUE;
+  const TextureObject& object = bound_texture(c, active_unit(c), target->target);
   const auto index = static_cast<size_t>(a.level);
   if (index >= object.image->levels.size() || object.image->levels[index].width == 0)
-    return record_error(c, GL_INVALID_OPERATION), nullptr;
+    return GL_INVALID_OPERATION;
   const pipeline::TextureLevel& level = object.image->levels[index];
   const int64_t b = level.border;
   const bool x_ok = a.xoffset >= -b && int64_t{a.xoffset} + a.width <= level.width + b;
   const int64_t rows = a.dimensions == 1 ? 1 : level.height + b;
   const int64_t y_first = a.dimensions == 1 ? 0 : -b;
   const bool y_ok = a.yoffset >= y_first && int64_t{a.yoffset} + a.height <= rows;
-  if (!x_ok || !y_ok) return record_error(c, GL_INVALID_VALUE), nullptr;
-  return &object;
+  return x_ok && y_ok ? GLenum{GL_NO_ERROR} : GLenum{GL_INVALID_VALUE};
+}
+
+namespace {
+
+// The object a sub-image command changes, or nullptr after recording the
+// error of check_tex_sub_image.
+TextureObject* sub_image_object(Context& c, const TexSubImageArgs& a) {
+  if (GLenum error = check_tex_sub_image(c, a)) return record_error(c, error), nullptr;
+  return &bound_texture(c, active_unit(c), *binding_target(a.target));
 }
 
 void write_sub_image(TextureObject& object, const TexSubImageArgs& a, const TexelRectangle& t) {

@@ -38,6 +38,10 @@ struct TexSubImageArgs {
 // The checks that need no context (the error, or GL_NO_ERROR).
 GLenum validate_tex_image(const TexImageArgs& args);
 
+// glTexSubImage's and glCopyTexSubImage's checks against the bound level
+// (target, level, sizes, the level specified, the rectangle inside it).
+GLenum check_tex_sub_image(const Context& context, const TexSubImageArgs& args);
+
 void tex_image(Context& context, const TexImageArgs& args, const TexelUpload& upload);
 void copy_tex_image(Context& context, const TexImageArgs& args, GLint x, GLint y);
 void tex_sub_image(Context& context, const TexSubImageArgs& args, const TexelUpload& upload);
