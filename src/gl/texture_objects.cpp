@@ -77,10 +77,7 @@ void bind_texture(Context& c, GLenum target, GLuint name) {
     if (!object) object = std::make_shared<TextureObject>();
     if (object->target != 0 && object->target != target)
       return record_error(c, GL_INVALID_OPERATION);
-    if (object->target == 0) {
-      object->target = target;
-      // A rectangle-free GL 1.x: every wrap mode is valid for every target.
-    }
+    object->target = target;  // the first binding gives the object its target
     c.textures.next_name = std::max(c.textures.next_name, name + 1);
     if (c.textures.next_name == 0) c.textures.next_name = 1;  // name was UINT_MAX
   }
