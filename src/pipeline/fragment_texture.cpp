@@ -56,8 +56,16 @@ std::shared_ptr<const FragmentTexturing> make_fragment_texturing(
   if (enabled == 0) return nullptr;
   auto texturing = std::make_shared<FragmentTexturing>();
   texturing->units = units;
+  for (uint32_t bits = enabled; bits != 0; bits &= bits - 1) {
+    const auto i = static_cast<size_t>(std::countr_zero(bits));
+    texturing->prepared[i] = prepare_texture(*texturing->units[i].image, units[i].sampler);
+  }
   texturing->enabled_units = enabled;
   texturing->lod_units = lod;
+  if (std::has_single_bit(enabled)) {
+    const TextureUnit& unit = units[static_cast<size_t>(std::countr_zero(enabled))];
+    texturing->single_unit_env = choose_classic_env_span(unit.env_mode, unit.image->format);
+  }
   return texturing;
 }
 
@@ -94,34 +102,54 @@ void texture_span(const SetupTriangle& triangle, const TexturedTriangle& texture
                   const FragmentTexturing& texturing, int y, int x0, int count, uint64_t mask,
                   SpanColors& colors) {
   (void)count;
-  std::array<Vec4, kMaxTextureUnits> texels{};
-  std::array<float, kMaxTextureUnits> lods{};
-  int lod_quad_x = -1;  // the quad whose λ `lods` holds
+  // Unit by unit: coordinates and λ of every fragment, then one call of the
+  // unit's span sampler; then the texture functions fragment by fragment.
+  alignas(16) float s[kMaxSpanPixels], t[kMaxSpanPixels], lod[kMaxSpanPixels];
+  alignas(16) float texels[kMaxTextureUnits][4 * kMaxSpanPixels];
   const int quad_y = y & ~1;
+  for (uint32_t units = texturing.enabled_units; units != 0; units &= units - 1) {
+    const int unit_index = std::countr_zero(units);
+    const auto u = static_cast<size_t>(unit_index);
+    const std::array<Plane, 4>& planes = textured.over_w[u];
+    const bool needs_lod = (texturing.lod_units >> unit_index) & 1u;
+    int lod_quad_x = x0 - 2;  // no quad yet
+    float quad_value = 0.0f;
+    for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
+      const int i = std::countr_zero(bits);
+      const int x = x0 + i;
+      const Coordinates c = coordinates_at(triangle, planes, x, y);
+      s[i] = c.s;
+      t[i] = c.t;
+      if (needs_lod && (x & ~1) != lod_quad_x) {
+        lod_quad_x = x & ~1;
+        quad_value = quad_lod(triangle, planes, texturing.units[u], lod_quad_x, quad_y);
+      }
+      lod[i] = quad_value;
+    }
+    const PreparedTexture& prepared = texturing.prepared[u];
+    prepared.sample_span(prepared, s, t, lod, mask, texels[u]);
+  }
+  if (texturing.single_unit_env) {
+    const auto u = static_cast<size_t>(std::countr_zero(texturing.enabled_units));
+    texturing.single_unit_env(texturing.units[u].env_color, texels[u], mask, colors);
+    return;
+  }
+  std::array<Vec4, kMaxTextureUnits> fragment_texels{};
   for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
     const int i = std::countr_zero(bits);
-    const int x = x0 + i;
-    const int quad_x = x & ~1;
-    const bool new_quad = quad_x != lod_quad_x;
-    lod_quad_x = quad_x;
-    for (uint32_t units = texturing.enabled_units; units != 0; units &= units - 1) {
-      const int unit_index = std::countr_zero(units);
-      const auto u = static_cast<size_t>(unit_index);
-      const TextureUnit& unit = texturing.units[u];
-      const std::array<Plane, 4>& planes = textured.over_w[u];
-      if (new_quad && ((texturing.lod_units >> unit_index) & 1u))
-        lods[u] = quad_lod(triangle, planes, unit, quad_x, quad_y);
-      const Coordinates c = coordinates_at(triangle, planes, x, y);
-      texels[u] = sample_texture(*unit.image, unit.sampler, c.s, c.t, lods[u]);
-    }
     const auto p = static_cast<size_t>(i);
     const Vec4 primary{colors.r[p], colors.g[p], colors.b[p], colors.a[p]};
     Vec4 color = primary;
     for (uint32_t units = texturing.enabled_units; units != 0; units &= units - 1) {
+      const auto u = static_cast<size_t>(std::countr_zero(units));
+      const float* texel = texels[u] + 4 * i;
+      fragment_texels[u] = {texel[0], texel[1], texel[2], texel[3]};
+    }
+    for (uint32_t units = texturing.enabled_units; units != 0; units &= units - 1) {
       const int unit_index = std::countr_zero(units);
       const TextureUnit& unit = texturing.units[static_cast<size_t>(unit_index)];
       color = apply_texture_env(unit, unit.image->format,
-                                {color, primary, {texels.data(), texels.size()}, unit_index});
+                                {color, primary, fragment_texels, unit_index});
     }
     colors.r[p] = color.x;
     colors.g[p] = color.y;

@@ -28,6 +28,8 @@
 #include "pipeline/framebuffer.hpp"
 #include "pipeline/setup.hpp"
 #include "pipeline/texture.hpp"
+#include "pipeline/texture_env.hpp"
+#include "pipeline/texture_sample.hpp"
 #include "pipeline/vertex.hpp"
 
 namespace candela::pipeline {
@@ -40,8 +42,12 @@ TextureVertex texture_vertex_of(const ClipSpaceVertex& vertex);
 // What a draw's textured fragments share.
 struct FragmentTexturing {
   std::array<TextureUnit, kMaxTextureUnits> units;
-  uint32_t enabled_units = 0;  // bit i: units[i].enabled()
-  uint32_t lod_units = 0;      // bit i: unit i needs λ (texture_needs_lod)
+  std::array<PreparedTexture, kMaxTextureUnits> prepared;  // of units[i]'s image and sampler
+  uint32_t enabled_units = 0;                              // bit i: units[i].enabled()
+  uint32_t lod_units = 0;  // bit i: unit i needs λ (texture_needs_lod)
+  // One unit with a classic texture function: its span routine
+  // (texture_env.hpp), else null (the functions run fragment by fragment).
+  ClassicEnvSpan single_unit_env = nullptr;
 };
 
 // Null when no unit is enabled.

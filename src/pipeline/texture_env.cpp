@@ -1,6 +1,7 @@
 #include "pipeline/texture_env.hpp"
 
 #include <algorithm>
+#include <bit>
 
 namespace candela::pipeline {
 namespace {
@@ -26,7 +27,8 @@ Vec4 clamp01(Vec4 c) {
 }
 
 // Tables 3.22 and 3.23. `f` incoming, `s` texel, `c` the environment colour.
-Vec4 classic_env(TextureEnvMode mode, TextureBaseFormat format, Vec4 f, Vec4 s, Vec4 c) {
+[[gnu::always_inline]] inline Vec4 classic_env(TextureEnvMode mode, TextureBaseFormat format,
+                                               Vec4 f, Vec4 s, Vec4 c) {
   const bool color = has_color(format), alpha = has_alpha(format);
   const bool intensity = format == TextureBaseFormat::kIntensity;
   const Vec3 cf = rgb(f), cs = rgb(s), cc = rgb(c);
@@ -148,7 +150,61 @@ Vec4 combine_env(const TextureUnit& unit, const TextureEnvInputs& in) {
   return clamp01(with_alpha(color, alpha));
 }
 
+// classic_env over a span, with the mode and format fixed so the compiler
+// folds the table lookups out of the loop.
+template <TextureEnvMode kMode, TextureBaseFormat kFormat>
+void classic_env_span(Vec4 env_color, const float* texels, uint64_t mask, SpanColors& colors) {
+  for (; mask != 0; mask &= mask - 1) {
+    const auto i = static_cast<size_t>(std::countr_zero(mask));
+    const float* t = texels + 4 * i;
+    const Vec4 out =
+        classic_env(kMode, kFormat, {colors.r[i], colors.g[i], colors.b[i], colors.a[i]},
+                    {t[0], t[1], t[2], t[3]}, env_color);
+    colors.r[i] = out.x;
+    colors.g[i] = out.y;
+    colors.b[i] = out.z;
+    colors.a[i] = out.w;
+  }
+}
+
+template <TextureEnvMode kMode>
+ClassicEnvSpan classic_env_span_for(TextureBaseFormat format) {
+  switch (format) {
+    case TextureBaseFormat::kAlpha:
+      return classic_env_span<kMode, TextureBaseFormat::kAlpha>;
+    case TextureBaseFormat::kLuminance:
+      return classic_env_span<kMode, TextureBaseFormat::kLuminance>;
+    case TextureBaseFormat::kLuminanceAlpha:
+      return classic_env_span<kMode, TextureBaseFormat::kLuminanceAlpha>;
+    case TextureBaseFormat::kIntensity:
+      return classic_env_span<kMode, TextureBaseFormat::kIntensity>;
+    case TextureBaseFormat::kRgb:
+      return classic_env_span<kMode, TextureBaseFormat::kRgb>;
+    case TextureBaseFormat::kRgba:
+      break;
+  }
+  return classic_env_span<kMode, TextureBaseFormat::kRgba>;
+}
+
 }  // namespace
+
+ClassicEnvSpan choose_classic_env_span(TextureEnvMode mode, TextureBaseFormat format) {
+  switch (mode) {
+    case TextureEnvMode::kModulate:
+      return classic_env_span_for<TextureEnvMode::kModulate>(format);
+    case TextureEnvMode::kDecal:
+      return classic_env_span_for<TextureEnvMode::kDecal>(format);
+    case TextureEnvMode::kReplace:
+      return classic_env_span_for<TextureEnvMode::kReplace>(format);
+    case TextureEnvMode::kBlend:
+      return classic_env_span_for<TextureEnvMode::kBlend>(format);
+    case TextureEnvMode::kAdd:
+      return classic_env_span_for<TextureEnvMode::kAdd>(format);
+    case TextureEnvMode::kCombine:
+      break;
+  }
+  return nullptr;
+}
 
 Vec4 apply_texture_env(const TextureUnit& unit, TextureBaseFormat format,
                        const TextureEnvInputs& in) {

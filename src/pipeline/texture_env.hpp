@@ -18,9 +18,11 @@
 // of RGB_SCALE / ALPHA_SCALE, then the clamp.
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include "core/vec.hpp"
+#include "pipeline/framebuffer.hpp"
 #include "pipeline/texture.hpp"
 
 namespace candela::pipeline {
@@ -35,5 +37,12 @@ struct TextureEnvInputs {
 
 Vec4 apply_texture_env(const TextureUnit& unit, TextureBaseFormat format,
                        const TextureEnvInputs& in);
+
+// The common case of one enabled unit with a classic mode, for a whole span:
+// colours of `mask` replaced by the function of their texels (RGBA at
+// texels[4i …]). Chosen once per draw; null for GL_COMBINE.
+using ClassicEnvSpan = void (*)(Vec4 env_color, const float* texels, uint64_t mask,
+                                SpanColors& colors);
+ClassicEnvSpan choose_classic_env_span(TextureEnvMode mode, TextureBaseFormat format);
 
 }  // namespace candela::pipeline

@@ -1,7 +1,14 @@
 #include "pipeline/texture_sample.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
+#include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace candela::pipeline {
 namespace {
@@ -11,9 +18,16 @@ namespace {
 // conversion defined for huge and infinite coordinates.
 constexpr float kIndexLimit = 1 << 24;
 
+// ⌊x⌋ for |x| < 2³¹ by truncation (std::floor is a library call without
+// SSE4.1, and these run several times per texel).
+int floor_to_int(float x) {
+  const auto i = static_cast<int>(x);
+  return i - (x < static_cast<float>(i) ? 1 : 0);
+}
+
 int floor_index(float u) {
   if (!(u == u)) return 0;  // NaN
-  return static_cast<int>(std::floor(std::clamp(u, -kIndexLimit, kIndexLimit)));
+  return floor_to_int(std::clamp(u, -kIndexLimit, kIndexLimit));
 }
 
 int positive_modulo(int i, int n) {
@@ -90,11 +104,52 @@ LinearTaps wrap_linear(TextureWrap wrap, float s, int n) {
   return taps;
 }
 
+// A texel's channels as floats in 0 … 255 (the filters work in texel
+// units; the result is scaled to [0, 1] once, at the end).
 Vec4 unpack_texel(uint32_t t) {
-  constexpr float k = 1.0f / 255.0f;
-  return {static_cast<float>(t & 0xFFu) * k, static_cast<float>((t >> 8) & 0xFFu) * k,
-          static_cast<float>((t >> 16) & 0xFFu) * k, static_cast<float>(t >> 24) * k};
+  return {static_cast<float>(t & 0xFFu), static_cast<float>((t >> 8) & 0xFFu),
+          static_cast<float>((t >> 16) & 0xFFu), static_cast<float>(t >> 24)};
 }
+
+// Four channels in flight: SSE2 lanes where there are SSE2 (the x86-64
+// baseline), a Vec4 otherwise.
+#if defined(__SSE2__)
+using Lanes = __m128;
+Lanes texel_lanes(uint32_t t) {
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i bytes = _mm_cvtsi32_si128(static_cast<int>(t));
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(bytes, zero), zero));
+}
+Lanes to_lanes(Vec4 v) {
+  return _mm_setr_ps(v.x, v.y, v.z, v.w);
+}
+Lanes lerp_lanes(Lanes a, Lanes b, float t) {
+  return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), _mm_set1_ps(t)));
+}
+Lanes scale_lanes(Lanes a, float k) {
+  return _mm_mul_ps(a, _mm_set1_ps(k));
+}
+void store_lanes(Lanes v, float* out) {
+  _mm_storeu_ps(out, v);
+}
+#else
+using Lanes = Vec4;
+Lanes texel_lanes(uint32_t t) {
+  return unpack_texel(t);
+}
+Lanes to_lanes(Vec4 v) {
+  return v;
+}
+Lanes lerp_lanes(Lanes a, Lanes b, float t) {
+  return lerp(a, b, t);
+}
+Lanes scale_lanes(Lanes a, float k) {
+  return a * k;
+}
+void store_lanes(Lanes v, float* out) {
+  out[0] = v.x, out[1] = v.y, out[2] = v.z, out[3] = v.w;
+}
+#endif
 
 // The border colour as a texel of the base format (§3.8.5: interpreted
 // "in a manner consistent with table 3.15", so a luminance texture's
@@ -117,10 +172,11 @@ Vec4 border_texel(TextureBaseFormat format, Vec4 c) {
   return c;
 }
 
+// The general filters: any wrap mode, border texels, 1D.
 struct LevelSampler {
   const TextureLevel& level;
   bool one_d;
-  Vec4 border;
+  Vec4 border;  // 0 … 255
 
   // Texel (i, j), i and j counted from the first texel inside the border.
   Vec4 fetch(int i, int j) const {
@@ -150,9 +206,78 @@ struct LevelSampler {
     const Vec4 top = lerp(fetch(x.i0, y.i1), fetch(x.i1, y.i1), x.alpha);
     return lerp(bottom, top, y.alpha);
   }
+};
 
-  Vec4 filter(const TextureSampler& sampler, bool linear_filter, float s, float t) const {
-    return linear_filter ? linear(sampler, s, t) : nearest(sampler, s, t);
+// The filters of one level, as policies the span sampler inlines: the
+// general ones (any wrap mode, border texels, 1D) …
+struct GeneralFilters {
+  static Lanes nearest(const PreparedTexture& p, const TextureLevel& level, float s, float t) {
+    return to_lanes(LevelSampler{level, p.one_d, p.border}.nearest(p.sampler, s, t));
+  }
+  static Lanes linear(const PreparedTexture& p, const TextureLevel& level, float s, float t) {
+    return to_lanes(LevelSampler{level, p.one_d, p.border}.linear(p.sampler, s, t));
+  }
+};
+
+// … and the fast ones: 2D, no border, each axis REPEAT (kRepeat) or
+// CLAMP_TO_EDGE, so every tap is inside the image. The same arithmetic as
+// wrap_nearest / wrap_linear and LevelSampler, in one pass.
+template <bool kRepeat>
+[[gnu::always_inline]] inline int nearest_index(float s, int n) {
+  const int i = floor_index(s * static_cast<float>(n));
+  if constexpr (kRepeat)
+    return (n & (n - 1)) == 0 ? i & (n - 1) : positive_modulo(i, n);
+  else
+    return std::clamp(i, 0, n - 1);
+}
+
+template <bool kRepeat>
+[[gnu::always_inline]] inline LinearTaps linear_taps(float s, int n) {
+  const auto size = static_cast<float>(n);
+  float u = s * size;
+  if constexpr (!kRepeat) u = std::clamp(u, 0.5f, size - 0.5f);
+  if (!(u == u)) u = 0.5f;
+  // u·256 as an integer: the texel in the high bits, the weight in the low
+  // 8 (the same floor as wrap_linear's; the clamp keeps it in 32 bits).
+  constexpr float kLimit = 1 << 22;
+  const int fixed = floor_to_int((std::clamp(u, -kLimit, kLimit) - 0.5f) * 256.0f);
+  LinearTaps taps;
+  taps.i0 = fixed >> 8;
+  taps.alpha = static_cast<float>(fixed & 0xFF) * (1.0f / 256.0f);
+  taps.i1 = taps.i0 + 1;
+  if constexpr (kRepeat) {
+    if ((n & (n - 1)) == 0) {
+      taps.i0 &= n - 1;
+      taps.i1 &= n - 1;
+    } else {
+      taps.i0 = positive_modulo(taps.i0, n);
+      taps.i1 = positive_modulo(taps.i1, n);
+    }
+  } else {
+    taps.i1 = std::min(taps.i1, n - 1);
+  }
+  return taps;
+}
+
+template <bool kRepeatS, bool kRepeatT>
+struct FastFilters {
+  [[gnu::always_inline]] static Lanes nearest(const PreparedTexture&, const TextureLevel& level,
+                                              float s, float t) {
+    const int i = nearest_index<kRepeatS>(s, level.width);
+    const int j = nearest_index<kRepeatT>(t, level.height);
+    return texel_lanes(level.texels[static_cast<size_t>(j) * static_cast<size_t>(level.width) +
+                                    static_cast<size_t>(i)]);
+  }
+  // LevelSampler::linear's three lerps, a + (b − a)·t.
+  [[gnu::always_inline]] static Lanes linear(const PreparedTexture&, const TextureLevel& level,
+                                             float s, float t) {
+    const LinearTaps x = linear_taps<kRepeatS>(s, level.width);
+    const LinearTaps y = linear_taps<kRepeatT>(t, level.height);
+    const uint32_t* row0 = level.texels.data() + static_cast<size_t>(y.i0) * level.width;
+    const uint32_t* row1 = level.texels.data() + static_cast<size_t>(y.i1) * level.width;
+    const Lanes bottom = lerp_lanes(texel_lanes(row0[x.i0]), texel_lanes(row0[x.i1]), x.alpha);
+    const Lanes top = lerp_lanes(texel_lanes(row1[x.i0]), texel_lanes(row1[x.i1]), x.alpha);
+    return lerp_lanes(bottom, top, y.alpha);
   }
 };
 
@@ -165,10 +290,14 @@ struct LevelSampler {
 // NaN give a very negative λ: magnification.
 float fast_log2(float x) {
   if (!(x > 0.0f)) return -1000.0f;
-  if (std::isinf(x)) return 1000.0f;
-  int exponent = 0;
-  const float mantissa = std::frexp(x, &exponent);  // x = mantissa · 2^exponent, mantissa ∈ [½, 1)
-  return static_cast<float>(exponent - 1) + (2.0f * mantissa - 1.0f);
+  if (!(x <= std::numeric_limits<float>::max())) return 1000.0f;
+  uint32_t bits = 0;
+  std::memcpy(&bits, &x, sizeof x);
+  const int exponent = static_cast<int>((bits >> 23) & 0xFFu) - 127;
+  const uint32_t mantissa_bits = (bits & 0x7FFFFFu) | 0x3F800000u;  // 1.m
+  float mantissa = 0;
+  std::memcpy(&mantissa, &mantissa_bits, sizeof mantissa);
+  return static_cast<float>(exponent) + (mantissa - 1.0f);
 }
 
 bool is_mipmap_filter(TextureFilter f) {
@@ -193,37 +322,36 @@ float texture_lod(const TextureImage& image, const TextureSampler& sampler, floa
   return 0.5f * fast_log2(rho_squared);  // log2 √x
 }
 
-Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, float s, float t,
-                    float lod) {
-  const int last = std::min(sampler.max_level, static_cast<int>(image.levels.size()) - 1);
-  const int base = std::clamp(sampler.base_level, 0, std::max(last, 0));
-  if (last < 0) return {0, 0, 0, 1};
-  const bool one_d = image.target == TextureTarget::k1d;
-  const Vec4 border = border_texel(image.format, sampler.border_color);
-  auto level_sampler = [&](int d) {
-    return LevelSampler{image.levels[static_cast<size_t>(std::clamp(d, base, last))], one_d,
-                        border};
+namespace {
+
+// One fragment: λ decides magnification or minification and the levels
+// (equations 3.22–3.23), F filters them.
+template <class F>
+[[gnu::always_inline]] inline Lanes filter_fragment(const PreparedTexture& p, float s, float t,
+                                                    float lod) {
+  const TextureSampler& sampler = p.sampler;
+  const TextureLevel* levels = p.image->levels.data();
+  auto filter = [&](int d, bool linear) __attribute__((always_inline)) {
+    const TextureLevel& level = levels[std::clamp(d, p.base, p.last)];
+    return linear ? F::linear(p, level, s, t) : F::nearest(p, level, s, t);
   };
+  constexpr float k = 1.0f / 255.0f;
   float lambda = lod + sampler.lod_bias;
   lambda = lambda > sampler.min_lod ? (lambda < sampler.max_lod ? lambda : sampler.max_lod)
                                     : sampler.min_lod;  // NaN → min_lod
   const TextureFilter min = sampler.min_filter;
-  const bool nearest_mipmap_mag =
-      sampler.mag_filter == TextureFilter::kLinear &&
-      (min == TextureFilter::kNearestMipmapNearest || min == TextureFilter::kNearestMipmapLinear);
-  const float c = nearest_mipmap_mag ? 0.5f : 0.0f;
-  if (lambda <= c)
-    return level_sampler(base).filter(sampler, sampler.mag_filter == TextureFilter::kLinear, s, t);
+  if (lambda <= p.mag_threshold)
+    return scale_lanes(filter(p.base, sampler.mag_filter == TextureFilter::kLinear), k);
   switch (min) {
     case TextureFilter::kNearest:
     case TextureFilter::kLinear:
-      return level_sampler(base).filter(sampler, min == TextureFilter::kLinear, s, t);
+      return scale_lanes(filter(p.base, min == TextureFilter::kLinear), k);
     case TextureFilter::kNearestMipmapNearest:
     case TextureFilter::kLinearMipmapNearest: {
-      const int d = lambda <= 0.5f
-                        ? base
-                        : base + static_cast<int>(std::ceil(std::min(lambda, 64.0f) + 0.5f)) - 1;
-      return level_sampler(d).filter(sampler, min == TextureFilter::kLinearMipmapNearest, s, t);
+      // d = base + ⌈λ + ½⌉ − 1, with ⌈x⌉ = −⌊−x⌋.
+      const int d =
+          lambda <= 0.5f ? p.base : p.base - floor_to_int(-(std::min(lambda, 64.0f) + 0.5f)) - 1;
+      return scale_lanes(filter(d, min == TextureFilter::kLinearMipmapNearest), k);
     }
     case TextureFilter::kNearestMipmapLinear:
     case TextureFilter::kLinearMipmapLinear:
@@ -231,13 +359,85 @@ Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, fl
   }
   const bool linear = min == TextureFilter::kLinearMipmapLinear;
   const float clamped = std::min(lambda, 64.0f);
-  const float whole = std::floor(clamped);
-  const int d1 = base + static_cast<int>(whole);
-  if (d1 >= last) return level_sampler(last).filter(sampler, linear, s, t);
-  const float fraction = std::floor((clamped - whole) * 256.0f) * (1.0f / 256.0f);
-  const Vec4 a = level_sampler(d1).filter(sampler, linear, s, t);
-  const Vec4 b = level_sampler(d1 + 1).filter(sampler, linear, s, t);
-  return lerp(a, b, fraction);
+  const int whole = floor_to_int(clamped);
+  const int d1 = p.base + whole;
+  if (d1 >= p.last) return scale_lanes(filter(p.last, linear), k);
+  const float fraction =
+      static_cast<float>(floor_to_int((clamped - static_cast<float>(whole)) * 256.0f)) *
+      (1.0f / 256.0f);
+  return scale_lanes(lerp_lanes(filter(d1, linear), filter(d1 + 1, linear), fraction), k);
+}
+
+template <class F>
+void sample_span_with(const PreparedTexture& p, const float* s, const float* t, const float* lod,
+                      uint64_t mask, float* out) {
+  for (; mask != 0; mask &= mask - 1) {
+    const int i = std::countr_zero(mask);
+    store_lanes(filter_fragment<F>(p, s[i], t[i], lod[i]), out + 4 * i);
+  }
+}
+
+SpanSampler fast_span_sampler(bool repeat_s, bool repeat_t) {
+  if (repeat_s)
+    return repeat_t ? sample_span_with<FastFilters<true, true>>
+                    : sample_span_with<FastFilters<true, false>>;
+  return repeat_t ? sample_span_with<FastFilters<false, true>>
+                  : sample_span_with<FastFilters<false, false>>;
+}
+
+// No level to sample (an incomplete texture reaching the pipeline).
+void sample_span_empty(const PreparedTexture&, const float*, const float*, const float*,
+                       uint64_t mask, float* out) {
+  for (; mask != 0; mask &= mask - 1) {
+    float* texel = out + 4 * std::countr_zero(mask);
+    texel[0] = texel[1] = texel[2] = 0.0f;
+    texel[3] = 1.0f;
+  }
+}
+
+}  // namespace
+
+PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler) {
+  PreparedTexture p;
+  p.image = &image;
+  p.sampler = sampler;
+  p.last = std::min(sampler.max_level, static_cast<int>(image.levels.size()) - 1);
+  p.base = std::clamp(sampler.base_level, 0, std::max(p.last, 0));
+  p.one_d = image.target == TextureTarget::k1d;
+  p.border = border_texel(image.format, sampler.border_color) * 255.0f;
+  const TextureFilter min = sampler.min_filter;
+  p.mag_threshold = sampler.mag_filter == TextureFilter::kLinear &&
+                            (min == TextureFilter::kNearestMipmapNearest ||
+                             min == TextureFilter::kNearestMipmapLinear)
+                        ? 0.5f
+                        : 0.0f;
+  if (p.last < 0) {
+    p.sample_span = sample_span_empty;
+    return p;
+  }
+  bool fast = !p.one_d;
+  for (int d = p.base; fast && d <= p.last; ++d) {
+    const TextureLevel& level = image.levels[static_cast<size_t>(d)];
+    fast = level.border == 0 && level.width > 0 && level.height > 0 &&
+           level.texels.size() >= static_cast<size_t>(level.width) * level.height;
+  }
+  auto simple = [](TextureWrap w) {
+    return w == TextureWrap::kRepeat || w == TextureWrap::kClampToEdge;
+  };
+  if (fast && simple(sampler.wrap_s) && simple(sampler.wrap_t))
+    p.sample_span = fast_span_sampler(sampler.wrap_s == TextureWrap::kRepeat,
+                                      sampler.wrap_t == TextureWrap::kRepeat);
+  else
+    p.sample_span = sample_span_with<GeneralFilters>;
+  return p;
+}
+
+Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, float s, float t,
+                    float lod) {
+  const PreparedTexture p = prepare_texture(image, sampler);
+  float out[4];
+  p.sample_span(p, &s, &t, &lod, 1, out);
+  return {out[0], out[1], out[2], out[3]};
 }
 
 }  // namespace candela::pipeline

@@ -25,6 +25,8 @@
 // quantised to 8 bits (1/256 steps) before they are applied.
 #pragma once
 
+#include <cstdint>
+
 #include "core/vec.hpp"
 #include "pipeline/texture.hpp"
 
@@ -37,6 +39,28 @@ float texture_lod(const TextureImage& image, const TextureSampler& sampler, floa
 
 // Whether λ is needed: the filters differ or a mipmap filter is used.
 bool texture_needs_lod(const TextureSampler& sampler);
+
+// A texture and sampler with the per-draw choices made: the levels in use,
+// the border colour as a texel, and the span sampler (a fast one for 2D
+// images without border under REPEAT / CLAMP_TO_EDGE, whose taps are
+// always inside the image, with the filters inlined; the general one
+// otherwise). `image` must outlive it.
+struct PreparedTexture;
+// τ of the fragments of `mask`: RGBA at out[4i … 4i + 3] for (s[i], t[i])
+// at λ lod[i] (other entries untouched).
+using SpanSampler = void (*)(const PreparedTexture& texture, const float* s, const float* t,
+                             const float* lod, uint64_t mask, float* out);
+struct PreparedTexture {
+  const TextureImage* image = nullptr;
+  TextureSampler sampler;
+  Vec4 border;  // the border colour as a texel of the format, 0 … 255
+  bool one_d = false;
+  int base = 0, last = -1;     // the levels sampled
+  float mag_threshold = 0.0f;  // c of §3.8.9: λ ≤ c magnifies
+  SpanSampler sample_span = nullptr;
+};
+
+PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler);
 
 // τ for (s, t) at level of detail `lod` (texture_lod's value; bias and
 // clamps are applied here). NaN coordinates sample texel 0 of each axis.
