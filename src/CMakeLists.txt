@@ -116,3 +116,11 @@ target_include_directories(candela-scene PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # header's classes depend on it): images are not decoded.
 target_compile_definitions(candela-scene PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE
   TINYGLTF_NO_EXTERNAL_IMAGE)
+
+# libcandela-raytrace: the ray tracer of src/gi/raytrace (DESIGN.md: BVH,
+# cameras, samplers, the Whitted and path integrators), over core, geom and
+# shade only. Static and not installed: the command line, the tests and the
+# benchmarks link it.
+file(GLOB CANDELA_RAYTRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gi/raytrace/*.cpp)
+add_library(candela-raytrace STATIC ${CANDELA_RAYTRACE_SOURCES})
+target_link_libraries(candela-raytrace PUBLIC candela PRIVATE candela_build_flags)

@@ -1,0 +1,194 @@
+#include "gi/raytrace/accel.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/transform.hpp"
+#include "gi/raytrace/intersect.hpp"
+
+namespace candela::gi {
+namespace {
+
+bool is_usable_triangle(Vec3 a, Vec3 b, Vec3 c) {
+  if (!is_finite(a) || !is_finite(b) || !is_finite(c)) return false;
+  const Vec3 n = cross(b - a, c - a);
+  return n.x != 0.0f || n.y != 0.0f || n.z != 0.0f;
+}
+
+MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& options) {
+  std::vector<Aabb> boxes(mesh.triangles.size());
+  const size_t vertex_count = mesh.positions.size();
+  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const geom::Triangle& t = mesh.triangles[i];
+    if (t[0] >= vertex_count || t[1] >= vertex_count || t[2] >= vertex_count) continue;
+    const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    if (!is_usable_triangle(a, b, c)) continue;  // its box stays empty: left out
+    boxes[i].extend(a), boxes[i].extend(b), boxes[i].extend(c);
+  }
+  MeshBlas blas;
+  blas.bvh = build_bvh(boxes, options);
+  blas.triangles.reserve(blas.bvh.primitive_order.size());
+  for (uint32_t index : blas.bvh.primitive_order) {
+    const geom::Triangle& t = mesh.triangles[index];
+    blas.triangles.push_back(
+        {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], index});
+    blas.bounds.extend(boxes[index]);
+  }
+  return blas;
+}
+
+SphereBlas build_sphere_blas(const SphereGeometry& set, const BvhBuildOptions& options) {
+  std::vector<Aabb> boxes(set.spheres.size());
+  for (size_t i = 0; i < set.spheres.size(); ++i) {
+    const Vec4 s = set.spheres[i];
+    if (!(s.w > 0.0f) || !is_finite(s.xyz()) || !std::isfinite(s.w)) continue;
+    boxes[i].extend(s.xyz() - Vec3{s.w, s.w, s.w});
+    boxes[i].extend(s.xyz() + Vec3{s.w, s.w, s.w});
+  }
+  SphereBlas blas;
+  blas.bvh = build_bvh(boxes, options);
+  for (uint32_t index : blas.bvh.primitive_order) {
+    blas.spheres.push_back(set.spheres[index]);
+    blas.primitives.push_back(index);
+    blas.bounds.extend(boxes[index]);
+  }
+  return blas;
+}
+
+Aabb transformed_box(const Aabb& box, const Mat4& m) {
+  Aabb out;
+  if (box.empty()) return out;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p{corner & 1 ? box.max.x : box.min.x, corner & 2 ? box.max.y : box.min.y,
+                 corner & 4 ? box.max.z : box.min.z};
+    out.extend(transform_point(m, p).xyz());
+  }
+  return out;
+}
+
+bool is_finite_matrix(const Mat4& m) {
+  for (float e : m.elements)
+    if (!std::isfinite(e)) return false;
+  return true;
+}
+
+}  // namespace
+
+Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  for (const TriangleGeometry& mesh : input.meshes)
+    meshes_.push_back(build_mesh_blas(mesh, options));
+  for (const SphereGeometry& set : input.sphere_sets)
+    sphere_sets_.push_back(build_sphere_blas(set, options));
+  std::vector<Aabb> boxes;
+  for (size_t i = 0; i < input.instances.size(); ++i) {
+    const InstanceInput& in = input.instances[i];
+    const bool triangles = in.kind == GeometryKind::kTriangles;
+    if (in.geometry >= (triangles ? meshes_.size() : sphere_sets_.size())) continue;
+    bool invertible = false;
+    const Mat4 inverse_matrix = inverse(in.object_to_world, &invertible);
+    if (!invertible || !is_finite_matrix(in.object_to_world) || !is_finite_matrix(inverse_matrix))
+      continue;
+    const Aabb& local = triangles ? meshes_[in.geometry].bounds : sphere_sets_[in.geometry].bounds;
+    instances_.push_back({in.kind, in.geometry, static_cast<uint32_t>(i),
+                          in.object_to_world == Mat4::identity(), inverse_matrix});
+    boxes.push_back(transformed_box(local, in.object_to_world));
+  }
+  top_ = build_bvh(boxes, options);
+  stats_.build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  stats_.memory_bytes = top_.memory_bytes() + instances_.size() * sizeof(Instance);
+  stats_.nodes = top_.nodes.size();
+  for (const MeshBlas& m : meshes_) {
+    stats_.memory_bytes +=
+        m.bvh.nodes.size() * sizeof(BvhNode) + m.triangles.size() * sizeof(LeafTriangle);
+    stats_.nodes += m.bvh.nodes.size();
+    stats_.triangles += m.triangles.size();
+  }
+  for (const SphereBlas& s : sphere_sets_) {
+    stats_.memory_bytes +=
+        s.bvh.nodes.size() * sizeof(BvhNode) + s.spheres.size() * (sizeof(Vec4) + sizeof(uint32_t));
+    stats_.nodes += s.bvh.nodes.size();
+    stats_.spheres += s.spheres.size();
+  }
+  stats_.instances = instances_.size();
+}
+
+Aabb Accel::bounds() const {
+  Aabb box;
+  if (!top_.nodes.empty())
+    for (int axis = 0; axis < 3; ++axis)
+      box.min[axis] = top_.nodes[0].min[axis], box.max[axis] = top_.nodes[0].max[axis];
+  return box;
+}
+
+template <bool kAnyHit>
+bool Accel::trace_instance(const Instance& instance, const Ray& ray, Hit& hit) const {
+  Vec3 origin = ray.origin, direction = ray.direction;
+  if (!instance.identity) {
+    origin = transform_point(instance.world_to_object, origin).xyz();
+    direction = transform_vector(instance.world_to_object, direction);
+  }
+  const RayBoxSetup box_setup = setup_ray_box(origin, direction);
+  float t_max = hit.t;
+  bool found = false;
+  if (instance.kind == GeometryKind::kTriangles) {
+    const MeshBlas& blas = meshes_[instance.geometry];
+    const RayTriangleSetup triangle_setup = setup_ray_triangle(direction);
+    traverse_bvh(blas.bvh, box_setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
+      const LeafTriangle& tri = blas.triangles[slot];
+      float b1 = 0.0f, b2 = 0.0f;
+      if (!intersect_triangle(triangle_setup, origin, ray.t_min, tri.a, tri.b, tri.c, t, b1, b2))
+        return false;
+      found = true;
+      hit.t = t, hit.b1 = b1, hit.b2 = b2;
+      hit.primitive = tri.primitive;
+      hit.instance = instance.input_index;
+      return kAnyHit;
+    });
+  } else {
+    const SphereBlas& blas = sphere_sets_[instance.geometry];
+    traverse_bvh(blas.bvh, box_setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
+      const Vec4 s = blas.spheres[slot];
+      if (!intersect_sphere(origin, direction, ray.t_min, s.xyz(), s.w, t)) return false;
+      found = true;
+      hit.t = t, hit.b1 = hit.b2 = 0.0f;
+      hit.primitive = blas.primitives[slot];
+      hit.instance = instance.input_index;
+      return kAnyHit;
+    });
+  }
+  return found;
+}
+
+template <bool kAnyHit>
+bool Accel::trace(const Ray& ray, Hit& hit) const {
+  if (!is_valid_ray(ray) || !(ray.t_min < ray.t_max)) return false;
+  hit = Hit{};
+  hit.t = ray.t_max;
+  // A single instance with no transform: straight to its BVH.
+  if (instances_.size() == 1) return trace_instance<kAnyHit>(instances_[0], ray, hit);
+  const RayBoxSetup setup = setup_ray_box(ray.origin, ray.direction);
+  float t_max = ray.t_max;
+  bool found = false;
+  traverse_bvh(top_, setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
+    if (!trace_instance<kAnyHit>(instances_[top_.primitive_order[slot]], ray, hit)) return false;
+    found = true;
+    t = hit.t;
+    return kAnyHit;
+  });
+  return found;
+}
+
+bool Accel::intersect(const Ray& ray, Hit& hit) const {
+  const bool found = trace<false>(ray, hit);
+  if (!found) hit = Hit{};
+  return found;
+}
+
+bool Accel::occluded(const Ray& ray) const {
+  Hit hit;
+  return trace<true>(ray, hit);
+}
+
+}  // namespace candela::gi

@@ -1,0 +1,184 @@
+#include "gi/raytrace/bvh.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace candela::gi {
+
+double Aabb::surface_area() const {
+  if (empty()) return 0.0;
+  const double dx = static_cast<double>(max.x) - min.x, dy = static_cast<double>(max.y) - min.y,
+               dz = static_cast<double>(max.z) - min.z;
+  return 2.0 * (dx * dy + dy * dz + dz * dx);
+}
+
+namespace {
+
+// Deeper than this every node is a leaf, so the traversal stack (64) holds.
+constexpr int kMaxDepth = 56;
+constexpr int kMaxBins = 64;
+
+struct BuildPrimitive {
+  Aabb box;
+  Vec3 center;
+  uint32_t index;
+};
+
+struct Split {
+  int axis = -1;
+  int bin = 0;  // primitives in bins [0, bin] go left
+  double cost = 0.0;
+};
+
+class Builder {
+ public:
+  Builder(std::vector<BuildPrimitive>& primitives, const BvhBuildOptions& options, Bvh& bvh)
+      : primitives_(primitives), options_(options), bvh_(bvh) {
+    options_.bin_count = std::clamp(options_.bin_count, 2, kMaxBins);
+    options_.max_leaf_size = std::clamp(options_.max_leaf_size, 1, 255);
+  }
+
+  void build(uint32_t begin, uint32_t end, int depth) {
+    const uint32_t node_index = static_cast<uint32_t>(bvh_.nodes.size());
+    bvh_.nodes.emplace_back();
+    Aabb bounds, centers;
+    for (uint32_t i = begin; i < end; ++i) {
+      bounds.extend(primitives_[i].box);
+      centers.extend(primitives_[i].center);
+    }
+    set_box(bvh_.nodes[node_index], bounds);
+    const uint32_t count = end - begin;
+    const Split split = count > 1 && depth < kMaxDepth ? find_split(begin, end, centers) : Split{};
+    const double leaf_cost = options_.intersection_cost * static_cast<double>(count);
+    uint32_t middle = begin;
+    if (split.axis >= 0 && (split.cost < leaf_cost || count > kMaxLeafPrimitives())) {
+      middle = partition(begin, end, centers, split);
+    } else if (count > kMaxLeafPrimitives() && depth < kMaxDepth) {
+      middle = begin + count / 2;  // all centres coincide: halve by order
+    }
+    if (middle == begin || middle == end) {
+      make_leaf(node_index, begin, count);
+      return;
+    }
+    build(begin, middle, depth + 1);
+    const uint32_t second = static_cast<uint32_t>(bvh_.nodes.size());
+    build(middle, end, depth + 1);
+    const int axis = split.axis >= 0 ? split.axis : 0;
+    bvh_.nodes[node_index].offset = second;
+    bvh_.nodes[node_index].count_axis = static_cast<uint32_t>(axis) << 30;
+  }
+
+ private:
+  // A leaf may exceed max_leaf_size when the SAH says so, up to this.
+  uint32_t kMaxLeafPrimitives() const { return static_cast<uint32_t>(options_.max_leaf_size) * 4; }
+
+  static void set_box(BvhNode& node, const Aabb& box) {
+    for (int axis = 0; axis < 3; ++axis)
+      node.min[axis] = box.min[axis], node.max[axis] = box.max[axis];
+  }
+
+  void make_leaf(uint32_t node_index, uint32_t begin, uint32_t count) {
+    bvh_.nodes[node_index].offset = begin;
+    bvh_.nodes[node_index].count_axis = count;
+  }
+
+  int bin_of(float center, float low, float scale) const {
+    const int bin = static_cast<int>((center - low) * scale);
+    return std::clamp(bin, 0, options_.bin_count - 1);
+  }
+
+  // The cheapest plane between bins on any axis, by the SAH:
+  // cost = C_trav + C_isect · (A_left·N_left + A_right·N_right) / A_parent.
+  Split find_split(uint32_t begin, uint32_t end, const Aabb& centers) const {
+    Split best;
+    const int bins = options_.bin_count;
+    double parent_area = 0.0;
+    {
+      Aabb bounds;
+      for (uint32_t i = begin; i < end; ++i) bounds.extend(primitives_[i].box);
+      parent_area = bounds.surface_area();
+    }
+    if (!(parent_area > 0.0)) return best;
+    for (int axis = 0; axis < 3; ++axis) {
+      const float low = centers.min[axis], extent = centers.max[axis] - low;
+      if (!(extent > 0.0f) || !std::isfinite(extent)) continue;
+      const float scale = static_cast<float>(bins) / extent;
+      std::array<Aabb, kMaxBins> bin_boxes{};
+      std::array<uint32_t, kMaxBins> bin_counts{};
+      for (uint32_t i = begin; i < end; ++i) {
+        const int bin = bin_of(primitives_[i].center[axis], low, scale);
+        bin_boxes[static_cast<size_t>(bin)].extend(primitives_[i].box);
+        ++bin_counts[static_cast<size_t>(bin)];
+      }
+      // Sweep from the right, then from the left.
+      std::array<double, kMaxBins> right_area{};
+      std::array<uint32_t, kMaxBins> right_count{};
+      Aabb sweep;
+      uint32_t sweep_count = 0;
+      for (int bin = bins - 1; bin > 0; --bin) {
+        sweep.extend(bin_boxes[static_cast<size_t>(bin)]);
+        sweep_count += bin_counts[static_cast<size_t>(bin)];
+        right_area[static_cast<size_t>(bin)] = sweep.surface_area();
+        right_count[static_cast<size_t>(bin)] = sweep_count;
+      }
+      sweep = Aabb{};
+      sweep_count = 0;
+      for (int bin = 0; bin < bins - 1; ++bin) {
+        sweep.extend(bin_boxes[static_cast<size_t>(bin)]);
+        sweep_count += bin_counts[static_cast<size_t>(bin)];
+        const uint32_t right = right_count[static_cast<size_t>(bin + 1)];
+        if (sweep_count == 0 || right == 0) continue;
+        const double cost =
+            options_.traversal_cost + options_.intersection_cost *
+                                          (sweep.surface_area() * sweep_count +
+                                           right_area[static_cast<size_t>(bin + 1)] * right) /
+                                          parent_area;
+        if (best.axis < 0 || cost < best.cost) best = {axis, bin, cost};
+      }
+    }
+    return best;
+  }
+
+  uint32_t partition(uint32_t begin, uint32_t end, const Aabb& centers, const Split& split) {
+    const float low = centers.min[split.axis];
+    const float scale = static_cast<float>(options_.bin_count) / (centers.max[split.axis] - low);
+    const auto middle = std::partition(
+        primitives_.begin() + begin, primitives_.begin() + end, [&](const BuildPrimitive& p) {
+          return bin_of(p.center[split.axis], low, scale) <= split.bin;
+        });
+    return static_cast<uint32_t>(middle - primitives_.begin());
+  }
+
+  std::vector<BuildPrimitive>& primitives_;
+  BvhBuildOptions options_;
+  Bvh& bvh_;
+};
+
+bool is_finite_box(const Aabb& box) {
+  return !box.empty() && std::isfinite(box.min.x) && std::isfinite(box.min.y) &&
+         std::isfinite(box.min.z) && std::isfinite(box.max.x) && std::isfinite(box.max.y) &&
+         std::isfinite(box.max.z);
+}
+
+}  // namespace
+
+Bvh build_bvh(std::span<const Aabb> boxes, const BvhBuildOptions& options) {
+  std::vector<BuildPrimitive> primitives;
+  primitives.reserve(boxes.size());
+  for (size_t i = 0; i < boxes.size(); ++i)
+    if (is_finite_box(boxes[i]))
+      primitives.push_back({boxes[i], boxes[i].center(), static_cast<uint32_t>(i)});
+  Bvh bvh;
+  if (primitives.empty()) return bvh;
+  bvh.nodes.reserve(
+      2 * primitives.size() / static_cast<size_t>(std::max(1, options.max_leaf_size)) + 1);
+  Builder builder(primitives, options, bvh);
+  builder.build(0, static_cast<uint32_t>(primitives.size()), 0);
+  bvh.primitive_order.resize(primitives.size());
+  for (size_t i = 0; i < primitives.size(); ++i) bvh.primitive_order[i] = primitives[i].index;
+  bvh.nodes.shrink_to_fit();
+  return bvh;
+}
+
+}  // namespace candela::gi

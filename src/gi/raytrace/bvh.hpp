@@ -1,0 +1,157 @@
+// A bounding volume hierarchy over boxes: the binned surface-area-heuristic
+// build (Wald, "On fast Construction of SAH-based Bounding Volume
+// Hierarchies", IEEE RT 2007; the SAH of Goldsmith & Salmon 1987 and
+// MacDonald & Booth 1990), compact 32-byte nodes in depth-first order, and a
+// stack traversal that visits the child on the ray's side of the split first.
+//
+// Consumes: one box per primitive (any primitive: triangles, spheres,
+//   instances), and rays (ray.hpp).
+// Produces: the tree and the order of the primitives in its leaves; the
+//   traversal calls back for every leaf primitive whose node the ray enters.
+//
+// Contract:
+// - Primitives whose box is empty or not finite are left out of the tree
+//   (a degenerate or NaN triangle can never be hit); huge (1e30) boxes are
+//   fine: the SAH is evaluated in double.
+// - Node 0 is the root. An interior node's first child follows it; its
+//   second child is at `offset`. A leaf's primitives are
+//   primitive_order[offset, offset + count).
+// - The traversal is conservative (the slab test's far distance is widened
+//   by 2γ(3), Ize 2013, "Robust BVH Ray Traversal"), so a primitive the ray
+//   hits is never culled by its box.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vec.hpp"
+#include "gi/raytrace/ray.hpp"
+
+namespace candela::gi {
+
+struct Aabb {
+  Vec3 min{kInfinity, kInfinity, kInfinity};
+  Vec3 max{-kInfinity, -kInfinity, -kInfinity};
+
+  bool empty() const { return !(min.x <= max.x && min.y <= max.y && min.z <= max.z); }
+  void extend(Vec3 p) {
+    min = candela::min(min, p);
+    max = candela::max(max, p);
+  }
+  void extend(const Aabb& box) {
+    min = candela::min(min, box.min);
+    max = candela::max(max, box.max);
+  }
+  Vec3 center() const { return (min + max) * 0.5f; }
+  double surface_area() const;
+};
+
+// 32 bytes: two of them per 64-byte cache line.
+struct BvhNode {
+  float min[3];
+  uint32_t offset;  // interior: the second child's index; leaf: the first primitive
+  float max[3];
+  uint32_t count_axis;  // bits 0–29: primitive count (0: interior); bits 30–31: split axis
+
+  bool is_leaf() const { return (count_axis & 0x3fffffffu) != 0; }
+  uint32_t count() const { return count_axis & 0x3fffffffu; }
+  int axis() const { return static_cast<int>(count_axis >> 30); }
+};
+static_assert(sizeof(BvhNode) == 32);
+
+struct BvhBuildOptions {
+  int bin_count = 16;
+  int max_leaf_size = 4;
+  // SAH costs of one node visit and one primitive test.
+  float traversal_cost = 1.0f;
+  float intersection_cost = 1.0f;
+};
+
+struct Bvh {
+  std::vector<BvhNode> nodes;
+  std::vector<uint32_t> primitive_order;  // leaf slots → primitive index
+  size_t memory_bytes() const {
+    return nodes.size() * sizeof(BvhNode) + primitive_order.size() * sizeof(uint32_t);
+  }
+  bool empty() const { return nodes.empty(); }
+};
+
+Bvh build_bvh(std::span<const Aabb> boxes, const BvhBuildOptions& options = {});
+
+// The ray's reciprocal direction and signs, computed once per ray.
+struct RayBoxSetup {
+  Vec3 origin;
+  Vec3 inverse_direction;
+  int negative[3];
+};
+
+inline RayBoxSetup setup_ray_box(Vec3 origin, Vec3 direction) {
+  RayBoxSetup s;
+  s.origin = origin;
+  s.inverse_direction = {1.0f / direction.x, 1.0f / direction.y, 1.0f / direction.z};
+  s.negative[0] = direction.x < 0.0f;
+  s.negative[1] = direction.y < 0.0f;
+  s.negative[2] = direction.z < 0.0f;
+  return s;
+}
+
+// The slab test: whether the ray's (t_min, t_max) overlaps the node's box.
+// A NaN slab distance (0 × ∞, the origin on a slab plane of an axis the ray
+// is parallel to) leaves the interval unchanged, so it never culls.
+inline bool ray_enters_node(const RayBoxSetup& s, const BvhNode& node, float t_min, float t_max) {
+  constexpr float kWiden =
+      1.0f + 2.0f * 3.0f * 0.5f * 1.1920929e-7f / (1.0f - 3.0f * 0.5f * 1.1920929e-7f);
+  float t_near = t_min, t_far = t_max;
+  for (int axis = 0; axis < 3; ++axis) {
+    const float near_plane = s.negative[axis] ? node.max[axis] : node.min[axis];
+    const float far_plane = s.negative[axis] ? node.min[axis] : node.max[axis];
+    const float t0 = (near_plane - s.origin[axis]) * s.inverse_direction[axis];
+    const float t1 = (far_plane - s.origin[axis]) * s.inverse_direction[axis] * kWiden;
+    t_near = t0 > t_near ? t0 : t_near;
+    t_far = t1 < t_far ? t1 : t_far;
+  }
+  return t_near <= t_far;
+}
+
+// Visits the leaves the ray enters, nearer side first. `leaf(slot, t_max)`
+// tests primitive_order[slot], may lower t_max (a closer hit) and returns
+// true to stop the traversal (an any-hit query). Returns whether it stopped.
+template <class LeafFunction>
+bool traverse_bvh(const Bvh& bvh, const RayBoxSetup& s, float t_min, float& t_max,
+                  LeafFunction&& leaf) {
+  if (bvh.nodes.empty()) return false;
+  constexpr int kStackSize = 64;
+  uint32_t stack[kStackSize];
+  int top = 0;
+  uint32_t index = 0;
+  const BvhNode* nodes = bvh.nodes.data();
+  if (!ray_enters_node(s, nodes[0], t_min, t_max)) return false;
+  for (;;) {
+    const BvhNode& node = nodes[index];
+    if (node.is_leaf()) {
+      const uint32_t end = node.offset + node.count();
+      for (uint32_t slot = node.offset; slot < end; ++slot)
+        if (leaf(slot, t_max)) return true;
+    } else {
+      uint32_t first = index + 1, second = node.offset;
+      if (s.negative[node.axis()]) std::swap(first, second);
+      const bool enter_first = ray_enters_node(s, nodes[first], t_min, t_max);
+      const bool enter_second = ray_enters_node(s, nodes[second], t_min, t_max);
+      if (enter_first) {
+        if (enter_second && top < kStackSize) stack[top++] = second;
+        index = first;
+        continue;
+      }
+      if (enter_second) {
+        index = second;
+        continue;
+      }
+    }
+    if (top == 0) return false;
+    index = stack[--top];
+  }
+}
+
+}  // namespace candela::gi

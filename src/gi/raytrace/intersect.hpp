@@ -1,0 +1,123 @@
+// Ray–primitive intersection: the watertight ray–triangle test of Woop,
+// Benthin and Wald, "Watertight Ray/Triangle Intersection", JCGT 2(1), 2013,
+// and the analytic ray–sphere test (the quadratic in its numerically stable
+// form, Press et al., Numerical Recipes §5.6).
+//
+// Consumes: a ray (ray.hpp) prepared once per ray (RayTriangleSetup), and a
+//   triangle's three vertices or a sphere's centre and radius.
+// Produces: whether the ray hits inside (t_min, t_max), the distance t and
+//   the barycentric weights.
+//
+// Why watertight: the test shears and scales the triangle into the ray's
+// own frame (the ray along +z through the origin), so the 2-D edge
+// functions of two triangles sharing an edge are computed from the same
+// values with opposite signs; a ray through a shared edge or vertex hits at
+// least one of them, and no ray slips through a closed mesh. Edge values
+// that come out exactly 0 in float are recomputed in double, as the paper
+// prescribes. Both faces are hit (no culling).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/vec.hpp"
+#include "gi/raytrace/ray.hpp"
+
+namespace candela::gi {
+
+// The per-ray part of the watertight test: the axis the direction is
+// largest along (kz) and the shear that maps the direction to +z.
+struct RayTriangleSetup {
+  int kx = 0, ky = 1, kz = 2;
+  float shear_x = 0.0f, shear_y = 0.0f, shear_z = 1.0f;
+};
+
+inline RayTriangleSetup setup_ray_triangle(Vec3 direction) {
+  RayTriangleSetup s;
+  const float ax = std::abs(direction.x), ay = std::abs(direction.y), az = std::abs(direction.z);
+  s.kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+  s.kx = s.kz == 2 ? 0 : s.kz + 1;
+  s.ky = s.kx == 2 ? 0 : s.kx + 1;
+  // Keep the winding: a negative z component mirrors the frame.
+  if (direction[s.kz] < 0.0f) std::swap(s.kx, s.ky);
+  s.shear_x = direction[s.kx] / direction[s.kz];
+  s.shear_y = direction[s.ky] / direction[s.kz];
+  s.shear_z = 1.0f / direction[s.kz];
+  return s;
+}
+
+namespace detail {
+
+// The edge functions' sign test, t in (t_min, t) and the weights, in T.
+template <class T>
+bool finish_triangle(T u, T v, T w, T az, T bz, T cz, float t_min, float& t, float& b1, float& b2) {
+  if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return false;
+  const T determinant = u + v + w;
+  if (!(determinant != 0)) return false;  // degenerate (or NaN)
+  const T scaled_t = u * az + v * bz + w * cz;
+  // t = scaled_t / determinant in (t_min, t): compared before dividing,
+  // with the sign of the determinant.
+  if (determinant > 0) {
+    if (!(scaled_t > T(t_min) * determinant && scaled_t < T(t) * determinant)) return false;
+  } else if (!(scaled_t < T(t_min) * determinant && scaled_t > T(t) * determinant)) {
+    return false;
+  }
+  const T inverse = T(1) / determinant;
+  const float hit_t = static_cast<float>(scaled_t * inverse);
+  if (!(hit_t > t_min && hit_t < t)) return false;
+  t = hit_t;
+  b1 = static_cast<float>(v * inverse);
+  b2 = static_cast<float>(w * inverse);
+  return true;
+}
+
+}  // namespace detail
+
+// The triangle (a, b, c) against the ray; on a hit closer than t and
+// beyond t_min, fills t and (b1, b2) (the weights of b and c) and returns true.
+inline bool intersect_triangle(const RayTriangleSetup& s, Vec3 origin, float t_min, Vec3 a, Vec3 b,
+                               Vec3 c, float& t, float& b1, float& b2) {
+  const Vec3 pa = a - origin, pb = b - origin, pc = c - origin;
+  const float ax = pa[s.kx] - s.shear_x * pa[s.kz], ay = pa[s.ky] - s.shear_y * pa[s.kz];
+  const float bx = pb[s.kx] - s.shear_x * pb[s.kz], by = pb[s.ky] - s.shear_y * pb[s.kz];
+  const float cx = pc[s.kx] - s.shear_x * pc[s.kz], cy = pc[s.ky] - s.shear_y * pc[s.kz];
+  const float u = cx * by - cy * bx;
+  const float v = ax * cy - ay * cx;
+  const float w = bx * ay - by * ax;
+  const float az = s.shear_z * pa[s.kz], bz = s.shear_z * pb[s.kz], cz = s.shear_z * pc[s.kz];
+  // Exactly on an edge in float, or beyond float's range (vertices past
+  // ~1e19): decide in double, the paper's fallback.
+  if (u == 0.0f || v == 0.0f || w == 0.0f || !std::isfinite(u + v + w)) {
+    const double du = static_cast<double>(cx) * by - static_cast<double>(cy) * bx;
+    const double dv = static_cast<double>(ax) * cy - static_cast<double>(ay) * cx;
+    const double dw = static_cast<double>(bx) * ay - static_cast<double>(by) * ax;
+    return detail::finish_triangle<double>(du, dv, dw, az, bz, cz, t_min, t, b1, b2);
+  }
+  return detail::finish_triangle<float>(u, v, w, az, bz, cz, t_min, t, b1, b2);
+}
+
+// The sphere (centre, radius) against the ray: the nearest root in
+// (t_min, t) — the far one when the near one is behind — into t.
+inline bool intersect_sphere(Vec3 origin, Vec3 direction, float t_min, Vec3 center, float radius,
+                             float& t) {
+  // In double: a ray from far away (1e4 radii) still resolves the sphere.
+  const Vec3d o = Vec3d(origin - center), d = Vec3d(direction);
+  const double a = dot(d, d);
+  const double half_b = dot(o, d);
+  // c computed as |o − (o·d̂)d̂|² − r² would be more stable; a, c in double
+  // suffice for the ranges the scenes use.
+  const double c = dot(o, o) - static_cast<double>(radius) * radius;
+  const double discriminant = half_b * half_b - a * c;
+  if (!(discriminant >= 0.0) || !(a > 0.0)) return false;
+  const double root = std::sqrt(discriminant);
+  // q = −(b + sign(b)·√Δ)/2 avoids cancellation; the roots are q/a and c/q.
+  const double q = half_b < 0.0 ? -half_b + root : -half_b - root;
+  double t0 = q / a, t1 = q != 0.0 ? c / q : t0;
+  if (t0 > t1) std::swap(t0, t1);
+  const double candidate = t0 > t_min ? t0 : t1;
+  if (!(candidate > t_min && candidate < t)) return false;
+  t = static_cast<float>(candidate);
+  return t > t_min && t < kInfinity;
+}
+
+}  // namespace candela::gi
