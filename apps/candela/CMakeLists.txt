@@ -7,7 +7,7 @@ list(REMOVE_ITEM CANDELA_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(candela_app STATIC ${CANDELA_APP_SOURCES})
 target_include_directories(candela_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(OpenEXR CONFIG REQUIRED)  # Debian libopenexr-dev: .exr output
-target_link_libraries(candela_app PUBLIC candela candela-scene CLI11::CLI11
+target_link_libraries(candela_app PUBLIC candela candela-scene candela-raytrace CLI11::CLI11
                       PRIVATE OpenEXR::OpenEXR candela_build_flags)
 
 add_executable(candela_cli main.cpp)

@@ -16,6 +16,7 @@
 #include "demo/default_scene.hpp"
 #include "image_output.hpp"
 #include "render/raster_renderer.hpp"
+#include "render/raytrace_renderer.hpp"
 #include "scene/scene_reader.hpp"
 #include "scene_input.hpp"
 
@@ -31,7 +32,9 @@ struct RenderOptions {
   int threads = 0;
   int aa = 1;
   int samples = 1;
+  bool samples_given = false;
   uint32_t seed = 0;
+  int max_depth = 0;
   std::string gamma = "1";
   std::string display = "rgba8888";
   std::string dither = "none";
@@ -61,9 +64,8 @@ Result<raster::DisplayOptions> display_options(const RenderOptions& options) {
   return display;
 }
 
-// The renderers the command line names; only the rasterizer exists yet.
+// The renderers the command line names that do not exist yet.
 const char* missing_renderer_issue(const std::string& renderer) {
-  if (renderer == "raytrace" || renderer == "pathtrace") return "the ray tracers are issue 7";
   if (renderer == "radiosity") return "the radiosity solver is issue 8";
   return nullptr;
 }
@@ -88,11 +90,55 @@ int write_and_summarize(const std::string& path, const ImageRgbaF& image,
   return kExitSuccess;
 }
 
+// 8-bit outputs of the path tracer's linear radiance: the display stage's
+// sRGB curve unless the user chose a gamma, values above 1 clipped
+// (docs/raytrace.md, "Output").
+raster::DisplayOptions path_tracing_display(const RenderOptions& options,
+                                            raster::DisplayOptions display) {
+  if (options.gamma == "1") display.transfer = {raster::TransferCurve::kSrgb, 1.0f};
+  return display;
+}
+
+int run_ray_traced(const RenderOptions& options, const scene::Scene& scene, Vec2i size,
+                   const raster::DisplayOptions& display,
+                   std::chrono::steady_clock::time_point started) {
+  render::RayTraceOptions ray;
+  ray.tracer =
+      options.renderer == "pathtrace" ? render::RayTracer::kPath : render::RayTracer::kWhitted;
+  ray.size = size;
+  ray.thread_count = options.threads;
+  // --aa N adds N x N samples per pixel: the ray tracers sample by jitter only.
+  ray.samples = options.samples_given || ray.tracer == render::RayTracer::kWhitted
+                    ? options.samples * options.aa * options.aa
+                    : 0;
+  ray.seed = options.seed;
+  ray.max_depth = options.max_depth;
+  render::RayTraceResult result = render::render_ray_traced(scene, ray);
+  for (const std::string& warning : result.warnings)
+    std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());
+  char what[256];
+  std::snprintf(
+      what, sizeof what,
+      "%s, %zu triangles, %zu spheres, %zu instances, BVH %.1f ms %.2f MB, %d samples, "
+      "%.2f Mrays/s",
+      render::ray_tracer_name(ray.tracer), result.triangles, result.spheres, result.instances,
+      result.build_seconds * 1e3, static_cast<double>(result.bvh_bytes) / 1048576.0, result.samples,
+      result.trace_seconds > 0.0 ? static_cast<double>(result.rays) / result.trace_seconds * 1e-6
+                                 : 0.0);
+  return write_and_summarize(
+      options.output, result.image,
+      ray.tracer == render::RayTracer::kPath ? path_tracing_display(options, display) : display,
+      what, started);
+}
+
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   if (const char* issue = missing_renderer_issue(options.renderer))
     return usage_error("--renderer " + options.renderer + ": not implemented yet (" + issue +
-                       "); only --renderer raster is available");
+                       "); --renderer raster, raytrace or pathtrace are available");
+  if (options.renderer == "raster" && options.samples > 256)
+    return usage_error("--samples " + std::to_string(options.samples) +
+                       ": the rasterizer takes 1 to 256 jittered samples");
   if (Result<ImageFormat> format = output_format(options.output); !format)
     return usage_error(format.error());
   const std::filesystem::path directory = std::filesystem::path(options.output).parent_path();
@@ -123,6 +169,8 @@ int run_render(const RenderOptions& options) {
     return usage_error("--aa " + std::to_string(options.aa) + ": " + std::to_string(final_size.x) +
                        "x" + std::to_string(final_size.y) +
                        " supersampled is beyond the largest image the renderer makes");
+  if (options.renderer == "raytrace" || options.renderer == "pathtrace")
+    return run_ray_traced(options, *scene, size, display.value(), started);
   render::RasterOptions raster{kShadings.at(options.shading),
                                size,
                                options.threads,
@@ -157,7 +205,7 @@ RunCommand add_render_command(CLI::App& app) {
       ->capture_default_str();
   render
       ->add_option("--renderer", options->renderer,
-                   "raster (raytrace, pathtrace, radiosity: not yet)")
+                   "raster, raytrace (Whitted), pathtrace (radiosity: not yet)")
       ->check(CLI::IsMember({"raster", "raytrace", "pathtrace", "radiosity"}))
       ->capture_default_str();
   render->add_option("--shading", options->shading, "flat, gouraud or phong (per fragment)")
@@ -172,9 +220,15 @@ RunCommand add_render_command(CLI::App& app) {
       ->check(CLI::Range(1, 8));
   render
       ->add_option("--samples", options->samples,
-                   "samples per pixel: N jittered (stratified) sub-pixel positions, averaged")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+                   "samples per pixel: N jittered (stratified) sub-pixel positions, averaged "
+                   "(pathtrace: paths per pixel, default 16)")
+      ->check(CLI::Range(1, 65536))
+      ->capture_default_str()
+      ->each([options](const std::string&) { options->samples_given = true; });
+  render
+      ->add_option("--max-depth", options->max_depth,
+                   "raytrace/pathtrace: the recursion or path length limit (default 6 / 32)")
+      ->check(CLI::Range(1, 64));
   render->add_option("--seed", options->seed, "the random stream of the samples' positions")
       ->capture_default_str();
   render

@@ -179,8 +179,20 @@ TEST_F(CliSceneTest, UnsupportedOutputFormatsAreRejectedBeforeRendering) {
   }
 }
 
+TEST_F(CliSceneTest, RayTracersRenderAndSummarize) {
+  for (const char* renderer : {"raytrace", "pathtrace"}) {
+    const CliRun r = run({"render", kScenes + "/spheres.json", "--renderer", renderer, "-o",
+                          path("rt.png").string(), "--size", "24x16", "--samples", "2"});
+    EXPECT_EQ(r.exit_code, 0) << renderer << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, renderer)) << r.err;
+    EXPECT_TRUE(contains(r.err, "Mrays/s")) << r.err;
+    EXPECT_TRUE(fs::exists(path("rt.png")));
+    fs::remove(path("rt.png"));
+  }
+}
+
 TEST_F(CliSceneTest, RenderersThatDoNotExistYetAreRejected) {
-  for (const char* renderer : {"raytrace", "pathtrace", "radiosity"}) {
+  for (const char* renderer : {"radiosity"}) {
     const CliRun r = run({"render", kScenes + "/spheres.json", "--renderer", renderer, "-o",
                           path("out.png").string()});
     EXPECT_EQ(r.exit_code, 2) << renderer;

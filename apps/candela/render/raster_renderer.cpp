@@ -8,6 +8,7 @@
 #include "core/transform.hpp"
 #include "geom/sphere.hpp"
 #include "pipeline/pipeline.hpp"
+#include "render/scene_lights.hpp"
 #include "scene/tessellate.hpp"
 #include "shade/lighting.hpp"
 
@@ -36,27 +37,6 @@ void clip_distances(const scene::Scene& scene, const scene::Bounds& bounds, cons
   // A 24-bit depth buffer resolves far / near up to about 1e4 comfortably.
   if (near <= 0.0f) near = std::max(nearest * 0.99f, far * 1e-4f);
   if (near >= far) near = far * 1e-4f;
-}
-
-shade::Light eye_space_light(const scene::Light& light, const Mat4& view) {
-  shade::Light gl;
-  gl.ambient = opaque(light.ambient);
-  gl.diffuse = opaque(light.diffuse);
-  gl.specular = opaque(light.specular);
-  if (light.type == scene::LightType::kDirectional)
-    gl.position = {transform_vector(view, -light.direction), 0.0f};
-  else
-    gl.position = transform_point(view, light.position);
-  if (light.type == scene::LightType::kSpot) {
-    gl.spot_direction = transform_vector(view, light.spot_direction);
-    gl.spot_cutoff = light.spot_cutoff;
-    gl.spot_exponent = light.spot_exponent;
-  }
-  gl.constant_attenuation = light.attenuation.x;
-  gl.linear_attenuation = light.attenuation.y;
-  gl.quadratic_attenuation = light.attenuation.z;
-  gl.enabled = true;
-  return gl;
 }
 
 shade::LightingParameters lighting_parameters(const scene::Scene& scene, const Mat4& view,
