@@ -77,7 +77,18 @@ int run_info(const InfoOptions& options) {
   std::printf("  raster: %zu triangles, %zu of %zu lights%s\n", stats.triangles, used,
               scene.lights.size(),
               area_lights ? " (area lights as point lights at their centres)" : "");
-  std::printf("  raytrace, pathtrace: not implemented yet (issue 7)\n");
+  size_t spheres = 0;
+  for (const scene::Object& object : scene.objects)
+    spheres += std::holds_alternative<scene::Sphere>(object.shape);
+  std::printf(
+      "  raytrace: %zu analytic spheres + the other shapes' triangles in a BVH, %zu of %zu "
+      "lights%s, shadows, reflection, refraction\n",
+      spheres, used, scene.lights.size(),
+      area_lights ? " (area lights: soft shadows, lit as at their centres)" : "");
+  std::printf(
+      "  pathtrace: the same geometry; %zu area lights sampled directly, %zu emissive "
+      "objects\n",
+      area_lights, emissive_objects);
   std::printf("  radiosity: not implemented yet (issue 8)\n");
   return kExitSuccess;
 }
