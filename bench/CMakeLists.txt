@@ -14,3 +14,17 @@ foreach(source ${CANDELA_BENCH_SOURCES})
 endforeach()
 # The same OSMesa programs against Mesa and Candela, side by side.
 add_subdirectory(gl_compare)
+# raytrace_bench: Candela's BVH against Embree (libembree-dev, benchmark
+# only: found or skipped) and the path tracer against POV-Ray, so it links
+# the ray tracer, the scene reader and the command line's renderers.
+if(TARGET raytrace_bench)
+  target_sources(raytrace_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/raytrace_bench_povray.cpp)
+  target_link_libraries(raytrace_bench PRIVATE candela-raytrace candela_app)
+  find_package(embree 3 CONFIG QUIET)
+  if(embree_FOUND)
+    target_link_libraries(raytrace_bench PRIVATE embree)
+    target_compile_definitions(raytrace_bench PRIVATE CANDELA_HAVE_EMBREE)
+  else()
+    message(STATUS "raytrace_bench: Embree not found (scripts/install-deps.sh bench); Candela only")
+  endif()
+endif()
