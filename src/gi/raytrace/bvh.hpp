@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -65,7 +66,7 @@ struct BvhBuildOptions {
   int bin_count = 16;
   int max_leaf_size = 4;
   // SAH costs of one node visit and one primitive test.
-  float traversal_cost = 1.0f;
+  float traversal_cost = 2.0f;
   float intersection_cost = 1.0f;
 };
 
@@ -80,50 +81,63 @@ struct Bvh {
 
 Bvh build_bvh(std::span<const Aabb> boxes, const BvhBuildOptions& options = {});
 
-// The ray's reciprocal direction and signs, computed once per ray.
+// The ray's reciprocal direction and signs, computed once per ray. The
+// slab distances are (plane − origin)·inverse = plane·inverse − origin·inverse,
+// one fused multiply-add per plane.
 struct RayBoxSetup {
-  Vec3 origin;
-  Vec3 inverse_direction;
-  int negative[3];
+  float inverse[3];
+  float origin_scaled[3];  // origin · inverse
+  int near_index[3];       // 0 (min) or 1 (max): the plane the ray enters by
 };
 
 inline RayBoxSetup setup_ray_box(Vec3 origin, Vec3 direction) {
   RayBoxSetup s;
-  s.origin = origin;
-  s.inverse_direction = {1.0f / direction.x, 1.0f / direction.y, 1.0f / direction.z};
-  s.negative[0] = direction.x < 0.0f;
-  s.negative[1] = direction.y < 0.0f;
-  s.negative[2] = direction.z < 0.0f;
+  for (int axis = 0; axis < 3; ++axis) {
+    s.inverse[axis] = 1.0f / direction[axis];
+    s.origin_scaled[axis] = origin[axis] * s.inverse[axis];
+    s.near_index[axis] = direction[axis] < 0.0f ? 1 : 0;
+  }
   return s;
 }
 
-// The slab test: whether the ray's (t_min, t_max) overlaps the node's box.
-// A NaN slab distance (0 × ∞, the origin on a slab plane of an axis the ray
-// is parallel to) leaves the interval unchanged, so it never culls.
-inline bool ray_enters_node(const RayBoxSetup& s, const BvhNode& node, float t_min, float t_max) {
-  constexpr float kWiden =
-      1.0f + 2.0f * 3.0f * 0.5f * 1.1920929e-7f / (1.0f - 3.0f * 0.5f * 1.1920929e-7f);
+// The slab test: the distance at which the ray enters the node's box
+// within (t_min, t_max), or +∞ when it misses. A NaN slab distance (0 × ∞,
+// the origin on a slab plane of an axis the ray is parallel to) leaves the
+// interval unchanged, so it never culls.
+inline float ray_node_distance(const RayBoxSetup& s, const BvhNode& node, float t_min,
+                               float t_max) {
+  constexpr float kGamma3 = 3.0f * 5.9604645e-8f / (1.0f - 3.0f * 5.9604645e-8f);
+  constexpr float kWiden = 1.0f + 2.0f * kGamma3;
+  const float* planes[2] = {node.min, node.max};
   float t_near = t_min, t_far = t_max;
   for (int axis = 0; axis < 3; ++axis) {
-    const float near_plane = s.negative[axis] ? node.max[axis] : node.min[axis];
-    const float far_plane = s.negative[axis] ? node.min[axis] : node.max[axis];
-    const float t0 = (near_plane - s.origin[axis]) * s.inverse_direction[axis];
-    const float t1 = (far_plane - s.origin[axis]) * s.inverse_direction[axis] * kWiden;
+    const float t0 = planes[s.near_index[axis]][axis] * s.inverse[axis] - s.origin_scaled[axis];
+    const float t1 =
+        (planes[1 - s.near_index[axis]][axis] * s.inverse[axis] - s.origin_scaled[axis]) * kWiden;
     t_near = t0 > t_near ? t0 : t_near;
     t_far = t1 < t_far ? t1 : t_far;
   }
-  return t_near <= t_far;
+  return t_near <= t_far ? t_near : kInfinity;
 }
 
-// Visits the leaves the ray enters, nearer side first. `leaf(slot, t_max)`
-// tests primitive_order[slot], may lower t_max (a closer hit) and returns
-// true to stop the traversal (an any-hit query). Returns whether it stopped.
+inline bool ray_enters_node(const RayBoxSetup& s, const BvhNode& node, float t_min, float t_max) {
+  return ray_node_distance(s, node, t_min, t_max) < kInfinity;
+}
+
+// Visits the leaves the ray enters, nearer child first (by the distance at
+// which the ray enters each child's box). `leaf(slot, t_max)` tests
+// primitive_order[slot], may lower t_max (a closer hit) and returns true to
+// stop the traversal (an any-hit query). Returns whether it stopped.
 template <class LeafFunction>
 bool traverse_bvh(const Bvh& bvh, const RayBoxSetup& s, float t_min, float& t_max,
                   LeafFunction&& leaf) {
   if (bvh.nodes.empty()) return false;
   constexpr int kStackSize = 64;
-  uint32_t stack[kStackSize];
+  struct Entry {
+    uint32_t node;
+    float distance;
+  };
+  Entry stack[kStackSize];
   int top = 0;
   uint32_t index = 0;
   const BvhNode* nodes = bvh.nodes.data();
@@ -136,21 +150,24 @@ bool traverse_bvh(const Bvh& bvh, const RayBoxSetup& s, float t_min, float& t_ma
         if (leaf(slot, t_max)) return true;
     } else {
       uint32_t first = index + 1, second = node.offset;
-      if (s.negative[node.axis()]) std::swap(first, second);
-      const bool enter_first = ray_enters_node(s, nodes[first], t_min, t_max);
-      const bool enter_second = ray_enters_node(s, nodes[second], t_min, t_max);
-      if (enter_first) {
-        if (enter_second && top < kStackSize) stack[top++] = second;
+      float d_first = ray_node_distance(s, nodes[first], t_min, t_max);
+      float d_second = ray_node_distance(s, nodes[second], t_min, t_max);
+      if (d_second < d_first) std::swap(first, second), std::swap(d_first, d_second);
+      if (d_first < kInfinity) {
+        if (d_second < kInfinity && top < kStackSize) stack[top++] = {second, d_second};
         index = first;
         continue;
       }
-      if (enter_second) {
-        index = second;
-        continue;
+    }
+    // Pop, skipping nodes now farther than the closest hit.
+    for (;;) {
+      if (top == 0) return false;
+      const Entry entry = stack[--top];
+      if (entry.distance <= t_max) {
+        index = entry.node;
+        break;
       }
     }
-    if (top == 0) return false;
-    index = stack[--top];
   }
 }
 

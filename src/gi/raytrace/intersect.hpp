@@ -77,13 +77,18 @@ bool finish_triangle(T u, T v, T w, T az, T bz, T cz, float t_min, float& t, flo
 // beyond t_min, fills t and (b1, b2) (the weights of b and c) and returns true.
 inline bool intersect_triangle(const RayTriangleSetup& s, Vec3 origin, float t_min, Vec3 a, Vec3 b,
                                Vec3 c, float& t, float& b1, float& b2) {
-  const Vec3 pa = a - origin, pb = b - origin, pc = c - origin;
+  // Plain arrays: indexing a Vec3 by a run-time axis would branch.
+  const float pa[3] = {a.x - origin.x, a.y - origin.y, a.z - origin.z};
+  const float pb[3] = {b.x - origin.x, b.y - origin.y, b.z - origin.z};
+  const float pc[3] = {c.x - origin.x, c.y - origin.y, c.z - origin.z};
   const float ax = pa[s.kx] - s.shear_x * pa[s.kz], ay = pa[s.ky] - s.shear_y * pa[s.kz];
   const float bx = pb[s.kx] - s.shear_x * pb[s.kz], by = pb[s.ky] - s.shear_y * pb[s.kz];
   const float cx = pc[s.kx] - s.shear_x * pc[s.kz], cy = pc[s.ky] - s.shear_y * pc[s.kz];
   const float u = cx * by - cy * bx;
   const float v = ax * cy - ay * cx;
   const float w = bx * ay - by * ax;
+  // The common miss, decided before anything else is computed.
+  if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
   const float az = s.shear_z * pa[s.kz], bz = s.shear_z * pb[s.kz], cz = s.shear_z * pc[s.kz];
   // Exactly on an edge in float, or beyond float's range (vertices past
   // ~1e19): decide in double, the paper's fallback.
