@@ -15,8 +15,9 @@
 // (Accel::intersect, rtcIntersect1) over the same threads (core/
 // thread_pool.hpp), and the hits are checked to agree.
 //
-// Usage: raytrace_bench [--threads N] [--pov SCENE.json] (the Cornell box
-// comparison runs when `povray` is on PATH and the scene is given).
+// Usage: raytrace_bench [--threads N] [--pov SCENE.json [--cornell-only]]
+// (the Cornell box comparison runs when the scene is given; its POV-Ray
+// side when `povray` is on PATH).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -219,11 +220,14 @@ int main(int argc, char** argv) {
   using namespace candela::bench;
   int threads = default_thread_count();
   const char* pov_scene = nullptr;
+  bool cornell_only = false;
+  for (int i = 1; i < argc; ++i) cornell_only |= std::strcmp(argv[i], "--cornell-only") == 0;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--threads") == 0) threads = std::max(1, std::atoi(argv[i + 1]));
     if (std::strcmp(argv[i], "--pov") == 0) pov_scene = argv[i + 1];
   }
   print_json_line("setup", "both", "threads", threads, "threads");
+  if (cornell_only && pov_scene) return run_cornell_vs_povray(pov_scene, threads);
   gi::AccelInput input;
   input.meshes.push_back(displaced_sphere());
   input.instances.push_back({});

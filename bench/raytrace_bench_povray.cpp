@@ -58,9 +58,12 @@ bool write_pov_scene(const scene::Scene& s, const std::string& path) {
                        .xyz());
       out << " }\n";
     }
+    // POV-Ray multiplies emission by the pigment: an emitter's pigment is
+    // its radiance, with emission 1 and no diffuse reflection.
     const Vec3 kd = m.phong.diffuse.xyz(), e = m.phong.emission.xyz();
-    out << "  texture { pigment { rgb " << pov_vector(kd)
-        << " } finish { ambient 0 diffuse 1 emission " << pov_vector(e) << " } }\n}\n";
+    const bool emits = e.x > 0 || e.y > 0 || e.z > 0;
+    out << "  texture { pigment { rgb " << pov_vector(emits ? e : kd) << " } finish { ambient 0 "
+        << (emits ? "diffuse 0 emission 1" : "diffuse 1 emission 0") << " } }\n}\n";
   }
   return static_cast<bool>(out);
 }

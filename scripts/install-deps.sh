@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Candela's build and tests need (DESIGN.md,
 # "Dependencies"). Idempotent: when every package is present it does nothing.
-# Usage: install-deps.sh [gallery]
+# Usage: install-deps.sh [gallery] [bench]
 set -euo pipefail
 
 packages=(
@@ -22,9 +22,16 @@ packages=(
 
 # `install-deps.sh gallery` adds what `make gallery` alone needs: a
 # headless browser to check the contact sheet opens with every image.
-if [[ ${1:-} == gallery ]]; then
-  packages+=(chromium)
-fi
+# `install-deps.sh bench` adds the benchmark-only references of
+# bench/raytrace_bench: Embree (the BVH compared against; the bench builds
+# without it, Candela only) and POV-Ray (the Cornell box comparison).
+for argument in "$@"; do
+  case "$argument" in
+    gallery) packages+=(chromium) ;;
+    bench) packages+=(libembree-dev povray) ;;
+    *) echo "install-deps: unknown argument $argument (expected gallery or bench)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for package in "${packages[@]}"; do

@@ -113,6 +113,7 @@ int run_ray_traced(const RenderOptions& options, const scene::Scene& scene, Vec2
                     : 0;
   ray.seed = options.seed;
   ray.max_depth = options.max_depth;
+  ray.progress = true;
   render::RayTraceResult result = render::render_ray_traced(scene, ray);
   for (const std::string& warning : result.warnings)
     std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());

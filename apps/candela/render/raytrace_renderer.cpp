@@ -1,9 +1,12 @@
 #include "render/raytrace_renderer.hpp"
 
 #include <chrono>
+#include <mutex>
 
+#include "core/progress.hpp"
 #include "gi/raytrace/path_tracer.hpp"
 #include "gi/raytrace/ray_scene.hpp"
+#include "gi/raytrace/tile_render.hpp"
 #include "gi/raytrace/whitted.hpp"
 #include "render/raytrace_scene.hpp"
 
@@ -24,6 +27,14 @@ RayTraceResult render_ray_traced(const scene::Scene& scene, const RayTraceOption
   result.build_seconds = stats.build_seconds;
   result.bvh_bytes = stats.memory_bytes;
   const auto started = std::chrono::steady_clock::now();
+  Progress progress(ray_tracer_name(options.tracer), gi::tile_count(world.camera.size),
+                    options.progress && Progress::stderr_is_terminal());
+  // Progress is advanced from the worker threads: one at a time.
+  std::mutex progress_mutex;
+  const auto tile_done = [&progress, &progress_mutex] {
+    const std::lock_guard lock(progress_mutex);
+    progress.advance();
+  };
   gi::RenderResult rendered;
   if (options.tracer == RayTracer::kPath) {
     gi::PathOptions path;
@@ -31,6 +42,7 @@ RayTraceResult render_ray_traced(const scene::Scene& scene, const RayTraceOption
     if (options.max_depth > 0) path.max_depth = options.max_depth;
     path.seed = options.seed;
     path.thread_count = options.thread_count;
+    path.tile_done = tile_done;
     result.samples = path.samples;
     rendered = gi::render_path(ray_scene, path);
   } else {
@@ -39,9 +51,11 @@ RayTraceResult render_ray_traced(const scene::Scene& scene, const RayTraceOption
     if (options.max_depth > 0) whitted.max_depth = options.max_depth;
     whitted.seed = options.seed;
     whitted.thread_count = options.thread_count;
+    whitted.tile_done = tile_done;
     result.samples = whitted.samples;
     rendered = gi::render_whitted(ray_scene, whitted);
   }
+  progress.finish();
   result.trace_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.image = std::move(rendered.image);

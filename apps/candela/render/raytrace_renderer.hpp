@@ -29,6 +29,9 @@ struct RayTraceOptions {
   int samples = 0;
   uint32_t seed = 0;
   int max_depth = 0;  // 0: the tracer's default
+  // A progress bar on stderr (core/progress.hpp: only on a terminal, only
+  // after a second), advanced by the tiles rendered.
+  bool progress = false;
 };
 
 struct RayTraceResult {

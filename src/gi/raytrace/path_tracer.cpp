@@ -291,7 +291,7 @@ RenderResult render_path(const RayScene& scene, const PathOptions& options) {
         rays.fetch_add(counters.rays, std::memory_order_relaxed);
         return sum / static_cast<float>(samples);
       },
-      &stats);
+      &stats, options.tile_done);
   result.rays = rays.load();
   result.non_finite_pixels = stats.non_finite_pixels;
   return result;

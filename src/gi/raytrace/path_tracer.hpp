@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "gi/raytrace/random.hpp"
 #include "gi/raytrace/ray_scene.hpp"
@@ -41,7 +42,8 @@ struct PathOptions {
   int max_depth = 32;      // vertices per path at most (Russian roulette ends most earlier)
   int roulette_depth = 3;  // Russian roulette from this bounce on
   uint32_t seed = 0;
-  int thread_count = 0;  // 0: CANDELA_THREADS or all cores
+  int thread_count = 0;             // 0: CANDELA_THREADS or all cores
+  std::function<void()> tile_done;  // optional: after each tile (tile_render.hpp), any thread
 };
 
 // One path's estimate of the radiance arriving along `ray`.

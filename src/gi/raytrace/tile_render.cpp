@@ -9,8 +9,8 @@
 namespace candela::gi {
 
 ImageRgbaF render_tiles(Vec2i size, int thread_count, uint32_t seed, const PixelFunction& pixel,
-                        TileRenderStats* stats, const std::function<void(int64_t)>& tile_done) {
-  constexpr int kTile = 16;
+                        TileRenderStats* stats, const std::function<void()>& tile_done) {
+  constexpr int kTile = kTileSize;
   ImageRgbaF image(size.x, size.y);
   if (image.empty()) return image;
   const int tiles_x = (image.width() + kTile - 1) / kTile;
@@ -33,7 +33,7 @@ ImageRgbaF render_tiles(Vec2i size, int thread_count, uint32_t seed, const Pixel
         image.at(x, image.height() - 1 - y) = {c, 1.0f};
       }
     non_finite += bad;
-    if (tile_done) tile_done(tile);
+    if (tile_done) tile_done();
   });
   if (stats) stats->non_finite_pixels = non_finite.load();
   return image;

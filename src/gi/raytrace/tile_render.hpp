@@ -25,8 +25,17 @@ struct TileRenderStats {
   int64_t non_finite_pixels = 0;
 };
 
+inline constexpr int kTileSize = 16;
+
+// The number of tiles of an image of `size`.
+inline int64_t tile_count(Vec2i size) {
+  if (size.x <= 0 || size.y <= 0) return 0;
+  return int64_t{(size.x + kTileSize - 1) / kTileSize} * ((size.y + kTileSize - 1) / kTileSize);
+}
+
+// `tile_done` (optional) is called from the worker threads after each tile.
 ImageRgbaF render_tiles(Vec2i size, int thread_count, uint32_t seed, const PixelFunction& pixel,
                         TileRenderStats* stats = nullptr,
-                        const std::function<void(int64_t)>& tile_done = {});
+                        const std::function<void()>& tile_done = {});
 
 }  // namespace candela::gi

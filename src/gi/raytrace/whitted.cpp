@@ -163,7 +163,7 @@ RenderResult render_whitted(const RayScene& scene, const WhittedOptions& options
         rays.fetch_add(counters.rays, std::memory_order_relaxed);
         return sum / static_cast<float>(samples);
       },
-      &stats);
+      &stats, options.tile_done);
   result.rays = rays.load();
   result.non_finite_pixels = stats.non_finite_pixels;
   return result;

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "core/image.hpp"
 #include "gi/raytrace/random.hpp"
@@ -35,7 +36,8 @@ struct WhittedOptions {
   int area_light_samples = 4;  // per side: 4 × 4 stratified shadow rays per area light
   int samples = 1;             // per pixel: 1 = the pixel centre, else stratified jitter
   uint32_t seed = 0;
-  int thread_count = 0;  // 0: CANDELA_THREADS or all cores
+  int thread_count = 0;             // 0: CANDELA_THREADS or all cores
+  std::function<void()> tile_done;  // optional: after each tile (tile_render.hpp), any thread
   bool shadows = true;
 };
 
