@@ -63,6 +63,21 @@ scene::Scene unshadowed_scene() {
   return s;
 }
 
+// The share of pixels within 2/255 on R, G and B, and the PSNR.
+void compare(const ImageRgba8& ray, const ImageRgba8& raster, double& fraction, double& psnr) {
+  size_t within = 0;
+  double squared = 0.0;
+  for (size_t i = 0; i < ray.size(); ++i) {
+    const Rgba8 a = ray.data()[i], b = raster.data()[i];
+    const int d[3] = {a.r - b.r, a.g - b.g, a.b - b.b};
+    within += std::abs(d[0]) <= 2 && std::abs(d[1]) <= 2 && std::abs(d[2]) <= 2;
+    squared += d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  }
+  fraction = static_cast<double>(within) / static_cast<double>(ray.size());
+  const double mse = squared / (3.0 * static_cast<double>(ray.size()));
+  psnr = mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
+}
+
 TEST(RaytraceRenderer, WhittedLocalTermMatchesRasterPhong) {
   const scene::Scene s = unshadowed_scene();
   const Vec2i size{96, 96};
@@ -73,17 +88,8 @@ TEST(RaytraceRenderer, WhittedLocalTermMatchesRasterPhong) {
   const RayTraceResult traced = render_ray_traced(s, options);
   const ImageRgba8 ray = cli::encode_8bit(traced.image);
   ASSERT_EQ(ray.size(), raster.size());
-  size_t within = 0;
-  double squared = 0.0;
-  for (size_t i = 0; i < ray.size(); ++i) {
-    const Rgba8 a = ray.data()[i], b = raster.data()[i];
-    const int d[3] = {a.r - b.r, a.g - b.g, a.b - b.b};
-    within += std::abs(d[0]) <= 2 && std::abs(d[1]) <= 2 && std::abs(d[2]) <= 2;
-    squared += d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-  }
-  const double fraction = static_cast<double>(within) / static_cast<double>(ray.size());
-  const double mse = squared / (3.0 * static_cast<double>(ray.size()));
-  const double psnr = mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : 99.0;
+  double fraction = 0.0, psnr = 0.0;
+  compare(ray, raster, fraction, psnr);
   std::printf("raster vs Whitted: %.4f of pixels within 2/255, PSNR %.1f dB\n", fraction, psnr);
   EXPECT_GE(fraction, 0.995) << "PSNR " << psnr;
   EXPECT_GE(psnr, 40.0);
@@ -97,6 +103,34 @@ TEST(RaytraceRenderer, WhittedLocalTermMatchesRasterPhong) {
   for (size_t i = 0; i < ray.size(); ++i)
     darker += with_shadows.data()[i].r + 8 < raster_moved.data()[i].r;
   EXPECT_GT(darker, ray.size() / 50);
+}
+
+// Orthographic: the local viewer is still the eye at the origin (not the
+// ray's origin). Lit by a directional light along the view, which nothing
+// visible can shadow.
+TEST(RaytraceRenderer, OrthographicWhittedMatchesRasterPhong) {
+  scene::Scene s = unshadowed_scene();
+  s.camera.projection = scene::Projection::kOrthographic;
+  s.camera.left = s.camera.bottom = -2.5f;
+  s.camera.right = s.camera.top = 2.5f;
+  s.lights.resize(1);
+  s.lights[0].type = scene::LightType::kDirectional;
+  s.lights[0].direction = s.camera.target - s.camera.eye;
+  const Vec2i size{80, 80};
+  const ImageRgba8 raster = cli::encode_8bit(render_raster(s, {Shading::kPhong, size, 2}).image);
+  RayTraceOptions options;
+  options.size = size;
+  const ImageRgba8 ray = cli::encode_8bit(render_ray_traced(s, options).image);
+  double fraction = 0.0, psnr = 0.0;
+  compare(ray, raster, fraction, psnr);
+  std::printf("raster vs Whitted, orthographic: %.4f within 2/255, PSNR %.1f dB\n", fraction, psnr);
+  // The scene fills much of the view.
+  const Rgba8 background = ray.data()[0];
+  size_t scene_pixels = 0;
+  for (size_t i = 0; i < ray.size(); ++i) scene_pixels += !(ray.data()[i] == background);
+  EXPECT_GT(scene_pixels, ray.size() / 4);
+  EXPECT_GE(fraction, 0.995) << "PSNR " << psnr;
+  EXPECT_GE(psnr, 40.0);
 }
 
 TEST(RaytraceRenderer, ExampleScenesRenderWithoutNonFinitePixels) {

@@ -14,10 +14,11 @@ namespace {
 
 shade::PreparedLighting base_lighting(const World& world) {
   shade::LightingParameters parameters;
-  for (int i = 0; i < shade::kMaxLights; ++i)
-    parameters.lights[static_cast<size_t>(i)] = static_cast<size_t>(i) < world.lights.size()
-                                                    ? world.lights[static_cast<size_t>(i)].gl
-                                                    : shade::Light{};
+  for (size_t i = 0; i < static_cast<size_t>(shade::kMaxLights); ++i) {
+    parameters.lights[i] = i < world.lights.size() ? world.lights[i].gl : shade::Light{};
+    // Enabled whatever the World says, so prepared light i is world light i.
+    parameters.lights[i].enabled = i < world.lights.size();
+  }
   parameters.model.ambient = {world.ambient, 1.0f};
   parameters.model.local_viewer = true;
   parameters.model.two_sided = true;
@@ -98,7 +99,10 @@ Vec3 trace_whitted(const RayScene& scene, const Ray& ray, int depth, const Whitt
   const SurfacePoint surface = scene.surface(ray, hit);
   // Prepared per call: cheap next to the shadow rays, and keeps no state.
   const shade::PreparedLighting base = base_lighting(scene.world());
-  Vec3 color = local_term(scene, base, surface, ray.origin, options, random, counters);
+  // OpenGL's local viewer is the eye at the origin, for orthographic
+  // cameras too; a secondary ray's viewer is its origin.
+  const Vec3 viewer = depth == 0 ? Vec3{} : ray.origin;
+  Vec3 color = local_term(scene, base, surface, viewer, options, random, counters);
   const SurfaceMaterial& material = *surface.material;
   const Vec3 d = normalize(ray.direction);
   // The normal on the side the ray came from.
