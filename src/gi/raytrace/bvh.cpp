@@ -49,7 +49,8 @@ class Builder {
     }
     set_box(bvh_.nodes[node_index], bounds);
     const uint32_t count = end - begin;
-    const Split split = count > 1 && depth < kMaxDepth ? find_split(begin, end, centers) : Split{};
+    const Split split =
+        count > 1 && depth < kMaxDepth ? find_split(begin, end, bounds, centers) : Split{};
     const double leaf_cost = options_.intersection_cost * static_cast<double>(count);
     uint32_t middle = begin;
     if (split.axis >= 0 && (split.cost < leaf_cost || count > kMaxLeafPrimitives())) {
@@ -90,43 +91,50 @@ class Builder {
 
   // The cheapest plane between bins on any axis, by the SAH:
   // cost = C_trav + C_isect · (A_left·N_left + A_right·N_right) / A_parent.
-  Split find_split(uint32_t begin, uint32_t end, const Aabb& centers) const {
+  // One pass over the primitives bins all three axes.
+  Split find_split(uint32_t begin, uint32_t end, const Aabb& bounds, const Aabb& centers) const {
     Split best;
     const int bins = options_.bin_count;
-    double parent_area = 0.0;
-    {
-      Aabb bounds;
-      for (uint32_t i = begin; i < end; ++i) bounds.extend(primitives_[i].box);
-      parent_area = bounds.surface_area();
-    }
+    const double parent_area = bounds.surface_area();
     if (!(parent_area > 0.0)) return best;
+    float low[3], scale[3];
+    bool usable[3];
     for (int axis = 0; axis < 3; ++axis) {
-      const float low = centers.min[axis], extent = centers.max[axis] - low;
-      if (!(extent > 0.0f) || !std::isfinite(extent)) continue;
-      const float scale = static_cast<float>(bins) / extent;
-      std::array<Aabb, kMaxBins> bin_boxes{};
-      std::array<uint32_t, kMaxBins> bin_counts{};
-      for (uint32_t i = begin; i < end; ++i) {
-        const int bin = bin_of(primitives_[i].center[axis], low, scale);
-        bin_boxes[static_cast<size_t>(bin)].extend(primitives_[i].box);
-        ++bin_counts[static_cast<size_t>(bin)];
+      low[axis] = centers.min[axis];
+      const float extent = centers.max[axis] - low[axis];
+      usable[axis] = extent > 0.0f && std::isfinite(extent);
+      scale[axis] = usable[axis] ? static_cast<float>(bins) / extent : 0.0f;
+    }
+    std::array<std::array<Aabb, kMaxBins>, 3> bin_boxes{};
+    std::array<std::array<uint32_t, kMaxBins>, 3> bin_counts{};
+    for (uint32_t i = begin; i < end; ++i) {
+      const BuildPrimitive& p = primitives_[i];
+      for (int axis = 0; axis < 3; ++axis) {
+        const size_t bin = static_cast<size_t>(bin_of(p.center[axis], low[axis], scale[axis]));
+        bin_boxes[static_cast<size_t>(axis)][bin].extend(p.box);
+        ++bin_counts[static_cast<size_t>(axis)][bin];
       }
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!usable[axis]) continue;
+      const auto& boxes = bin_boxes[static_cast<size_t>(axis)];
+      const auto& counts = bin_counts[static_cast<size_t>(axis)];
       // Sweep from the right, then from the left.
       std::array<double, kMaxBins> right_area{};
       std::array<uint32_t, kMaxBins> right_count{};
       Aabb sweep;
       uint32_t sweep_count = 0;
       for (int bin = bins - 1; bin > 0; --bin) {
-        sweep.extend(bin_boxes[static_cast<size_t>(bin)]);
-        sweep_count += bin_counts[static_cast<size_t>(bin)];
+        sweep.extend(boxes[static_cast<size_t>(bin)]);
+        sweep_count += counts[static_cast<size_t>(bin)];
         right_area[static_cast<size_t>(bin)] = sweep.surface_area();
         right_count[static_cast<size_t>(bin)] = sweep_count;
       }
       sweep = Aabb{};
       sweep_count = 0;
       for (int bin = 0; bin < bins - 1; ++bin) {
-        sweep.extend(bin_boxes[static_cast<size_t>(bin)]);
-        sweep_count += bin_counts[static_cast<size_t>(bin)];
+        sweep.extend(boxes[static_cast<size_t>(bin)]);
+        sweep_count += counts[static_cast<size_t>(bin)];
         const uint32_t right = right_count[static_cast<size_t>(bin + 1)];
         if (sweep_count == 0 || right == 0) continue;
         const double cost =
