@@ -23,12 +23,17 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
 
 #include "core/vec.hpp"
 #include "gi/raytrace/ray.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace candela::gi {
 
@@ -88,6 +93,11 @@ struct RayBoxSetup {
   float inverse[3];
   float origin_scaled[3];  // origin · inverse
   int near_index[3];       // 0 (min) or 1 (max): the plane the ray enters by
+#if defined(__SSE2__)
+  // The same, four lanes (x, y, z, unused): lane 3 of `inverse4` is NaN so
+  // the node's offset/count word, loaded with its box, never counts.
+  __m128 inverse4, origin_scaled4, negative4;
+#endif
 };
 
 inline RayBoxSetup setup_ray_box(Vec3 origin, Vec3 direction) {
@@ -97,6 +107,13 @@ inline RayBoxSetup setup_ray_box(Vec3 origin, Vec3 direction) {
     s.origin_scaled[axis] = origin[axis] * s.inverse[axis];
     s.near_index[axis] = direction[axis] < 0.0f ? 1 : 0;
   }
+#if defined(__SSE2__)
+  s.inverse4 = _mm_setr_ps(s.inverse[0], s.inverse[1], s.inverse[2],
+                           std::numeric_limits<float>::quiet_NaN());
+  s.origin_scaled4 = _mm_setr_ps(s.origin_scaled[0], s.origin_scaled[1], s.origin_scaled[2], 0.0f);
+  s.negative4 =
+      _mm_castsi128_ps(_mm_setr_epi32(-s.near_index[0], -s.near_index[1], -s.near_index[2], 0));
+#endif
   return s;
 }
 
@@ -108,6 +125,31 @@ inline float ray_node_distance(const RayBoxSetup& s, const BvhNode& node, float 
                                float t_max) {
   constexpr float kGamma3 = 3.0f * 5.9604645e-8f / (1.0f - 3.0f * 5.9604645e-8f);
   constexpr float kWiden = 1.0f + 2.0f * kGamma3;
+#if defined(__SSE2__)
+  // The node's two 16-byte halves: (min, offset) and (max, count).
+  const float* words = reinterpret_cast<const float*>(&node);
+  // Lane 3 (the offset / count integers) cleared: read as floats they are
+  // denormals, whose arithmetic takes a slow microcode path.
+  const __m128 xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+  const __m128 low = _mm_and_ps(_mm_loadu_ps(words), xyz);
+  const __m128 high = _mm_and_ps(_mm_loadu_ps(words + 4), xyz);
+  const __m128 near_planes =
+      _mm_or_ps(_mm_and_ps(s.negative4, high), _mm_andnot_ps(s.negative4, low));
+  const __m128 far_planes =
+      _mm_or_ps(_mm_and_ps(s.negative4, low), _mm_andnot_ps(s.negative4, high));
+  // maxps/minps return their second operand when a lane is NaN: NaN slab
+  // distances (and lane 3) give way to t_min / t_max.
+  __m128 t0 = _mm_sub_ps(_mm_mul_ps(near_planes, s.inverse4), s.origin_scaled4);
+  __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_mul_ps(far_planes, s.inverse4), s.origin_scaled4),
+                         _mm_set1_ps(kWiden));
+  t0 = _mm_max_ps(t0, _mm_set1_ps(t_min));
+  t1 = _mm_min_ps(t1, _mm_set1_ps(t_max));
+  t0 = _mm_max_ps(t0, _mm_shuffle_ps(t0, t0, _MM_SHUFFLE(2, 3, 0, 1)));
+  t0 = _mm_max_ps(t0, _mm_shuffle_ps(t0, t0, _MM_SHUFFLE(1, 0, 3, 2)));
+  t1 = _mm_min_ps(t1, _mm_shuffle_ps(t1, t1, _MM_SHUFFLE(2, 3, 0, 1)));
+  t1 = _mm_min_ps(t1, _mm_shuffle_ps(t1, t1, _MM_SHUFFLE(1, 0, 3, 2)));
+  const float t_near = _mm_cvtss_f32(t0), t_far = _mm_cvtss_f32(t1);
+#else
   const float* planes[2] = {node.min, node.max};
   float t_near = t_min, t_far = t_max;
   for (int axis = 0; axis < 3; ++axis) {
@@ -117,6 +159,7 @@ inline float ray_node_distance(const RayBoxSetup& s, const BvhNode& node, float 
     t_near = t0 > t_near ? t0 : t_near;
     t_far = t1 < t_far ? t1 : t_far;
   }
+#endif
   return t_near <= t_far ? t_near : kInfinity;
 }
 
