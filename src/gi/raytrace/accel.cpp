@@ -26,9 +26,10 @@ MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& op
     boxes[i].extend(a), boxes[i].extend(b), boxes[i].extend(c);
   }
   MeshBlas blas;
-  blas.bvh = build_bvh(boxes, options);
-  blas.triangles.reserve(blas.bvh.primitive_order.size());
-  for (uint32_t index : blas.bvh.primitive_order) {
+  const Bvh binary = build_bvh(boxes, options);
+  blas.bvh = collapse_to_wide(binary);
+  blas.triangles.reserve(binary.primitive_order.size());
+  for (uint32_t index : binary.primitive_order) {
     const geom::Triangle& t = mesh.triangles[index];
     blas.triangles.push_back(
         {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], index});
@@ -135,7 +136,7 @@ bool Accel::trace_instance(const Instance& instance, const Ray& ray, Hit& hit) c
   if (instance.kind == GeometryKind::kTriangles) {
     const MeshBlas& blas = meshes_[instance.geometry];
     const RayTriangleSetup triangle_setup = setup_ray_triangle(direction);
-    traverse_bvh(blas.bvh, box_setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
+    traverse_wide_bvh(blas.bvh, box_setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
       const LeafTriangle& tri = blas.triangles[slot];
       float b1 = 0.0f, b2 = 0.0f;
       if (!intersect_triangle(triangle_setup, origin, ray.t_min, tri.a, tri.b, tri.c, t, b1, b2))

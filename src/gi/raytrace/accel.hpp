@@ -29,6 +29,7 @@
 #include "geom/mesh.hpp"
 #include "gi/raytrace/bvh.hpp"
 #include "gi/raytrace/ray.hpp"
+#include "gi/raytrace/wide_bvh.hpp"
 
 namespace candela::gi {
 
@@ -70,9 +71,11 @@ struct LeafTriangle {
   uint32_t primitive;  // index in the input mesh
 };
 
+// The binary BVH is built, collapsed to the 4-wide tree that is traversed,
+// and dropped (the leaf slots index `triangles` directly).
 struct MeshBlas {
-  Bvh bvh;
-  std::vector<LeafTriangle> triangles;  // bvh.primitive_order applied
+  WideBvh bvh;
+  std::vector<LeafTriangle> triangles;  // the binary BVH's primitive_order applied
   Aabb bounds;
 };
 
