@@ -10,8 +10,8 @@
 // - primary: one ray per pixel of a 1024² pinhole camera, nearest hit;
 // - diffuse: from each primary hit, one cosine-distributed bounce ray
 //   (incoherent), nearest hit — the same rays for both.
-// Each is timed 5 times; the median is printed, and the ratio
-// candela / embree in rays/s. Both use their single-ray API
+// Each is timed 7 times, Candela and Embree alternating; the medians are
+// printed, and the median ratio candela / embree in rays/s. Both use their single-ray API
 // (Accel::intersect, rtcIntersect1) over the same threads (core/
 // thread_pool.hpp), and the hits are checked to agree.
 //
@@ -190,20 +190,40 @@ size_t disagreements(const std::vector<gi::Hit>& a, const std::vector<gi::Hit>& 
   return count;
 }
 
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// Candela and Embree alternate, repetition by repetition, so a change in
+// the machine's load (it is shared) affects both sides of each ratio; the
+// medians of the rates and of the per-repetition ratios are printed.
 void run_workload(const std::string& name, const std::vector<gi::Ray>& rays, const gi::Accel& accel,
                   ThreadPool& pool, [[maybe_unused]] const void* embree,
                   std::vector<gi::Hit>& candela_hits) {
+  constexpr int kRepetitions = 7;
   candela_hits.assign(rays.size(), gi::Hit{});
-  const double candela = median_seconds(5, [&] { trace_candela(accel, pool, rays, candela_hits); });
-  const double candela_rate = static_cast<double>(rays.size()) / candela * 1e-6;
-  print_json_line(name, "candela", "rays_per_second", candela_rate, "Mrays/s");
+  const double count = static_cast<double>(rays.size());
+  std::vector<double> candela_rates, embree_rates, ratios;
 #ifdef CANDELA_HAVE_EMBREE
   std::vector<gi::Hit> embree_hits(rays.size());
   const auto& e = *static_cast<const EmbreeScene*>(embree);
-  const double embree_time = median_seconds(5, [&] { trace_embree(e, pool, rays, embree_hits); });
-  const double embree_rate = static_cast<double>(rays.size()) / embree_time * 1e-6;
-  print_json_line(name, "embree", "rays_per_second", embree_rate, "Mrays/s");
-  print_json_line(name, "candela/embree", "ratio", candela_rate / embree_rate, "x");
+#endif
+  for (int r = 0; r < kRepetitions; ++r) {
+    auto start = Clock::now();
+    trace_candela(accel, pool, rays, candela_hits);
+    candela_rates.push_back(count / seconds_since(start) * 1e-6);
+#ifdef CANDELA_HAVE_EMBREE
+    start = Clock::now();
+    trace_embree(e, pool, rays, embree_hits);
+    embree_rates.push_back(count / seconds_since(start) * 1e-6);
+    ratios.push_back(candela_rates.back() / embree_rates.back());
+#endif
+  }
+  print_json_line(name, "candela", "rays_per_second", median(candela_rates), "Mrays/s");
+#ifdef CANDELA_HAVE_EMBREE
+  print_json_line(name, "embree", "rays_per_second", median(embree_rates), "Mrays/s");
+  print_json_line(name, "candela/embree", "ratio", median(ratios), "x");
   print_json_line(name, "candela/embree", "disagreeing_rays",
                   static_cast<double>(disagreements(candela_hits, embree_hits)), "rays");
 #endif
