@@ -28,13 +28,32 @@ MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& op
   MeshBlas blas;
   const Bvh binary = build_bvh(boxes, options);
   blas.bvh = collapse_to_wide(binary);
-  blas.triangles.reserve(binary.primitive_order.size());
-  for (uint32_t index : binary.primitive_order) {
-    const geom::Triangle& t = mesh.triangles[index];
-    blas.triangles.push_back(
-        {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]], index});
-    blas.bounds.extend(boxes[index]);
-  }
+  for (uint32_t index : binary.primitive_order) blas.bounds.extend(boxes[index]);
+  // Each leaf lane's slots [child, child + count) become groups of four.
+  for (WideBvhNode& node : blas.bvh.nodes)
+    for (int lane = 0; lane < 4; ++lane) {
+      if (node.child[lane] == kEmptyChild || node.count[lane] == 0) continue;
+      const uint32_t first = node.child[lane], count = node.count[lane];
+      node.child[lane] = static_cast<uint32_t>(blas.groups.size());
+      node.count[lane] = (count + 3) / 4;
+      for (uint32_t start = 0; start < count; start += 4) {
+        TriangleGroup group{};
+        for (uint32_t k = 0; k < 4; ++k) {
+          // Unused lanes repeat the group's first triangle, marked unused.
+          const uint32_t slot = first + (start + k < count ? start + k : start);
+          const uint32_t index = binary.primitive_order[slot];
+          const geom::Triangle& t = mesh.triangles[index];
+          for (int axis = 0; axis < 3; ++axis) {
+            group.a[axis][k] = mesh.positions[t[0]][axis];
+            group.b[axis][k] = mesh.positions[t[1]][axis];
+            group.c[axis][k] = mesh.positions[t[2]][axis];
+          }
+          group.primitive[k] = start + k < count ? index : kNoPrimitive;
+        }
+        blas.groups.push_back(group);
+      }
+    }
+  blas.triangle_count = binary.primitive_order.size();
   return blas;
 }
 
@@ -101,10 +120,9 @@ Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
   stats_.memory_bytes = top_.memory_bytes() + instances_.size() * sizeof(Instance);
   stats_.nodes = top_.nodes.size();
   for (const MeshBlas& m : meshes_) {
-    stats_.memory_bytes +=
-        m.bvh.nodes.size() * sizeof(BvhNode) + m.triangles.size() * sizeof(LeafTriangle);
+    stats_.memory_bytes += m.bvh.memory_bytes() + m.groups.size() * sizeof(TriangleGroup);
     stats_.nodes += m.bvh.nodes.size();
-    stats_.triangles += m.triangles.size();
+    stats_.triangles += m.triangle_count;
   }
   for (const SphereBlas& s : sphere_sets_) {
     stats_.memory_bytes +=
@@ -137,13 +155,14 @@ bool Accel::trace_instance(const Instance& instance, const Ray& ray, Hit& hit) c
     const MeshBlas& blas = meshes_[instance.geometry];
     const RayTriangleSetup triangle_setup = setup_ray_triangle(direction);
     traverse_wide_bvh(blas.bvh, box_setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
-      const LeafTriangle& tri = blas.triangles[slot];
+      const TriangleGroup& group = blas.groups[slot];
       float b1 = 0.0f, b2 = 0.0f;
-      if (!intersect_triangle(triangle_setup, origin, ray.t_min, tri.a, tri.b, tri.c, t, b1, b2))
-        return false;
+      const int lane =
+          intersect_triangle_group(triangle_setup, origin, ray.t_min, group, t, b1, b2);
+      if (lane < 0) return false;
       found = true;
       hit.t = t, hit.b1 = b1, hit.b2 = b2;
-      hit.primitive = tri.primitive;
+      hit.primitive = group.primitive[lane];
       hit.instance = instance.input_index;
       return kAnyHit;
     });

@@ -28,6 +28,7 @@
 #include "core/vec.hpp"
 #include "geom/mesh.hpp"
 #include "gi/raytrace/bvh.hpp"
+#include "gi/raytrace/intersect.hpp"
 #include "gi/raytrace/ray.hpp"
 #include "gi/raytrace/wide_bvh.hpp"
 
@@ -65,17 +66,13 @@ struct AccelStats {
   size_t instances = 0;
 };
 
-// A triangle as the leaves store it: its vertices, in BVH order.
-struct LeafTriangle {
-  Vec3 a, b, c;
-  uint32_t primitive;  // index in the input mesh
-};
-
 // The binary BVH is built, collapsed to the 4-wide tree that is traversed,
-// and dropped (the leaf slots index `triangles` directly).
+// and dropped. Each leaf's triangles are packed four to a TriangleGroup
+// (intersect.hpp), and the wide tree's leaf lanes index the groups.
 struct MeshBlas {
   WideBvh bvh;
-  std::vector<LeafTriangle> triangles;  // the binary BVH's primitive_order applied
+  std::vector<TriangleGroup> groups;
+  size_t triangle_count = 0;
   Aabb bounds;
 };
 

@@ -101,6 +101,21 @@ inline bool intersect_triangle(const RayTriangleSetup& s, Vec3 origin, float t_m
   return detail::finish_triangle<float>(u, v, w, az, bz, cz, t_min, t, b1, b2);
 }
 
+// Four triangles side by side (structure of arrays) for the SSE version of
+// the same test. Unused lanes have primitive kNoPrimitive (and copies of a
+// used lane's vertices, so they compute nothing unusual).
+struct alignas(16) TriangleGroup {
+  float a[3][4], b[3][4], c[3][4];  // [axis][lane]
+  uint32_t primitive[4];
+};
+
+// The nearest of the group's triangles in (t_min, t): its lane (t, b1, b2
+// filled as intersect_triangle does), or −1. Lanes whose edge values are
+// exactly 0 or overflow are decided by the scalar test with its double
+// fallback, so the answer is the scalar test's.
+int intersect_triangle_group(const RayTriangleSetup& s, Vec3 origin, float t_min,
+                             const TriangleGroup& group, float& t, float& b1, float& b2);
+
 // The sphere (centre, radius) against the ray: the nearest root in
 // (t_min, t) — the far one when the near one is behind — into t.
 inline bool intersect_sphere(Vec3 origin, Vec3 direction, float t_min, Vec3 center, float radius,
