@@ -128,3 +128,11 @@ if(CANDELA_SANITIZE)
 endif()
 set_source_files_properties(scene/tinygltf_implementation.cpp PROPERTIES
   COMPILE_OPTIONS "${tinygltf_options}")
+
+# libcandela-raytrace: the ray tracer of src/gi/raytrace (DESIGN.md: BVH,
+# cameras, samplers, the Whitted and path integrators), over core, geom and
+# shade only. Static and not installed: the command line, the tests and the
+# benchmarks link it.
+file(GLOB CANDELA_RAYTRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gi/raytrace/*.cpp)
+add_library(candela-raytrace STATIC ${CANDELA_RAYTRACE_SOURCES})
+target_link_libraries(candela-raytrace PUBLIC candela PRIVATE candela_build_flags)
