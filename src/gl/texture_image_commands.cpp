@@ -220,6 +220,8 @@ void generate_mipmaps(TextureObject& object) {
   const TextureLevelFormat format = object.level_formats[base];
   for (size_t level = base; level + 1 < static_cast<size_t>(kMaxTextureLevels); ++level) {
     const pipeline::TextureLevel& source = object.image->levels[level];
+    // An empty level (a width or height of 0) has nothing to halve.
+    if (source.width <= 0 || source.height <= 0 || source.texels.empty()) break;
     if (source.width <= 1 && source.height <= 1) break;
     if (static_cast<int>(level) >= object.parameters.max_level) break;
     pipeline::TextureLevel half = halve_texture_level(source, object.image->target);
