@@ -4,6 +4,7 @@
 // glGetTexLevelParameter. A proxy glTexImage runs at once, never compiled
 // into a display list (§5.4); the queries are never compiled either.
 #include <memory>
+#include <vector>
 
 #include "gl/dispatch.hpp"
 #include "gl/pixel_transfer.hpp"
@@ -17,16 +18,40 @@ namespace {
 bool is_proxy(GLenum target) {
   return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
 }
+bool pixels_target(GLenum target) {
+  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D;
+}
+
+// Executed at once, a glTexImage that replaces a level of the same size
+// unpacks into that level's texels (no fresh allocation, whose page faults
+// dominate a large upload). The level is left unspecified meanwhile, so a
+// failure (GL_OUT_OF_MEMORY) leaves no inconsistent level behind.
+std::vector<uint32_t> take_level_storage(Context& c, const TexImageArgs& args) {
+  if (c.begin_end.active || c.lists.is_compiling() || !pixels_target(args.target)) return {};
+  TextureObject& object = bound_texture(c, active_unit(c), *binding_target(args.target));
+  release_image_from_draws(c, object);
+  const auto index = static_cast<size_t>(args.level);
+  if (object.image.use_count() != 1 || index >= object.image->levels.size()) return {};
+  pipeline::TextureLevel& level = object.image->levels[index];
+  if (level.texels.size() != static_cast<size_t>(args.width) * static_cast<size_t>(args.height))
+    return {};
+  level.width = level.height = 0;
+  return std::move(level.texels);
+}
 
 void submit_tex_image(const TexImageArgs& args, const void* pixels) {
   Context* context = entry_context();
   if (!context) return;
   if (is_proxy(args.target)) return tex_image(*context, args, TexelUpload{});
-  auto upload = std::make_shared<TexelUpload>();
-  upload->error = validate_tex_image(args);
-  if (!upload->error)
-    *upload = unpack_texels(args.width, args.height, args.format, args.type,
-                            context->client.pixel_store.unpack, pixels);
+  TexelUpload texels;
+  texels.error = validate_tex_image(args);
+  if (!texels.error)
+    texels = unpack_texels(args.width, args.height, args.format, args.type,
+                           context->client.pixel_store.unpack, pixels,
+                           pixels ? take_level_storage(*context, args) : std::vector<uint32_t>{});
+  // Executed at once, the texels move into the level (no copy).
+  if (!context->lists.is_compiling()) return tex_image(*context, args, std::move(texels));
+  auto upload = std::make_shared<const TexelUpload>(std::move(texels));
   submit([=](Context& c) { tex_image(c, args, *upload); });
 }
 

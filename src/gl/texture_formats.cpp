@@ -93,6 +93,26 @@ uint32_t texel_of_base_format(pipeline::TextureBaseFormat base, uint32_t rgba) {
   return rgba;
 }
 
+void texels_of_base_format(pipeline::TextureBaseFormat base, uint32_t* texels, size_t count) {
+  auto convert = [&](auto texel_of) {
+    for (size_t i = 0; i < count; ++i) texels[i] = texel_of(texels[i]);
+  };
+  switch (base) {
+    case Base::kAlpha:
+      return convert([](uint32_t t) { return t & 0xFF000000u; });
+    case Base::kLuminance:
+      return convert([](uint32_t t) { return (t & 0xFFu) * 0x010101u | 0xFF000000u; });
+    case Base::kLuminanceAlpha:
+      return convert([](uint32_t t) { return (t & 0xFFu) * 0x010101u | (t & 0xFF000000u); });
+    case Base::kIntensity:
+      return convert([](uint32_t t) { return (t & 0xFFu) * 0x01010101u; });
+    case Base::kRgb:
+      return convert([](uint32_t t) { return t | 0xFF000000u; });
+    case Base::kRgba:
+      return;
+  }
+}
+
 uint32_t texel_for_readback(pipeline::TextureBaseFormat base, uint32_t texel) {
   const uint32_t r = texel & 0xFFu, a = texel >> 24;
   switch (base) {

@@ -7,6 +7,7 @@
 // Produces: pipeline::TextureBaseFormat, stored texels, component sizes.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -23,6 +24,9 @@ std::optional<pipeline::TextureBaseFormat> base_format_of(GLint internal_format)
 // components, table 3.23 reads them): luminance L → (L, L, L, 1),
 // intensity → (I, I, I, I), alpha → (0, 0, 0, A), RGB → (R, G, B, 1).
 uint32_t texel_of_base_format(pipeline::TextureBaseFormat base, uint32_t rgba);
+
+// texel_of_base_format over a whole image, the format chosen once.
+void texels_of_base_format(pipeline::TextureBaseFormat base, uint32_t* texels, size_t count);
 
 // A stored texel's components as glGetTexImage assigns them (table 6.1):
 // L and I → R, the absent ones 0 (alpha 1), as Mesa reads them back.

@@ -65,7 +65,8 @@ GLenum validate_tex_image_args(const TexImageArgs& a, bool& size_ok) {
 }
 
 // One level from RGBA texels of the full stored size (border included).
-pipeline::TextureLevel make_level(const TexImageArgs& a, const TexelUpload& upload,
+// The upload's texels are converted in place and become the level's.
+pipeline::TextureLevel make_level(const TexImageArgs& a, TexelUpload&& upload,
                                   pipeline::TextureBaseFormat base) {
   pipeline::TextureLevel level;
   level.border = a.border;
@@ -76,9 +77,8 @@ pipeline::TextureLevel make_level(const TexImageArgs& a, const TexelUpload& uplo
     level.texels.assign(count, 0u);
     return level;
   }
-  level.texels.resize(count);
-  for (size_t i = 0; i < count; ++i)
-    level.texels[i] = texel_of_base_format(base, upload.texels.rgba[i]);
+  level.texels = std::move(upload.texels.rgba);
+  texels_of_base_format(base, level.texels.data(), level.texels.size());
   return level;
 }
 
@@ -97,7 +97,7 @@ void set_proxy_level(Context& c, const TexImageArgs& a, bool size_ok) {
 
 }  // namespace
 
-void tex_image(Context& c, const TexImageArgs& a, const TexelUpload& upload) {
+void tex_image(Context& c, const TexImageArgs& a, TexelUpload upload) {
   if (reject_inside_begin_end(c)) return;
   bool size_ok = true;
   if (GLenum error = validate_tex_image_args(a, size_ok)) return record_error(c, error);
@@ -107,8 +107,9 @@ void tex_image(Context& c, const TexImageArgs& a, const TexelUpload& upload) {
   if (int64_t{a.width} * a.height > kMaxTextureTexels) return record_error(c, GL_OUT_OF_MEMORY);
   TextureObject& object = bound_texture(c, active_unit(c), target.target);
   const pipeline::TextureBaseFormat base = *base_format_of(a.internal_format);
+  release_image_from_draws(c, object);
   try {
-    store_level(object, a.level, make_level(a, upload, base), {a.internal_format, base});
+    store_level(object, a.level, make_level(a, std::move(upload), base), {a.internal_format, base});
     if (object.parameters.generate_mipmap && a.level == object.parameters.base_level)
       generate_mipmaps(object);
   } catch (const std::bad_alloc&) {
@@ -135,7 +136,7 @@ void copy_tex_image(Context& c, const TexImageArgs& a, GLint x, GLint y) {
   } catch (const std::bad_alloc&) {
     return record_error(c, GL_OUT_OF_MEMORY);
   }
-  tex_image(c, a, upload);
+  tex_image(c, a, std::move(upload));
 }
 
 namespace {}  // namespace
@@ -189,6 +190,7 @@ void tex_sub_image(Context& c, const TexSubImageArgs& a, const TexelUpload& uplo
   if (!object) return;
   if (upload.error) return record_error(c, upload.error);
   if (upload.null_data || a.width == 0 || a.height == 0) return;
+  release_image_from_draws(c, *object);
   try {
     write_sub_image(*object, a, upload.texels);
     if (object->parameters.generate_mipmap && a.level == object->parameters.base_level)

@@ -42,7 +42,9 @@ GLenum validate_tex_image(const TexImageArgs& args);
 // (target, level, sizes, the level specified, the rectangle inside it).
 GLenum check_tex_sub_image(const Context& context, const TexSubImageArgs& args);
 
-void tex_image(Context& context, const TexImageArgs& args, const TexelUpload& upload);
+// `upload` by value: executed at once it is moved in and becomes the
+// level; a display list passes a copy of its own.
+void tex_image(Context& context, const TexImageArgs& args, TexelUpload upload);
 void copy_tex_image(Context& context, const TexImageArgs& args, GLint x, GLint y);
 void tex_sub_image(Context& context, const TexSubImageArgs& args, const TexelUpload& upload);
 void copy_tex_sub_image(Context& context, const TexSubImageArgs& args, GLint x, GLint y);

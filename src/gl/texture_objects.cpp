@@ -112,6 +112,10 @@ pipeline::TextureImage& mutable_image(TextureObject& object) {
   return *object.image;
 }
 
+void release_image_from_draws(Context& context, const TextureObject& object) {
+  if (object.image.use_count() > 1) context.pipeline.finish();
+}
+
 void store_level(TextureObject& object, int level, pipeline::TextureLevel&& texels,
                  TextureLevelFormat format) {
   pipeline::TextureImage& image = mutable_image(object);

@@ -37,6 +37,12 @@ bool is_texture(const Context& context, GLuint name);
 // it, else a copy that replaces it (texture.hpp's ownership rule).
 pipeline::TextureImage& mutable_image(TextureObject& object);
 
+// Before a command changes the object's image: when draws still hold it,
+// lets the pipeline finish them, so the image is usually changed in place
+// instead of copied (a copy of a large texture costs more than the wait:
+// fresh pages for every texel; Mesa's llvmpipe waits too).
+void release_image_from_draws(Context& context, const TextureObject& object);
+
 // Stores `level` with its format, growing the level list as needed, and
 // keeps image->format the base level's base format.
 void store_level(TextureObject& object, int level, pipeline::TextureLevel&& texels,

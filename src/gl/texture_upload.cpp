@@ -1,8 +1,12 @@
 #include "gl/texture_upload.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <new>
+#include <optional>
 
 #include "gl/pixel_transfer.hpp"
 #include "gl/texture_formats.hpp"
@@ -23,6 +27,62 @@ uint32_t rgba8_of(Vec4 c) {
   return pack_rgba8(unit_to_byte(c.x), unit_to_byte(c.y), unit_to_byte(c.z), unit_to_byte(c.w));
 }
 
+// Where component k of a GL_UNSIGNED_BYTE pixel of `format` goes in RGBA
+// (-1: nowhere), and how many bytes a pixel has; nothing for formats the
+// byte path does not take.
+struct ByteFormat {
+  int bytes;
+  std::array<int, 4> channel;  // the RGBA channel of each byte
+  bool luminance;              // byte 0 fills R, G and B
+};
+std::optional<ByteFormat> byte_format(GLenum format) {
+  switch (format) {
+    case GL_RGBA:
+      return ByteFormat{4, {0, 1, 2, 3}, false};
+    case GL_BGRA:
+      return ByteFormat{4, {2, 1, 0, 3}, false};
+    case GL_RGB:
+      return ByteFormat{3, {0, 1, 2, -1}, false};
+    case GL_BGR:
+      return ByteFormat{3, {2, 1, 0, -1}, false};
+    case GL_LUMINANCE:
+      return ByteFormat{1, {0, -1, -1, -1}, true};
+    case GL_LUMINANCE_ALPHA:
+      return ByteFormat{2, {0, 3, -1, -1}, true};
+    case GL_ALPHA:
+      return ByteFormat{1, {3, -1, -1, -1}, false};
+    default:
+      return std::nullopt;
+  }
+}
+
+// GL_UNSIGNED_BYTE images straight to RGBA8: the values the general path
+// gives (c / 255 unpacked, then rounded back to c), without the floats.
+void unpack_bytes(const ByteFormat& f, GLenum format, const PixelStoreModes& modes,
+                  const void* pixels, TexelRectangle& out) {
+  const PixelLayout layout = pixel_layout(format, GL_UNSIGNED_BYTE, out.width, modes);
+  const auto* base = static_cast<const unsigned char*>(pixels) + layout.first_pixel;
+  bool has_alpha = false;
+  for (int k = 0; k < f.bytes; ++k) has_alpha = has_alpha || f.channel[static_cast<size_t>(k)] == 3;
+  const uint32_t missing = has_alpha ? 0u : 0xFF000000u;  // absent alpha is 1
+  for (int j = 0; j < out.height; ++j) {
+    const unsigned char* p = base + static_cast<size_t>(j) * layout.row_stride;
+    uint32_t* row = out.rgba.data() + static_cast<size_t>(j) * static_cast<size_t>(out.width);
+    // RGBA bytes are the stored texels already on a little-endian machine.
+    if (format == GL_RGBA && std::endian::native == std::endian::little) {
+      std::memcpy(row, p, static_cast<size_t>(out.width) * 4);
+      continue;
+    }
+    for (int i = 0; i < out.width; ++i, p += f.bytes) {
+      uint32_t texel = missing;
+      for (int k = 0; k < f.bytes; ++k)
+        texel |= uint32_t{p[k]} << (8 * f.channel[static_cast<size_t>(k)]);
+      if (f.luminance) texel |= (texel & 0xFFu) * 0x0101u << 8;
+      row[i] = texel;
+    }
+  }
+}
+
 }  // namespace
 
 GLenum validate_texel_format(GLenum format, GLenum type) {
@@ -34,7 +94,8 @@ GLenum validate_texel_format(GLenum format, GLenum type) {
 }
 
 TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
-                          const PixelStoreModes& modes, const void* pixels) {
+                          const PixelStoreModes& modes, const void* pixels,
+                          std::vector<uint32_t> storage) {
   TexelUpload upload;
   if (!pixels) {
     upload.null_data = true;
@@ -47,7 +108,13 @@ TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
   try {
     upload.texels.width = width;
     upload.texels.height = height;
+    upload.texels.rgba = std::move(storage);
     upload.texels.rgba.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
+    if (const std::optional<ByteFormat> bytes = byte_format(format);
+        bytes && type == GL_UNSIGNED_BYTE) {
+      unpack_bytes(*bytes, format, modes, pixels, upload.texels);
+      return upload;
+    }
     const int band_rows =
         static_cast<int>(std::clamp<int64_t>(kBandPixels / std::max(width, 1), 1, height));
     for (int row = 0; row < height; row += band_rows) {

@@ -44,8 +44,11 @@ GLenum validate_texel_format(GLenum format, GLenum type);
 // Unpacks width × height pixels (already validated) band by band, so the
 // float image the unpacking makes stays small; GL_OUT_OF_MEMORY when too
 // large or the allocation fails. NULL pixels: null_data, no texels.
+// `storage`: a vector to unpack into (its allocation is reused when it
+// already holds width × height texels).
 TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
-                          const PixelStoreModes& modes, const void* pixels);
+                          const PixelStoreModes& modes, const void* pixels,
+                          std::vector<uint32_t> storage = {});
 
 // The framebuffer rectangle at window (x, y), clamped as the final
 // conversion clamps; pixels outside the framebuffer read as 0 (the spec
