@@ -101,6 +101,7 @@ TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
     upload.null_data = true;
     return upload;
   }
+  if (width <= 0 || height <= 0) return upload;  // no texels to read
   if (int64_t{width} * height > kMaxTextureTexels) {
     upload.error = GL_OUT_OF_MEMORY;
     return upload;
