@@ -1,11 +1,12 @@
-#include "gl/texture_image_commands.hpp"
-
-// Errors in Mesa's order: inside glBegin, target
+// glTexImage's errors in Mesa's order: inside glBegin, target
 // (GL_INVALID_ENUM), level, border, negative size (GL_INVALID_VALUE),
 // internal format (GL_INVALID_VALUE), format and type, then the size
 // limits (GL_INVALID_VALUE; a proxy records none and reads back zeros).
-// Non-power-of-two sizes are accepted (GL 2.0, as Mesa). Changing an image
-// copies it first when a draw still holds it (texture_objects.hpp).
+// Non-power-of-two sizes are accepted (GL 2.0, as Mesa). A change to an
+// image first lets the pipeline finish the draws holding it, and copies it
+// if one still does (texture_objects.hpp).
+#include "gl/texture_image_commands.hpp"
+
 #include <algorithm>
 #include <memory>
 #include <new>
