@@ -1,11 +1,12 @@
-#include "gl/texture_image_commands.hpp"
-
-// Errors in Mesa's order: inside glBegin, target
+// glTexImage's errors in Mesa's order: inside glBegin, target
 // (GL_INVALID_ENUM), level, border, negative size (GL_INVALID_VALUE),
 // internal format (GL_INVALID_VALUE), format and type, then the size
 // limits (GL_INVALID_VALUE; a proxy records none and reads back zeros).
-// Non-power-of-two sizes are accepted (GL 2.0, as Mesa). Changing an image
-// copies it first when a draw still holds it (texture_objects.hpp).
+// Non-power-of-two sizes are accepted (GL 2.0, as Mesa). A change to an
+// image first lets the pipeline finish the draws holding it, and copies it
+// if one still does (texture_objects.hpp).
+#include "gl/texture_image_commands.hpp"
+
 #include <algorithm>
 #include <memory>
 #include <new>
@@ -65,7 +66,8 @@ GLenum validate_tex_image_args(const TexImageArgs& a, bool& size_ok) {
 }
 
 // One level from RGBA texels of the full stored size (border included).
-pipeline::TextureLevel make_level(const TexImageArgs& a, const TexelUpload& upload,
+// The upload's texels are converted in place and become the level's.
+pipeline::TextureLevel make_level(const TexImageArgs& a, TexelUpload&& upload,
                                   pipeline::TextureBaseFormat base) {
   pipeline::TextureLevel level;
   level.border = a.border;
@@ -76,9 +78,8 @@ pipeline::TextureLevel make_level(const TexImageArgs& a, const TexelUpload& uplo
     level.texels.assign(count, 0u);
     return level;
   }
-  level.texels.resize(count);
-  for (size_t i = 0; i < count; ++i)
-    level.texels[i] = texel_of_base_format(base, upload.texels.rgba[i]);
+  level.texels = std::move(upload.texels.rgba);
+  texels_of_base_format(base, level.texels.data(), level.texels.size());
   return level;
 }
 
@@ -97,7 +98,7 @@ void set_proxy_level(Context& c, const TexImageArgs& a, bool size_ok) {
 
 }  // namespace
 
-void tex_image(Context& c, const TexImageArgs& a, const TexelUpload& upload) {
+void tex_image(Context& c, const TexImageArgs& a, TexelUpload upload) {
   if (reject_inside_begin_end(c)) return;
   bool size_ok = true;
   if (GLenum error = validate_tex_image_args(a, size_ok)) return record_error(c, error);
@@ -107,8 +108,9 @@ void tex_image(Context& c, const TexImageArgs& a, const TexelUpload& upload) {
   if (int64_t{a.width} * a.height > kMaxTextureTexels) return record_error(c, GL_OUT_OF_MEMORY);
   TextureObject& object = bound_texture(c, active_unit(c), target.target);
   const pipeline::TextureBaseFormat base = *base_format_of(a.internal_format);
+  release_image_from_draws(c, object);
   try {
-    store_level(object, a.level, make_level(a, upload, base), {a.internal_format, base});
+    store_level(object, a.level, make_level(a, std::move(upload), base), {a.internal_format, base});
     if (object.parameters.generate_mipmap && a.level == object.parameters.base_level)
       generate_mipmaps(object);
   } catch (const std::bad_alloc&) {
@@ -135,7 +137,7 @@ void copy_tex_image(Context& c, const TexImageArgs& a, GLint x, GLint y) {
   } catch (const std::bad_alloc&) {
     return record_error(c, GL_OUT_OF_MEMORY);
   }
-  tex_image(c, a, upload);
+  tex_image(c, a, std::move(upload));
 }
 
 namespace {}  // namespace
@@ -189,6 +191,7 @@ void tex_sub_image(Context& c, const TexSubImageArgs& a, const TexelUpload& uplo
   if (!object) return;
   if (upload.error) return record_error(c, upload.error);
   if (upload.null_data || a.width == 0 || a.height == 0) return;
+  release_image_from_draws(c, *object);
   try {
     write_sub_image(*object, a, upload.texels);
     if (object->parameters.generate_mipmap && a.level == object->parameters.base_level)
@@ -220,6 +223,8 @@ void generate_mipmaps(TextureObject& object) {
   const TextureLevelFormat format = object.level_formats[base];
   for (size_t level = base; level + 1 < static_cast<size_t>(kMaxTextureLevels); ++level) {
     const pipeline::TextureLevel& source = object.image->levels[level];
+    // An empty level (a width or height of 0) has nothing to halve.
+    if (source.width <= 0 || source.height <= 0 || source.texels.empty()) break;
     if (source.width <= 1 && source.height <= 1) break;
     if (static_cast<int>(level) >= object.parameters.max_level) break;
     pipeline::TextureLevel half = halve_texture_level(source, object.image->target);
