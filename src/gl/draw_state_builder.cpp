@@ -178,6 +178,8 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.from_display_list = context.lists.call_depth > 0;
   d.point_size = s.point.size;
   d.line_width = s.line.width;
+  d.point_smooth = s.point.smooth;
+  d.line_smooth = s.line.smooth;
   d.line_stipple = {s.line.stipple, s.line.stipple_factor, s.line.stipple_pattern};
   d.polygon_stipple = {s.polygon.stipple, s.polygon_stipple_pattern};
 

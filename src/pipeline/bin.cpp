@@ -24,6 +24,11 @@ uint32_t Scene::add_phong_triangle(const PhongTriangle& triangle) {
   return static_cast<uint32_t>(phong_triangles_.size() - 1);
 }
 
+uint32_t Scene::add_smooth_shape(const SmoothShape& shape) {
+  smooth_shapes_.push_back(shape);
+  return static_cast<uint32_t>(smooth_shapes_.size() - 1);
+}
+
 uint32_t Scene::add_textured_triangle(const TexturedTriangle& triangle) {
   textured_triangles_.push_back(triangle);
   return static_cast<uint32_t>(textured_triangles_.size() - 1);
@@ -60,6 +65,7 @@ void Scene::clear() {
   states_.clear();
   phong_triangles_.clear();
   textured_triangles_.clear();
+  smooth_shapes_.clear();
   phong_lightings_.clear();
   images_.clear();
 }

@@ -20,6 +20,7 @@
 #include "pipeline/fragment_texture.hpp"
 #include "pipeline/pixel_image.hpp"
 #include "pipeline/setup.hpp"
+#include "pipeline/smooth_coverage.hpp"
 #include "raster/triangle_traverse.hpp"
 
 namespace candela::pipeline {
@@ -36,6 +37,8 @@ class Scene {
   uint32_t add_phong_triangle(const PhongTriangle& triangle);
   // A textured triangle's coordinate planes, beside it as Phong planes are.
   uint32_t add_textured_triangle(const TexturedTriangle& triangle);
+  // An antialiased point's or line's region.
+  uint32_t add_smooth_shape(const SmoothShape& shape);
   // A pixel rectangle's image, kept alive until the scene is rasterized.
   uint32_t add_image(std::shared_ptr<const PixelImage> image);
   void clear();
@@ -56,6 +59,7 @@ class Scene {
   const TexturedTriangle& textured_triangle(uint32_t index) const {
     return textured_triangles_[index];
   }
+  const SmoothShape& smooth_shape(uint32_t index) const { return smooth_shapes_[index]; }
 
  private:
   int tiles_x_ = 0, tiles_y_ = 0;
@@ -66,6 +70,7 @@ class Scene {
   std::vector<PhongTriangle> phong_triangles_;
   std::vector<PhongLighting> phong_lightings_;
   std::vector<TexturedTriangle> textured_triangles_;
+  std::vector<SmoothShape> smooth_shapes_;
   std::vector<std::shared_ptr<const PixelImage>> images_;
 };
 

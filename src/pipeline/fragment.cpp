@@ -11,6 +11,7 @@
 #include "pipeline/fragment_ops.hpp"
 #include "pipeline/fragment_phong.hpp"
 #include "pipeline/fragment_texture.hpp"
+#include "pipeline/smooth_coverage.hpp"
 
 namespace candela::pipeline {
 namespace {
@@ -96,20 +97,22 @@ void process_span_general(const SetupTriangle& triangle, const FragmentState& st
   complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
 }
 
-// A textured triangle's span: colour, then each unit's texture function
-// (§3.8), then the rest of the general route (fog first).
+// The span of a triangle with extras: colour, then each unit's texture
+// function (§3.8), then the rest of the general route (fog, the coverage of
+// an antialiased primitive, the tests …).
 template <bool kSmooth>
-void process_span_textured(const SetupTriangle& triangle, const TexturedTriangle& textured,
-                           const FragmentState& state, Framebuffer& framebuffer, int y, int x0,
-                           int x1) {
+void process_span_extras(const SetupTriangle& triangle, const SpanExtras& extras,
+                         const FragmentState& state, Framebuffer& framebuffer, int y, int x0,
+                         int x1) {
   const int count = x1 - x0;
   const uint64_t mask =
       surviving_fragments<DepthKey::kNoDepthTest>(triangle, state, framebuffer.depth, y, x0, count);
   if (mask == 0) return;
   SpanColors colors;
   shade_span<kSmooth>(triangle, y, x0, count, colors);
-  texture_span(triangle, textured, *state.texturing, y, x0, count, mask, colors);
-  complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
+  if (extras.textured && state.texturing)
+    texture_span(triangle, *extras.textured, *state.texturing, y, x0, count, mask, colors);
+  complete_span(triangle, state, framebuffer, y, x0, count, mask, colors, extras.smooth);
 }
 
 DepthSpanFunction choose_depth_test(DepthKey key) {
@@ -168,16 +171,16 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
   f.blend = state.blend;
   f.logic_op = state.logic_op;
   if (!general) f.texturing = make_fragment_texturing(state.textures);
-  f.general = general || f.texturing || f.fog.enabled || f.alpha_test.enabled ||
-              f.stencil.enabled || f.blend.enabled || f.logic_op.enabled;
+  const bool smooth_primitives = state.point_smooth || state.line_smooth;
+  f.general = general || f.texturing || smooth_primitives || f.fog.enabled ||
+              f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled || f.logic_op.enabled;
   const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
   const bool smooth = state.shade_model != ShadeModel::kFlat;
   // GL_PHONG_WIN without lighting shades like GL_SMOOTH (docs/extensions.md).
   if (f.general) {
     f.depth_span = choose_depth_test(key);
     f.triangle_span = smooth ? process_span_general<true> : process_span_general<false>;
-    if (f.texturing)
-      f.textured_span = smooth ? process_span_textured<true> : process_span_textured<false>;
+    f.extras_span = smooth ? process_span_extras<true> : process_span_extras<false>;
   } else {
     f.triangle_span = smooth ? choose_depth<true>(key) : choose_depth<false>(key);
   }

@@ -42,20 +42,28 @@ struct PhongTriangle;
 struct PhongLighting;
 struct FragmentTexturing;
 struct TexturedTriangle;
+struct SmoothShape;
+
+// What a triangle may carry beside its planes (the scene's side arrays):
+// texture coordinate planes and an antialiased point's or line's region.
+struct SpanExtras {
+  const TexturedTriangle* textured = nullptr;
+  const SmoothShape* smooth = nullptr;
+};
 
 using SpanFunction = void (*)(const SetupTriangle& triangle, const FragmentState& state,
                               Framebuffer& framebuffer, int y, int x0, int x1);
 using DepthSpanFunction = uint64_t (*)(const SetupTriangle& triangle, const FragmentState& state,
                                        DepthTarget& depth, int y, int x0, int count, uint64_t mask);
-// `textured`: the triangle's texture planes when the draw is textured (the
-// general route then textures the lit colours), else null.
+// `extras.textured`: the triangle's texture planes when the draw is
+// textured (the general route then textures the lit colours), else null.
 using PhongSpanFunction = void (*)(const SetupTriangle& triangle, const PhongTriangle& phong,
-                                   const PhongLighting& lighting, const TexturedTriangle* textured,
+                                   const PhongLighting& lighting, const SpanExtras& extras,
                                    const FragmentState& state, Framebuffer& framebuffer, int y,
                                    int x0, int x1);
-using TexturedSpanFunction = void (*)(const SetupTriangle& triangle,
-                                      const TexturedTriangle& textured, const FragmentState& state,
-                                      Framebuffer& framebuffer, int y, int x0, int x1);
+using ExtrasSpanFunction = void (*)(const SetupTriangle& triangle, const SpanExtras& extras,
+                                    const FragmentState& state, Framebuffer& framebuffer, int y,
+                                    int x0, int x1);
 
 struct FragmentState {
   raster::PixelRect clip;  // framebuffer ∩ scissor
@@ -79,11 +87,13 @@ struct FragmentState {
   DepthSpanFunction depth_span = nullptr;
   ColorSpanWriter write_color = nullptr;
   SpanFunction triangle_span = nullptr;
-  PhongSpanFunction phong_span = nullptr;  // lit draws under GL_PHONG_WIN only
-  // Texturing (fragment_texture.hpp): null when no unit is enabled; textured
-  // draws take the general route, their triangles `textured_span`.
+  PhongSpanFunction phong_span =
+      nullptr;  // lit draws under GL_PHONG_WIN only
+                // Texturing (fragment_texture.hpp): null when no unit is enabled. Textured
+  // draws and draws of antialiased points or lines take the general route,
+  // and their triangles that carry extras go through `extras_span`.
   std::shared_ptr<const FragmentTexturing> texturing;
-  TexturedSpanFunction textured_span = nullptr;
+  ExtrasSpanFunction extras_span = nullptr;
 };
 
 // `general`: take the general route (fragment_ops.hpp) whatever the state,

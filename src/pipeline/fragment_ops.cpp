@@ -342,8 +342,10 @@ void image_span(const SetupTriangle& triangle, const PixelImage& image, const Fr
 
 void complete_span(const SetupTriangle& triangle, const FragmentState& state,
                    Framebuffer& framebuffer, int y, int x0, int count, uint64_t mask,
-                   SpanColors& colors) {
+                   SpanColors& colors, const SmoothShape* smooth) {
   if (state.fog.enabled) fog_span(triangle, state.fog, y, x0, mask, colors);
+  if (smooth) mask = apply_smooth_coverage(*smooth, y, x0, mask, colors);
+  if (mask == 0) return;
   if (state.alpha_test.enabled)
     mask =
         alpha_test_span(state.alpha_test, is_unorm8_format(framebuffer.color.format), colors, mask);

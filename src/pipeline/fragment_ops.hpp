@@ -21,6 +21,7 @@
 
 #include "pipeline/fragment.hpp"
 #include "pipeline/pixel_image.hpp"
+#include "pipeline/smooth_coverage.hpp"
 
 namespace candela::pipeline {
 
@@ -58,9 +59,11 @@ void image_span(const SetupTriangle& triangle, const PixelImage& image, const Fr
 
 // Everything after colouring, for fragments `mask` of the span with
 // `colors`: tests, blend or logic op, colour mask, write.
+// `smooth`: the region of an antialiased point or line (smooth_coverage.hpp),
+// whose coverage multiplies alpha after fog.
 void complete_span(const SetupTriangle& triangle, const FragmentState& state,
                    Framebuffer& framebuffer, int y, int x0, int count, uint64_t mask,
-                   SpanColors& colors);
+                   SpanColors& colors, const SmoothShape* smooth = nullptr);
 
 // Exposed for tests: llvmpipe's 8-bit blend arithmetic.
 // x · y / 255 for x, y in [0, 255] by Blinn's geometric series with

@@ -63,7 +63,7 @@ void phong_colors(const SetupTriangle& triangle, const PhongTriangle& phong,
 // colour interpolation; the other steps are the same.
 template <DepthKey kKey>
 void process_phong_span(const SetupTriangle& triangle, const PhongTriangle& phong,
-                        const PhongLighting& lighting, const TexturedTriangle* /*textured*/,
+                        const PhongLighting& lighting, const SpanExtras& /*extras*/,
                         const FragmentState& state, Framebuffer& framebuffer, int y, int x0,
                         int x1) {
   const int count = x1 - x0;
@@ -76,7 +76,7 @@ void process_phong_span(const SetupTriangle& triangle, const PhongTriangle& phon
 
 // The general route (fragment_ops.hpp) with per-fragment lighting.
 void process_phong_span_general(const SetupTriangle& triangle, const PhongTriangle& phong,
-                                const PhongLighting& lighting, const TexturedTriangle* textured,
+                                const PhongLighting& lighting, const SpanExtras& extras,
                                 const FragmentState& state, Framebuffer& framebuffer, int y, int x0,
                                 int x1) {
   const int count = x1 - x0;
@@ -85,8 +85,8 @@ void process_phong_span_general(const SetupTriangle& triangle, const PhongTriang
   if (mask == 0) return;
   SpanColors colors{};
   phong_colors(triangle, phong, lighting, y, x0, mask, colors);
-  if (textured && state.texturing)
-    texture_span(triangle, *textured, *state.texturing, y, x0, count, mask, colors);
+  if (extras.textured && state.texturing)
+    texture_span(triangle, *extras.textured, *state.texturing, y, x0, count, mask, colors);
   complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
 }
 

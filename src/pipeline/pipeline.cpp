@@ -180,12 +180,23 @@ struct Pipeline::Impl {
   void outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
                        std::span<const bool> boundary, PolygonMode mode,
                        const TextureVertex* textures);
-  // Queues the quads of a line or point, with texture planes when textured.
+  // Queues the quads of a line or point, with texture planes when textured
+  // and the region whose coverage trims them when antialiased.
   void add_quads(const DrawContext& draw, std::span<const SetupTriangle> quads,
-                 const std::optional<TexturedTriangle>& textured) {
-    if (!textured) return add(draw, quads);
-    for (const SetupTriangle& quad : quads) add_with_planes(draw, quad, nullptr, &*textured);
+                 const std::optional<TexturedTriangle>& textured,
+                 const SmoothShape* smooth = nullptr) {
+    if (!textured && !smooth) return add(draw, quads);
+    for (const SetupTriangle& quad : quads)
+      add_with_planes(draw, quad, nullptr, textured ? &*textured : nullptr, smooth);
   }
+  // One segment of a line (or of a polygon outline) and one point, aliased
+  // or, under GL_LINE_SMOOTH / GL_POINT_SMOOTH, as a quad a little larger
+  // than the segment's rectangle or the point's disc (smooth_coverage.hpp)
+  // that the coverage trims.
+  void add_segment(const DrawContext& draw, const WindowVertex& from, const WindowVertex& to,
+                   const std::optional<TexturedTriangle>& textured);
+  void add_point(const DrawContext& draw, const WindowVertex& p,
+                 const std::optional<TexturedTriangle>& textured);
   void draw_line(const DrawContext& draw, const ClipSpaceVertex& a, const ClipSpaceVertex& b,
                  const Vec4* flat_color, float z_offset, LineStippleCounter* stipple_counter);
   void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
@@ -218,7 +229,7 @@ struct Pipeline::Impl {
   // (either may be null); the draw's lighting enters the scene with its
   // first Phong triangle.
   void add_with_planes(const DrawContext& draw, SetupTriangle setup, PhongTriangle* phong,
-                       const TexturedTriangle* textured) {
+                       const TexturedTriangle* textured, const SmoothShape* smooth = nullptr) {
     if (scene.triangle_count() >= kSceneTriangleLimit) flush();
     if (state_in_scene == kNoState) state_in_scene = scene.add_state(draw.fragment);
     setup.state = state_in_scene;
@@ -229,6 +240,7 @@ struct Pipeline::Impl {
       setup.phong = scene.add_phong_triangle(*phong);
     }
     if (textured) setup.texture = scene.add_textured_triangle(*textured);
+    if (smooth) setup.smooth = scene.add_smooth_shape(*smooth);
     scene.add_triangle(setup);
   }
 
@@ -291,10 +303,8 @@ void Pipeline::Impl::draw_line(const DrawContext& draw, const ClipSpaceVertex& a
   if (draw.texture_units != 0)
     textured = line_texture_planes(draw, p, q, texture_vertex_of((*clipped)[0]),
                                    texture_vertex_of((*clipped)[1]));
-  std::array<SetupTriangle, 2> quad;
   auto emit = [&](const WindowVertex& from, const WindowVertex& to) {
-    const int count = setup_window_line(from, to, draw.line, draw.clip, {}, quad);
-    add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
+    add_segment(draw, from, to, textured);
   };
   if (draw.state.line_stipple.enabled && stipple_counter)
     stipple_segment(draw.state.line_stipple, *stipple_counter, p, q, emit);
@@ -308,12 +318,47 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   if (!raster::clip_point_homogeneous(v.position, draw.planes.span())) return;
   WindowVertex p = to_window(draw.window, v);
   p.z += z_offset;
-  std::array<SetupTriangle, 2> quad;
-  const int count = setup_window_point(p, draw.state.point_size, draw.clip, {}, quad);
   std::optional<TexturedTriangle> textured;
   if (draw.texture_units != 0)
     textured = constant_textured_triangle(texture_vertex_of(v), 1.0f, draw.texture_units);
-  add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
+  add_point(draw, p, textured);
+}
+
+void Pipeline::Impl::add_point(const DrawContext& draw, const WindowVertex& p,
+                               const std::optional<TexturedTriangle>& textured) {
+  std::array<SetupTriangle, 2> quad;
+  const float size = draw.state.point_size;
+  if (!draw.state.point_smooth) {
+    const int count = setup_window_point(p, size, draw.clip, {}, quad);
+    return add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
+  }
+  // The disc's bounding square plus a margin for the square's snapping.
+  const SmoothShape disc{false, {p.x, p.y}, {}, 0.5f * size};
+  const int count = setup_window_point(p, size + 3.0f, draw.clip, {}, quad);
+  add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured, &disc);
+}
+
+void Pipeline::Impl::add_segment(const DrawContext& draw, const WindowVertex& from,
+                                 const WindowVertex& to,
+                                 const std::optional<TexturedTriangle>& textured) {
+  std::array<SetupTriangle, 2> quad;
+  if (!draw.state.line_smooth) {
+    const int count = setup_window_line(from, to, draw.line, draw.clip, {}, quad);
+    return add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
+  }
+  const float length = std::hypot(to.x - from.x, to.y - from.y);
+  if (!(length > 0.0f) || !std::isfinite(length)) return;  // no area: no fragments
+  // The line set-up's quad (an x- or y-major parallelogram) around the
+  // rectangle: √2 times as wide (its height across the major axis is at
+  // most that) plus a margin, and 1.5 pixels longer at each end.
+  const SmoothShape rectangle{true, {from.x, from.y}, {to.x, to.y}, 0.5f * draw.state.line_width};
+  LineSetupOptions options = draw.line;
+  options.width = draw.state.line_width * 1.4143f + 3.0f;
+  const float extend = 1.5f / length;
+  const int count =
+      setup_window_line(lerp_window(from, to, -extend), lerp_window(from, to, 1.0f + extend),
+                        options, draw.clip, {}, quad);
+  add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured, &rectangle);
 }
 
 // Polygon mode LINE / POINT (§3.5.4): the boundary edges of the clipped
@@ -333,7 +378,6 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
     z_offset =
         static_cast<float>(std::max(std::abs(z.dx), std::abs(z.dy)) * offset.factor + offset.units);
   }
-  std::array<SetupTriangle, 2> quad;
   // The edge order decides the stipple phase, which continues from edge to
   // edge and from triangle to triangle of one GL primitive (draw_triangle
   // resets it). llvmpipe (OSMesa probe of a stippled outline) goes around a
@@ -346,26 +390,23 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
     if (!boundary[i]) continue;
     WindowVertex from = polygon[i];
     from.z += z_offset;
-    int quads = 0;
     std::optional<TexturedTriangle> textured;
     if (mode == PolygonMode::kPoint) {
-      quads = setup_window_point(from, draw.state.point_size, draw.clip, {}, quad);
       if (textures) textured = constant_textured_triangle(textures[i], 1.0f, draw.texture_units);
+      add_point(draw, from, textured);
     } else {
       WindowVertex to = polygon[(i + 1) % n];
       to.z += z_offset;
       if (textures)
         textured = line_texture_planes(draw, from, to, textures[i], textures[(i + 1) % n]);
       auto emit = [&](const WindowVertex& p, const WindowVertex& q) {
-        const int count = setup_window_line(p, q, draw.line, draw.clip, {}, quad);
-        add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
+        add_segment(draw, p, q, textured);
       };
       if (draw.state.line_stipple.enabled)
         stipple_segment(draw.state.line_stipple, stipple, from, to, emit);
       else
         emit(from, to);
     }
-    add_quads(draw, {quad.data(), static_cast<size_t>(quads)}, textured);
   }
 }
 

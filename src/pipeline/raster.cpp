@@ -5,6 +5,13 @@
 namespace candela::pipeline {
 namespace {
 
+SpanExtras extras_of(const Scene& scene, const SetupTriangle& triangle) {
+  SpanExtras extras;
+  if (triangle.texture != kNoTexture) extras.textured = &scene.textured_triangle(triangle.texture);
+  if (triangle.smooth != kNoSmooth) extras.smooth = &scene.smooth_shape(triangle.smooth);
+  return extras;
+}
+
 // A triangle lit per fragment (fragment_phong.hpp). Out of line, so that the
 // loop of rasterize_tile compiles as it does without Phong shading.
 [[gnu::noinline]] void rasterize_phong_triangle(const Scene& scene, const SetupTriangle& triangle,
@@ -12,10 +19,9 @@ namespace {
                                                 Framebuffer& framebuffer) {
   const PhongTriangle& phong = scene.phong_triangle(triangle.phong);
   const PhongLighting& lighting = scene.phong_lighting(phong.lighting);
-  const TexturedTriangle* textured =
-      triangle.texture != kNoTexture ? &scene.textured_triangle(triangle.texture) : nullptr;
+  const SpanExtras extras = extras_of(scene, triangle);
   raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
-    state.phong_span(triangle, phong, lighting, textured, state, framebuffer, y, x0, x1);
+    state.phong_span(triangle, phong, lighting, extras, state, framebuffer, y, x0, x1);
   });
 }
 
@@ -29,15 +35,16 @@ namespace {
   });
 }
 
-// A textured triangle (fragment_texture.hpp), with its coordinate planes.
-[[gnu::noinline]] void rasterize_textured_triangle(const Scene& scene,
-                                                   const SetupTriangle& triangle,
-                                                   const FragmentState& state,
-                                                   raster::TileCoord tile,
-                                                   Framebuffer& framebuffer) {
-  const TexturedTriangle& textured = scene.textured_triangle(triangle.texture);
+// A textured triangle (fragment_texture.hpp) or an antialiased point or line
+// (smooth_coverage.hpp), with its side data.
+[[gnu::noinline]] void rasterize_triangle_with_extras(const Scene& scene,
+                                                      const SetupTriangle& triangle,
+                                                      const FragmentState& state,
+                                                      raster::TileCoord tile,
+                                                      Framebuffer& framebuffer) {
+  const SpanExtras extras = extras_of(scene, triangle);
   raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {
-    state.textured_span(triangle, textured, state, framebuffer, y, x0, x1);
+    state.extras_span(triangle, extras, state, framebuffer, y, x0, x1);
   });
 }
 
@@ -49,13 +56,14 @@ void rasterize_tile(const Scene& scene, int tile_index, Framebuffer& framebuffer
     const SetupTriangle& triangle = scene.triangle(index);
     const FragmentState& state = scene.state(triangle.state);
     // Any of the side arrays is used (the "none" values are all ones).
-    if ((triangle.phong & triangle.image & triangle.texture) != kNoPhong) [[unlikely]] {
+    if ((triangle.phong & triangle.image & triangle.texture & triangle.smooth) != kNoPhong)
+        [[unlikely]] {
       if (triangle.phong != kNoPhong)
         rasterize_phong_triangle(scene, triangle, state, tile, framebuffer);
-      else if (triangle.texture != kNoTexture)
-        rasterize_textured_triangle(scene, triangle, state, tile, framebuffer);
-      else
+      else if (triangle.image != kNoImage)
         rasterize_image_triangle(scene, triangle, state, tile, framebuffer);
+      else
+        rasterize_triangle_with_extras(scene, triangle, state, tile, framebuffer);
       continue;
     }
     raster::rasterize_tile_spans(triangle.edges, tile, [&](int y, int x0, int x1) {

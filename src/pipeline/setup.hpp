@@ -75,6 +75,7 @@ struct Plane {
 inline constexpr uint32_t kNoPhong = ~uint32_t{0};
 inline constexpr uint32_t kNoImage = ~uint32_t{0};
 inline constexpr uint32_t kNoTexture = ~uint32_t{0};
+inline constexpr uint32_t kNoSmooth = ~uint32_t{0};
 
 // What the rasterizer and the fragment stage need of one triangle: coverage
 // (edges) and the interpolants. Lines and points are set up as triangles too
@@ -101,6 +102,9 @@ struct SetupTriangle {
   // A textured draw's: its TexturedTriangle in the scene (fragment_texture.hpp),
   // or kNoTexture.
   uint32_t texture = kNoTexture;
+  // An antialiased point's or line's: its SmoothShape in the scene
+  // (smooth_coverage.hpp), or kNoSmooth.
+  uint32_t smooth = kNoSmooth;
   // A filled polygon's (§3.5.2: the polygon stipple masks polygons only, not
   // the lines and points of polygon mode LINE / POINT or of line primitives).
   bool filled_polygon = false;

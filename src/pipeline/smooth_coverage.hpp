@@ -1,0 +1,45 @@
+// Antialiased points and lines (OpenGL 1.5 spec §3.3.3 and §3.4.4,
+// GL_POINT_SMOOTH / GL_LINE_SMOOTH): the fraction of each pixel square the
+// primitive's region covers, multiplied into the fragment's alpha (§3.11,
+// after texturing and fog, before the per-fragment operations), and no
+// fragment where it is zero.
+//
+// Consumes: the primitive's region in window coordinates — a point's disc
+//   (centre, diameter = the point size) or a line's rectangle (the segment,
+//   width = the line width, no caps) — and a span's fragments.
+// Produces: the fragments whose pixel the region meets, their alpha times
+//   the coverage.
+//
+// Coverage is estimated on a 4 × 4 grid of sample points in the pixel
+// (the spec asks for the area, approximations allowed), so it is a
+// multiple of 1/16 and the shapes' edges fall off over about one pixel.
+// The set-up (pipeline.cpp) rasterizes a bounding quad a little larger
+// than the region, whose fragments this step trims. Mesa differs here:
+// llvmpipe draws GL_POINT_SMOOTH points aliased (an OSMesa probe of a size
+// 5 point gives a 4 × 4 square of alpha 255); its smooth lines fall off
+// over about a pixel too.
+#pragma once
+
+#include <cstdint>
+
+#include "core/vec.hpp"
+#include "pipeline/framebuffer.hpp"
+
+namespace candela::pipeline {
+
+struct SmoothShape {
+  bool line = false;
+  Vec2 a{}, b{};        // point: a is the centre; line: from a to b
+  float radius = 0.0f;  // point: half the size; line: half the width
+};
+
+// The coverage of pixel (x, y) (the square [x, x + 1] × [y, y + 1]) in
+// sixteenths.
+int smooth_coverage(const SmoothShape& shape, int x, int y);
+
+// Multiplies the alpha of the fragments of `mask` (row y from x0) by their
+// coverage and returns the mask without the uncovered ones.
+uint64_t apply_smooth_coverage(const SmoothShape& shape, int y, int x0, uint64_t mask,
+                               SpanColors& colors);
+
+}  // namespace candela::pipeline
