@@ -235,7 +235,14 @@ TEST_F(GetTest, PointersAndStrings) {
   };
   EXPECT_EQ(str(GL_VENDOR), "Candela");
   EXPECT_EQ(str(GL_VERSION).rfind("1.5 Candela ", 0), 0u) << str(GL_VERSION);
-  EXPECT_EQ(str(GL_EXTENSIONS), "GL_WIN_phong_shading");
+  // Each listed extension is one Candela implements; multitexture's ARB
+  // entry points are there.
+  const std::string extensions = str(GL_EXTENSIONS);
+  EXPECT_NE(extensions.find("GL_WIN_phong_shading"), std::string::npos);
+  EXPECT_NE(extensions.find("GL_ARB_multitexture"), std::string::npos);
+  EXPECT_NE(OSMesaGetProcAddress("glActiveTextureARB"), nullptr);
+  EXPECT_NE(OSMesaGetProcAddress("glMultiTexCoord2fARB"), nullptr);
+  EXPECT_NE(OSMesaGetProcAddress("glClientActiveTextureARB"), nullptr);
   EXPECT_NE(str(GL_RENDERER), "(null)");
   EXPECT_EQ(str(0x1234), "(null)");
   EXPECT_EQ(error(), GL_INVALID_ENUM);
