@@ -23,7 +23,7 @@ Result<ImageFormat> output_format(const std::string& path);
 
 // The display options of a plain 8-bit write: linear, full 8 bits, no dither.
 inline raster::DisplayOptions linear_display() {
-  return {{raster::TransferCurve::kLinear, 1.0f}, raster::PixelFormat::kRgba8888, {}};
+  return {{raster::TransferCurve::kLinear, 1.0f}, raster::PixelFormat::kRgba8888, {}, {}};
 }
 
 Status write_image(const std::string& path, const ImageRgbaF& image,

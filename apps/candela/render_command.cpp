@@ -1,5 +1,6 @@
 // `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH]
 // [--threads N] [--aa N] [--samples N] [--seed N] [--gamma G|srgb] [--display FORMAT] [--dither D]
+// [--tonemap clip|reinhard|aces] [--exposure EV]
 // [--strict]`: a scene file through the raster
 // renderer (render/raster_renderer.hpp); with no scene, the built-in
 // default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
@@ -38,6 +39,8 @@ struct RenderOptions {
   std::string gamma = "1";
   std::string display = "rgba8888";
   std::string dither = "none";
+  std::string tonemap = "clip";
+  float exposure = 0.0f;
   bool strict = false;
 };
 
@@ -61,6 +64,10 @@ Result<raster::DisplayOptions> display_options(const RenderOptions& options) {
   display.dither.method = options.dither == "ordered"           ? raster::Dither::kOrdered
                           : options.dither == "floyd-steinberg" ? raster::Dither::kFloydSteinberg
                                                                 : raster::Dither::kNone;
+  display.tone.curve = options.tonemap == "reinhard" ? raster::ToneCurve::kReinhard
+                       : options.tonemap == "aces"   ? raster::ToneCurve::kAces
+                                                     : raster::ToneCurve::kClip;
+  display.tone.exposure = options.exposure;
   return display;
 }
 
@@ -246,6 +253,17 @@ RunCommand add_render_command(CLI::App& app) {
       ->add_option("--dither", options->dither,
                    "when quantising for --display: none, ordered (4x4 Bayer) or floyd-steinberg")
       ->check(CLI::IsMember({"none", "ordered", "floyd-steinberg"}))
+      ->capture_default_str();
+  render
+      ->add_option("--tonemap", options->tonemap,
+                   "8-bit outputs of HDR radiance: clip, reinhard (Reinhard et al. 2002, on "
+                   "luminance) or aces (Narkowicz's ACES fit); .exr and .pfm stay linear")
+      ->check(CLI::IsMember({"clip", "reinhard", "aces"}))
+      ->capture_default_str();
+  render
+      ->add_option("--exposure", options->exposure,
+                   "8-bit outputs: scale the radiance by 2^EV before --tonemap")
+      ->check(CLI::Range(-20.0f, 20.0f))
       ->capture_default_str();
   render->add_flag("--strict", options->strict,
                    "unknown keys in the scene are errors, not warnings");

@@ -273,8 +273,45 @@ ImageRgba8 expand_rgb332(std::span<const uint8_t> pixels, int width, int height)
   return out;
 }
 
+Vec3 tone_map(Vec3 linear, ToneMapping tone) {
+  const float scale = std::exp2(std::isfinite(tone.exposure) ? tone.exposure : 0.0f);
+  auto finite = [](float v) { return v == v ? (v > 3.0e38f ? 3.0e38f : v) : 0.0f; };
+  const Vec3 c{finite(linear.x) * scale, finite(linear.y) * scale, finite(linear.z) * scale};
+  switch (tone.curve) {
+    case ToneCurve::kReinhard: {
+      const float luminance = 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+      if (!(luminance > 0.0f)) return {0, 0, 0};
+      const float ratio = 1.0f / (1.0f + luminance);  // L_d / L
+      return {clamp_unit(c.x * ratio), clamp_unit(c.y * ratio), clamp_unit(c.z * ratio)};
+    }
+    case ToneCurve::kAces: {
+      auto aces = [](float x) {
+        x = x > 0.0f ? (x < 1.0e18f ? x : 1.0e18f) : 0.0f;
+        return clamp_unit(x * (2.51f * x + 0.03f) / (x * (2.43f * x + 0.59f) + 0.14f));
+      };
+      return {aces(c.x), aces(c.y), aces(c.z)};
+    }
+    case ToneCurve::kClip:
+      break;
+  }
+  return {clamp_unit(c.x), clamp_unit(c.y), clamp_unit(c.z)};
+}
+
+ImageRgbaF tone_map_image(const ImageRgbaF& linear, ToneMapping tone) {
+  ImageRgbaF out(linear.width(), linear.height());
+  for (int y = 0; y < linear.height(); ++y)
+    for (int x = 0; x < linear.width(); ++x) {
+      const Vec4 p = linear.at(x, y);
+      const Vec3 c = tone_map({p.x, p.y, p.z}, tone);
+      out.at(x, y) = {c.x, c.y, c.z, p.w};
+    }
+  return out;
+}
+
 ImageRgba8 display_image(const ImageRgbaF& linear, const DisplayOptions& options) {
-  const ImageRgbaF encoded = encode_image(linear, options.transfer);
+  const bool identity = options.tone.curve == ToneCurve::kClip && options.tone.exposure == 0.0f;
+  const ImageRgbaF encoded =
+      encode_image(identity ? linear : tone_map_image(linear, options.tone), options.transfer);
   switch (options.format) {
     case PixelFormat::kRgb565:
       return expand_rgb565(quantize_image_rgb565(encoded, options.dither), encoded.width(),

@@ -117,13 +117,33 @@ std::vector<uint8_t> quantize_image_rgb332(const ImageRgbaF& encoded, DitherOpti
 ImageRgba8 expand_rgb565(std::span<const uint16_t> pixels, int width, int height);
 ImageRgba8 expand_rgb332(std::span<const uint8_t> pixels, int width, int height);
 
-// The whole display stage: encode with the transfer function, quantise to
-// the format (dithered as asked), and return what the display would show as
-// 8-bit RGBA (RGB565 and RGB332 expanded back to 8 bits).
+// ---- Tone mapping ------------------------------------------------------------
+// High-dynamic-range radiance (a path tracer's, emitters above 1) to [0, 1]
+// before the transfer function, after scaling by 2^exposure:
+// - kClip: each channel clamped, what a display does unasked;
+// - kReinhard: the global operator of Reinhard, Stark, Shirley and Ferwerda,
+//   "Photographic tone reproduction for digital images" (SIGGRAPH 2002),
+//   L_d = L / (1 + L) on the Rec. 709 luminance L, the colour scaled by
+//   L_d / L so hues keep their ratios (then clamped);
+// - kAces: K. Narkowicz's fit of the ACES filmic curve (2015), per channel
+//   x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14).
+// Alpha is never tone mapped. NaN becomes 0, +Inf 1, as everywhere here.
+enum class ToneCurve { kClip, kReinhard, kAces };
+struct ToneMapping {
+  ToneCurve curve = ToneCurve::kClip;
+  float exposure = 0.0f;  // in stops
+};
+Vec3 tone_map(Vec3 linear, ToneMapping tone);
+ImageRgbaF tone_map_image(const ImageRgbaF& linear, ToneMapping tone);
+
+// The whole display stage: tone map, encode with the transfer function,
+// quantise to the format (dithered as asked), and return what the display
+// would show as 8-bit RGBA (RGB565 and RGB332 expanded back to 8 bits).
 struct DisplayOptions {
   TransferFunction transfer;
   PixelFormat format = PixelFormat::kRgba8888;
   DitherOptions dither;
+  ToneMapping tone;  // applied first
 };
 
 ImageRgba8 display_image(const ImageRgbaF& linear, const DisplayOptions& options);

@@ -115,11 +115,28 @@ TEST_F(CliSceneTest, DisplayStageOptions) {
   }
   EXPECT_GT(sum_srgb, sum_linear);
   EXPECT_GT(sum_gamma, sum_linear);
+  // Tone curves compress the bright end: Reinhard darkens every lit pixel,
+  // a stop of exposure brightens.
+  const candela::ImageRgba8 reinhard = render("reinhard.png", {"--tonemap", "reinhard"});
+  const candela::ImageRgba8 brighter = render("exposure.png", {"--exposure", "1"});
+  const candela::ImageRgba8 aces = render("aces.png", {"--tonemap", "aces"});
+  long long sum_reinhard = 0, sum_brighter = 0, sum_aces = 0;
+  for (size_t i = 0; i < linear.size(); ++i) {
+    EXPECT_LE(reinhard.data()[i].g, linear.data()[i].g);
+    sum_reinhard += reinhard.data()[i].g;
+    sum_brighter += brighter.data()[i].g;
+    sum_aces += aces.data()[i].g;
+  }
+  EXPECT_LT(sum_reinhard, sum_linear);
+  EXPECT_GT(sum_brighter, sum_linear);
+  EXPECT_NE(sum_aces, sum_linear);
   for (std::vector<std::string> bad : {std::vector<std::string>{"--gamma", "0"},
                                        {"--gamma", "srgbx"},
                                        {"--gamma", "2.2x"},
                                        {"--display", "rgb444"},
-                                       {"--dither", "random"}}) {
+                                       {"--dither", "random"},
+                                       {"--tonemap", "filmic"},
+                                       {"--exposure", "40"}}) {
     std::vector<std::string> args = {"render", kScenes + "/spheres.json", "-o",
                                      path("bad.png").string()};
     args.insert(args.end(), bad.begin(), bad.end());

@@ -291,12 +291,56 @@ TEST(DisplayImage, EncodesThenQuantises) {
   const ImageRgba8 srgb = display_image(linear, {});
   EXPECT_EQ(srgb.at(0, 0), (Rgba8{188, 0, 255, 128}));  // alpha is not encoded
   EXPECT_EQ(srgb.at(1, 0), (Rgba8{0, 255, 0, 255}));
-  DisplayOptions gamma{{TransferCurve::kGamma, 2.0f}, PixelFormat::kRgba8888, {}};
+  DisplayOptions gamma{{TransferCurve::kGamma, 2.0f}, PixelFormat::kRgba8888, {}, {}};
   linear.at(0, 0) = {0.25f, 0.0f, 0.0f, 1.0f};
   EXPECT_EQ(display_image(linear, gamma).at(0, 0).r, 128);
-  DisplayOptions rgb565{{TransferCurve::kLinear, 1.0f}, PixelFormat::kRgb565, {}};
+  DisplayOptions rgb565{{TransferCurve::kLinear, 1.0f}, PixelFormat::kRgb565, {}, {}};
   EXPECT_EQ(display_image(linear, rgb565).at(0, 0), (Rgba8{66, 0, 0, 255}));  // 8/31
   EXPECT_TRUE(display_image(ImageRgbaF{}, {}).empty());
+}
+
+}  // namespace
+}  // namespace candela::raster
+
+namespace candela::raster {
+namespace {
+
+TEST(ToneMapping, CurvesMapRadianceIntoTheUnitRange) {
+  // Clip is the identity below 1.
+  EXPECT_EQ(tone_map({0.25f, 0.5f, 2.0f}, {}), (Vec3{0.25f, 0.5f, 1.0f}));
+  // Reinhard: a grey of luminance 1 becomes 1/2, and hue ratios survive.
+  const Vec3 grey = tone_map({1, 1, 1}, {ToneCurve::kReinhard, 0.0f});
+  EXPECT_NEAR(grey.x, 0.5f, 1e-6);
+  const Vec3 warm = tone_map({0.8f, 0.4f, 0.2f}, {ToneCurve::kReinhard, 0.0f});
+  EXPECT_NEAR(warm.x / warm.y, 2.0f, 1e-5);
+  // Large radiance approaches but never passes 1.
+  EXPECT_LE(tone_map({1e6f, 1e6f, 1e6f}, {ToneCurve::kReinhard, 0.0f}).x, 1.0f);
+  // ACES fit at 1: 2.54 / 3.16.
+  EXPECT_NEAR(tone_map({1, 1, 1}, {ToneCurve::kAces, 0.0f}).x, 2.54f / 3.16f, 1e-5);
+  EXPECT_NEAR(tone_map({1e9f, 0, 0}, {ToneCurve::kAces, 0.0f}).x, 1.0f, 0.05f);
+  // One stop of exposure doubles the radiance first.
+  EXPECT_EQ(tone_map({0.25f, 0, 0}, {ToneCurve::kClip, 1.0f}).x, 0.5f);
+  // Bad values stay in range: NaN to 0, +Inf to 1.
+  for (ToneCurve curve : {ToneCurve::kClip, ToneCurve::kReinhard, ToneCurve::kAces}) {
+    const Vec3 bad = tone_map({NAN, INFINITY, -INFINITY}, {curve, 0.0f});
+    for (float v : {bad.x, bad.y, bad.z}) {
+      EXPECT_GE(v, 0.0f);
+      EXPECT_LE(v, 1.0f);
+    }
+  }
+}
+
+TEST(ToneMapping, DisplayStageAppliesItBeforeTheTransferFunction) {
+  ImageRgbaF hdr(2, 1);
+  hdr.at(0, 0) = {4, 4, 4, 1};
+  hdr.at(1, 0) = {0.5f, 0.5f, 0.5f, 0.5f};
+  DisplayOptions options;
+  options.transfer = {TransferCurve::kLinear, 1.0f};
+  options.tone = {ToneCurve::kReinhard, 0.0f};
+  const ImageRgba8 out = display_image(hdr, options);
+  EXPECT_EQ(out.at(0, 0).r, 204);  // 4 / 5
+  EXPECT_EQ(out.at(1, 0).r, 85);   // 0.5 / 1.5
+  EXPECT_EQ(out.at(1, 0).a, 128);  // alpha untouched
 }
 
 }  // namespace
