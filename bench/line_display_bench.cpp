@@ -64,7 +64,7 @@ int main() {
     for (int x = 0; x < kSize; ++x) image.at(x, y) = {x / float(kSize), y / float(kSize), 0.5f, 1};
   for (raster::Dither method :
        {raster::Dither::kNone, raster::Dither::kOrdered, raster::Dither::kFloydSteinberg}) {
-    const raster::DisplayOptions options{{}, raster::PixelFormat::kRgb565, {method, 8}};
+    const raster::DisplayOptions options{{}, raster::PixelFormat::kRgb565, {method, 8}, {}};
     start = Clock::now();
     const candela::ImageRgba8 out = raster::display_image(image, options);
     const char* names[] = {"display_srgb_rgb565_none", "display_srgb_rgb565_bayer8",

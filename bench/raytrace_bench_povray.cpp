@@ -89,7 +89,7 @@ int run_cornell_vs_povray(const char* scene_path, int threads) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   (void)cli::write_image(
       (temp / "candela-cornell-512.png").string(), result.image,
-      {{raster::TransferCurve::kSrgb, 1.0f}, raster::PixelFormat::kRgba8888, {}});
+      {{raster::TransferCurve::kSrgb, 1.0f}, raster::PixelFormat::kRgba8888, {}, {}});
   print_json_line("cornell_512", "candela", "seconds", candela, "s");
   print_json_line("cornell_512", "candela", "samples_per_pixel", options.samples, "spp");
   if (std::system("command -v povray > /dev/null 2>&1") != 0) {
