@@ -5,20 +5,12 @@
 #include <algorithm>
 #include <random>
 
+#include "test_worlds.hpp"
+
 namespace candela::gi {
 namespace {
 
-std::vector<Aabb> random_boxes(int count, uint32_t seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<float> position(-10.0f, 10.0f), size(0.0f, 1.0f);
-  std::vector<Aabb> boxes(static_cast<size_t>(count));
-  for (Aabb& box : boxes) {
-    const Vec3 p{position(random), position(random), position(random)};
-    box.extend(p);
-    box.extend(p + Vec3{size(random), size(random), size(random)});
-  }
-  return boxes;
-}
+using testing::random_boxes;
 
 bool contains(const BvhNode& outer, const BvhNode& inner) {
   for (int axis = 0; axis < 3; ++axis)

@@ -4,10 +4,28 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
 
+#include "gi/raytrace/bvh.hpp"
 #include "gi/raytrace/world.hpp"
 
 namespace candela::gi::testing {
+
+// `count` boxes at random in [−10, 10]³, each edge up to `max_size` long
+// (fixed seed: the same boxes every run).
+inline std::vector<Aabb> random_boxes(int count, uint32_t seed, float max_size = 1.0f) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> position(-10.0f, 10.0f), size(0.0f, max_size);
+  std::vector<Aabb> boxes(static_cast<size_t>(count));
+  for (Aabb& box : boxes) {
+    const Vec3 p{position(random), position(random), position(random)};
+    box.extend(p);
+    box.extend(p + Vec3{size(random), size(random), size(random)});
+  }
+  return boxes;
+}
 
 inline uint32_t add_material(World& world, SurfaceMaterial material) {
   world.materials.push_back(material);

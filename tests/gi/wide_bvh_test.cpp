@@ -4,25 +4,17 @@
 
 #include <random>
 
+#include "test_worlds.hpp"
+
 namespace candela::gi {
 namespace {
 
-std::vector<Aabb> random_boxes(int count, uint32_t seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<float> position(-10.0f, 10.0f), size(0.0f, 0.7f);
-  std::vector<Aabb> boxes(static_cast<size_t>(count));
-  for (Aabb& box : boxes) {
-    const Vec3 p{position(random), position(random), position(random)};
-    box.extend(p);
-    box.extend(p + Vec3{size(random), size(random), size(random)});
-  }
-  return boxes;
-}
+using testing::random_boxes;
 
 TEST(WideBvh, NodesAre128BytesAndEveryLeafSlotAppearsOnce) {
   EXPECT_EQ(sizeof(WideBvhNode), 128u);
   for (const int count : {1, 3, 17, 4000}) {
-    const std::vector<Aabb> boxes = random_boxes(count, static_cast<uint32_t>(count));
+    const std::vector<Aabb> boxes = random_boxes(count, static_cast<uint32_t>(count), 0.7f);
     const Bvh binary = build_bvh(boxes);
     const WideBvh wide = collapse_to_wide(binary);
     ASSERT_FALSE(wide.nodes.empty());
@@ -51,7 +43,7 @@ TEST(WideBvh, NodesAre128BytesAndEveryLeafSlotAppearsOnce) {
 }
 
 TEST(WideBvh, TraversalVisitsEveryBoxTheRayEnters) {
-  const std::vector<Aabb> boxes = random_boxes(3000, 21);
+  const std::vector<Aabb> boxes = random_boxes(3000, 21, 0.7f);
   const Bvh binary = build_bvh(boxes);
   const WideBvh wide = collapse_to_wide(binary);
   std::mt19937 random(22);
