@@ -269,32 +269,11 @@ Vec3 trace_path(const RayScene& scene, const Ray& camera_ray, const PathOptions&
 }
 
 RenderResult render_path(const RayScene& scene, const PathOptions& options) {
-  const WorldCamera& camera = scene.world().camera;
-  std::atomic<int64_t> rays{0};
-  const int samples = std::max(1, options.samples);
-  TileRenderStats stats;
-  RenderResult result;
-  result.image = render_tiles(
-      camera.size, options.thread_count, options.seed,
-      [&](int x, int y, Random& random) {
-        TraceCounters counters;
-        Vec3 sum{};
-        for (int s = 0; s < samples; ++s) {
-          const Vec2 offset = stratified_pixel_sample(s, samples, random);
-          const Ray ray = primary_ray(
-              camera, {static_cast<float>(x) + offset.x, static_cast<float>(y) + offset.y});
-          const Vec3 value = trace_path(scene, ray, options, random, counters);
-          // One NaN path must not blacken the pixel: it is dropped.
-          if (std::isfinite(value.x) && std::isfinite(value.y) && std::isfinite(value.z))
-            sum += value;
-        }
-        rays.fetch_add(counters.rays, std::memory_order_relaxed);
-        return sum / static_cast<float>(samples);
-      },
-      &stats, options.tile_done);
-  result.rays = rays.load();
-  result.non_finite_pixels = stats.non_finite_pixels;
-  return result;
+  return render_primary_samples(scene, options.samples, options.thread_count, options.seed,
+                                /*drop_non_finite=*/true, options.tile_done,
+                                [&](const Ray& ray, Random& random, TraceCounters& counters) {
+                                  return trace_path(scene, ray, options, random, counters);
+                                });
 }
 
 }  // namespace candela::gi

@@ -147,14 +147,17 @@ Vec2 stratified_pixel_sample(int index, int count, Random& random) {
           (static_cast<float>(cell / grid) + random.uniform()) / static_cast<float>(grid)};
 }
 
-RenderResult render_whitted(const RayScene& scene, const WhittedOptions& options) {
+RenderResult render_primary_samples(const RayScene& scene, int samples, int thread_count,
+                                    uint32_t seed, bool drop_non_finite,
+                                    const std::function<void()>& tile_done,
+                                    const RadianceFunction& radiance) {
   const WorldCamera& camera = scene.world().camera;
   std::atomic<int64_t> rays{0};
-  const int samples = std::max(1, options.samples);
+  samples = std::max(1, samples);
   TileRenderStats stats;
   RenderResult result;
   result.image = render_tiles(
-      camera.size, options.thread_count, options.seed,
+      camera.size, thread_count, seed,
       [&](int x, int y, Random& random) {
         TraceCounters counters;
         Vec3 sum{};
@@ -162,15 +165,26 @@ RenderResult render_whitted(const RayScene& scene, const WhittedOptions& options
           const Vec2 offset = stratified_pixel_sample(s, samples, random);
           const Ray ray = primary_ray(
               camera, {static_cast<float>(x) + offset.x, static_cast<float>(y) + offset.y});
-          sum += trace_whitted(scene, ray, 0, options, random, counters);
+          const Vec3 value = radiance(ray, random, counters);
+          if (!drop_non_finite ||
+              (std::isfinite(value.x) && std::isfinite(value.y) && std::isfinite(value.z)))
+            sum += value;
         }
         rays.fetch_add(counters.rays, std::memory_order_relaxed);
         return sum / static_cast<float>(samples);
       },
-      &stats, options.tile_done);
+      &stats, tile_done);
   result.rays = rays.load();
   result.non_finite_pixels = stats.non_finite_pixels;
   return result;
+}
+
+RenderResult render_whitted(const RayScene& scene, const WhittedOptions& options) {
+  return render_primary_samples(scene, options.samples, options.thread_count, options.seed,
+                                /*drop_non_finite=*/false, options.tile_done,
+                                [&](const Ray& ray, Random& random, TraceCounters& counters) {
+                                  return trace_whitted(scene, ray, 0, options, random, counters);
+                                });
 }
 
 }  // namespace candela::gi

@@ -57,6 +57,18 @@ struct RenderResult {
 
 RenderResult render_whitted(const RayScene& scene, const WhittedOptions& options);
 
+// The pixel loop both integrators share: `samples` stratified primary rays
+// per pixel, each traced by `radiance`, averaged over `samples`; with
+// `drop_non_finite` a NaN or infinite sample adds nothing (the path
+// tracer's rule: one bad path must not blacken its pixel). Tiles, threads
+// and random streams as tile_render.hpp.
+using RadianceFunction =
+    std::function<Vec3(const Ray& ray, Random& random, TraceCounters& counters)>;
+RenderResult render_primary_samples(const RayScene& scene, int samples, int thread_count,
+                                    uint32_t seed, bool drop_non_finite,
+                                    const std::function<void()>& tile_done,
+                                    const RadianceFunction& radiance);
+
 // The stratified sub-pixel offset in [0, 1)² of sample `index` of `count`:
 // cell index of a ⌈√count⌉² grid, jittered in the cell; (½, ½) for count 1.
 Vec2 stratified_pixel_sample(int index, int count, Random& random);
