@@ -111,7 +111,7 @@ void process_span_extras(const SetupTriangle& triangle, const SpanExtras& extras
   SpanColors colors;
   shade_span<kSmooth>(triangle, y, x0, count, colors);
   if (extras.textured && state.texturing)
-    texture_span(triangle, *extras.textured, *state.texturing, y, x0, count, mask, colors);
+    texture_span(triangle, *extras.textured, *state.texturing, y, x0, mask, colors);
   complete_span(triangle, state, framebuffer, y, x0, count, mask, colors, extras.smooth);
 }
 

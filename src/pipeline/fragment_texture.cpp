@@ -99,9 +99,8 @@ TexturedTriangle constant_textured_triangle(const TextureVertex& coords, float i
 }
 
 void texture_span(const SetupTriangle& triangle, const TexturedTriangle& textured,
-                  const FragmentTexturing& texturing, int y, int x0, int count, uint64_t mask,
+                  const FragmentTexturing& texturing, int y, int x0, uint64_t mask,
                   SpanColors& colors) {
-  (void)count;
   // Unit by unit: coordinates and λ of every fragment, then one call of the
   // unit's span sampler; then the texture functions fragment by fragment.
   alignas(16) float s[kMaxSpanPixels], t[kMaxSpanPixels], lod[kMaxSpanPixels];

@@ -69,10 +69,10 @@ TexturedTriangle setup_textured_triangle(const std::array<const WindowVertex*, 3
 TexturedTriangle constant_textured_triangle(const TextureVertex& coords, float inverse_w,
                                             uint32_t enabled_units);
 
-// Replaces the colours of the fragments of `mask` in span (x0 … x0 + count
-// − 1, row y) by the textured ones.
+// Replaces the colours of the fragments of `mask` (bit i: pixel x0 + i of
+// row y) by the textured ones.
 void texture_span(const SetupTriangle& triangle, const TexturedTriangle& textured,
-                  const FragmentTexturing& texturing, int y, int x0, int count, uint64_t mask,
+                  const FragmentTexturing& texturing, int y, int x0, uint64_t mask,
                   SpanColors& colors);
 
 }  // namespace candela::pipeline

@@ -44,64 +44,87 @@ float mirror(float s) {
   return odd ? 1.0f - fraction : fraction;
 }
 
-// NEAREST: the texel index for coordinate s on an axis of n texels; −1 or
-// n (border) only for CLAMP_TO_BORDER.
+// Texel i of a repeating axis of n texels (a mask for powers of two).
+[[gnu::always_inline]] inline int repeat_index(int i, int n) {
+  return (n & (n - 1)) == 0 ? i & (n - 1) : positive_modulo(i, n);
+}
+
+// NEAREST under REPEAT (kRepeat) or CLAMP / CLAMP_TO_EDGE: the texel index
+// for coordinate s on an axis of n texels.
+template <bool kRepeat>
+[[gnu::always_inline]] inline int nearest_index(float s, int n) {
+  const int i = floor_index(s * static_cast<float>(n));
+  if constexpr (kRepeat)
+    return repeat_index(i, n);
+  else
+    return std::clamp(i, 0, n - 1);
+}
+
+// NEAREST, any wrap mode: −1 or n (border) only for CLAMP_TO_BORDER.
 int wrap_nearest(TextureWrap wrap, float s, int n) {
-  const auto size = static_cast<float>(n);
   switch (wrap) {
     case TextureWrap::kRepeat:
-      return positive_modulo(floor_index(s * size), n);
+      return nearest_index<true>(s, n);
     case TextureWrap::kClampToBorder:
-      return std::clamp(floor_index(s * size), -1, n);
+      return std::clamp(floor_index(s * static_cast<float>(n)), -1, n);
     case TextureWrap::kMirroredRepeat:
-      return std::clamp(floor_index(mirror(s) * size), 0, n - 1);
+      return nearest_index<false>(mirror(s), n);
     case TextureWrap::kClamp:
     case TextureWrap::kClampToEdge:
       break;
   }
-  return std::clamp(floor_index(s * size), 0, n - 1);
+  return nearest_index<false>(s, n);
 }
 
-// LINEAR: the two texel indices i0, i1 and the weight α of i1, from
-// u = s·n − ½ with its fraction quantised to 1/256.
+// LINEAR: the two texel indices i0, i1 and the weight α of i1.
 struct LinearTaps {
   int i0 = 0, i1 = 0;
   float alpha = 0;
 };
 
-LinearTaps wrap_linear(TextureWrap wrap, float s, int n) {
+// The taps around u − ½ before wrapping: u·256 as an integer, the texel
+// in the high bits and the weight in the low 8 (quantised to 1/256, as
+// llvmpipe's weights are; the clamp keeps it in 32 bits).
+[[gnu::always_inline]] inline LinearTaps taps_around(float u) {
+  if (!(u == u)) u = 0.5f;
+  constexpr float kLimit = 1 << 22;
+  const int fixed = floor_to_int((std::clamp(u, -kLimit, kLimit) - 0.5f) * 256.0f);
+  return {fixed >> 8, (fixed >> 8) + 1, static_cast<float>(fixed & 0xFF) * (1.0f / 256.0f)};
+}
+
+// LINEAR under REPEAT (kRepeat) or CLAMP_TO_EDGE: both taps inside the axis.
+template <bool kRepeat>
+[[gnu::always_inline]] inline LinearTaps linear_taps(float s, int n) {
   const auto size = static_cast<float>(n);
   float u = s * size;
-  switch (wrap) {
-    case TextureWrap::kClamp:
-      u = std::clamp(s, 0.0f, 1.0f) * size;
-      break;
-    case TextureWrap::kClampToEdge:
-      u = std::clamp(u, 0.5f, size - 0.5f);
-      break;
-    case TextureWrap::kClampToBorder:
-      u = std::clamp(u, -0.5f, size + 0.5f);
-      break;
-    case TextureWrap::kMirroredRepeat:
-      u = std::clamp(mirror(s) * size, 0.5f, size - 0.5f);
-      break;
-    case TextureWrap::kRepeat:
-      break;
-  }
-  if (!(u == u)) u = 0.5f;
-  u = std::clamp(u, -kIndexLimit, kIndexLimit) - 0.5f;
-  const float whole = std::floor(u);
-  LinearTaps taps;
-  taps.i0 = static_cast<int>(whole);
-  taps.alpha = std::floor((u - whole) * 256.0f) * (1.0f / 256.0f);
-  taps.i1 = taps.i0 + 1;
-  if (wrap == TextureWrap::kRepeat) {
-    taps.i0 = positive_modulo(taps.i0, n);
-    taps.i1 = positive_modulo(taps.i1, n);
-  } else if (wrap == TextureWrap::kClampToEdge || wrap == TextureWrap::kMirroredRepeat) {
+  if constexpr (!kRepeat) u = std::clamp(u, 0.5f, size - 0.5f);
+  LinearTaps taps = taps_around(u);
+  if constexpr (kRepeat) {
+    taps.i0 = repeat_index(taps.i0, n);
+    taps.i1 = repeat_index(taps.i1, n);
+  } else {
     taps.i1 = std::min(taps.i1, n - 1);
   }
   return taps;
+}
+
+// LINEAR, any wrap mode: under CLAMP and CLAMP_TO_BORDER a tap may be −1
+// or n, the border.
+LinearTaps wrap_linear(TextureWrap wrap, float s, int n) {
+  const auto size = static_cast<float>(n);
+  switch (wrap) {
+    case TextureWrap::kRepeat:
+      return linear_taps<true>(s, n);
+    case TextureWrap::kClampToEdge:
+      return linear_taps<false>(s, n);
+    case TextureWrap::kMirroredRepeat:
+      return linear_taps<false>(mirror(s), n);
+    case TextureWrap::kClamp:
+      return taps_around(std::clamp(s, 0.0f, 1.0f) * size);
+    case TextureWrap::kClampToBorder:
+      break;
+  }
+  return taps_around(std::clamp(s * size, -0.5f, size + 0.5f));
 }
 
 // A texel's channels as floats in 0 … 255 (the filters work in texel
@@ -220,45 +243,8 @@ struct GeneralFilters {
 };
 
 // … and the fast ones: 2D, no border, each axis REPEAT (kRepeat) or
-// CLAMP_TO_EDGE, so every tap is inside the image. The same arithmetic as
-// wrap_nearest / wrap_linear and LevelSampler, in one pass.
-template <bool kRepeat>
-[[gnu::always_inline]] inline int nearest_index(float s, int n) {
-  const int i = floor_index(s * static_cast<float>(n));
-  if constexpr (kRepeat)
-    return (n & (n - 1)) == 0 ? i & (n - 1) : positive_modulo(i, n);
-  else
-    return std::clamp(i, 0, n - 1);
-}
-
-template <bool kRepeat>
-[[gnu::always_inline]] inline LinearTaps linear_taps(float s, int n) {
-  const auto size = static_cast<float>(n);
-  float u = s * size;
-  if constexpr (!kRepeat) u = std::clamp(u, 0.5f, size - 0.5f);
-  if (!(u == u)) u = 0.5f;
-  // u·256 as an integer: the texel in the high bits, the weight in the low
-  // 8 (the same floor as wrap_linear's; the clamp keeps it in 32 bits).
-  constexpr float kLimit = 1 << 22;
-  const int fixed = floor_to_int((std::clamp(u, -kLimit, kLimit) - 0.5f) * 256.0f);
-  LinearTaps taps;
-  taps.i0 = fixed >> 8;
-  taps.alpha = static_cast<float>(fixed & 0xFF) * (1.0f / 256.0f);
-  taps.i1 = taps.i0 + 1;
-  if constexpr (kRepeat) {
-    if ((n & (n - 1)) == 0) {
-      taps.i0 &= n - 1;
-      taps.i1 &= n - 1;
-    } else {
-      taps.i0 = positive_modulo(taps.i0, n);
-      taps.i1 = positive_modulo(taps.i1, n);
-    }
-  } else {
-    taps.i1 = std::min(taps.i1, n - 1);
-  }
-  return taps;
-}
-
+// CLAMP_TO_EDGE, so every tap is inside the image (the taps of
+// nearest_index and linear_taps, which the general filters use too).
 template <bool kRepeatS, bool kRepeatT>
 struct FastFilters {
   [[gnu::always_inline]] static Lanes nearest(const PreparedTexture&, const TextureLevel& level,

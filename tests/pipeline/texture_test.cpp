@@ -237,12 +237,18 @@ VertexInput textured(float x, float y, float s, float t) {
   return v;
 }
 
-TEST(TexturedDraw, QuadShowsTheTexture) {
-  TestTarget target(8, 8);
+// An 8 × 8 window textured by the checkerboard, NEAREST, REPLACE.
+DrawState checker_state() {
   DrawState state = window_state(8, 8);
   state.textures[0].image = checker();
   state.textures[0].sampler = sampler(TextureFilter::kNearest, TextureWrap::kRepeat);
   state.textures[0].env_mode = TextureEnvMode::kReplace;
+  return state;
+}
+
+TEST(TexturedDraw, QuadShowsTheTexture) {
+  TestTarget target(8, 8);
+  DrawState state = checker_state();
   Pipeline pipeline(1);
   testing::draw(
       pipeline, state, Primitive::kQuads,
@@ -267,10 +273,7 @@ TEST(TexturedDraw, QuadShowsTheTexture) {
 
 TEST(TexturedDraw, PointsAndLinesTakeTheirCoordinates) {
   TestTarget target(8, 8);
-  DrawState state = window_state(8, 8);
-  state.textures[0].image = checker();
-  state.textures[0].sampler = sampler(TextureFilter::kNearest, TextureWrap::kRepeat);
-  state.textures[0].env_mode = TextureEnvMode::kReplace;
+  DrawState state = checker_state();
   Pipeline pipeline(1);
   testing::draw(pipeline, state, Primitive::kPoints, {textured(2.5f, 2.5f, 0.75f, 0.25f)}, target);
   EXPECT_EQ(target.color(2, 2), (Vec4{0, 1, 0, 1}));
