@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# gtest and the standard headers the tests use, parsed once per binary
+# instead of once per file: parsing gtest.h alone is about 1.7 s of CPU per
+# file, and there are some 90 test files in each of CI's two builds.
+function(candela_precompile_test_headers target)
+  target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <algorithm> <array>
+    <cmath> <cstdint> <cstring> <limits> <random> <string> <vector>)
+endfunction()
+
 # One gtest binary per source folder, mirroring src/.
 function(candela_add_test_binary name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -10,6 +18,7 @@ function(candela_add_test_binary name folder)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE candela GTest::gtest_main candela_build_flags)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  candela_precompile_test_headers(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 

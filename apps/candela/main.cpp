@@ -1,58 +1,14 @@
-// The candela command line (DESIGN.md, "Command line"): parses with CLI11,
-// runs the chosen subcommand, and maps every failure onto the exit codes
-// 0 success, 2 bad usage or bad input, 1 internal error.
-#include <CLI/CLI.hpp>
+// The candela executable: the command line of command_line.cpp, with every
+// escaped exception mapped to exit code 1, internal error.
 #include <cstdio>
 #include <exception>
-#include <string>
 
 #include "cli_output.hpp"
-#include "commands.hpp"
-
-namespace {
-
-int run(int argc, char** argv) {
-  using namespace candela::cli;
-  CLI::App app{"Candela: a software renderer for the classic graphics pipeline", "candela"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", CANDELA_VERSION_STRING);
-  RunCommand render = add_render_command(app);
-  RunCommand info = add_info_command(app);
-  RunCommand compare = add_compare_command(app);
-  RunCommand explain = add_explain_command(app);
-  // --version everywhere (the "--help and --version everywhere").
-  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
-    command->set_version_flag("--version", CANDELA_VERSION_STRING);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForVersion&) {
-    std::printf("candela %s\n", CANDELA_VERSION_STRING);
-    return kExitSuccess;
-  } catch (const CLI::CallForHelp& help) {
-    return app.exit(help) == 0 ? kExitSuccess : kExitUsage;
-  } catch (const CLI::CallForAllHelp& help) {
-    return app.exit(help) == 0 ? kExitSuccess : kExitUsage;
-  } catch (const CLI::ParseError& error) {
-    // help() of the main app delegates to the subcommand the user reached,
-    // so the usage shown fits the mistake.
-    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-')
-      std::fprintf(stderr, "candela: error: unknown command '%s'\n", argv[1]);
-    else
-      std::fprintf(stderr, "candela: error: %s\n", error.what());
-    std::fprintf(stderr, "%s", app.help().c_str());
-    return kExitUsage;
-  }
-  if (app.got_subcommand("render")) return render();
-  if (app.got_subcommand("info")) return info();
-  if (app.got_subcommand("compare")) return compare();
-  return explain();
-}
-
-}  // namespace
+#include "command_line.hpp"
 
 int main(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    return candela::cli::run_command_line(argc, argv, CANDELA_VERSION_STRING);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "candela: internal error: %s\n", error.what());
   } catch (...) {

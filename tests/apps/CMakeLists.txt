@@ -12,4 +12,5 @@ target_compile_definitions(apps_tests PRIVATE CANDELA_CLI_PATH="$<TARGET_FILE:ca
   CANDELA_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes"
   CANDELA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_dependencies(apps_tests candela_cli)
+candela_precompile_test_headers(apps_tests)
 gtest_discover_tests(apps_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
