@@ -11,6 +11,8 @@ install(TARGETS candela candela-gl candela-glut EXPORT CandelaTargets
 # consumers but must be part of the export set.
 install(TARGETS candela_build_flags candela_warnings candela_sanitize EXPORT CandelaTargets)
 
+install(FILES ${PROJECT_SOURCE_DIR}/include/GL/osmesa_candela.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/GL)
 foreach(folder core raster geom shade pipeline)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/${folder}
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candela

@@ -31,6 +31,8 @@ set_target_properties(candela PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${
 file(GLOB CANDELA_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 add_library(candela-gl-objects OBJECT ${CANDELA_GL_SOURCES})
 target_link_libraries(candela-gl-objects PUBLIC candela PRIVATE candela_build_flags)
+# include/GL/osmesa_candela.h: Candela's OSMesa attributes, for programs too.
+target_include_directories(candela-gl-objects PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_compile_options(candela-gl-objects PRIVATE -fno-semantic-interposition)
 set_target_properties(candela-gl-objects PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -41,6 +43,8 @@ target_precompile_headers(candela-gl-objects PRIVATE "gl/dispatch.hpp" <algorith
 add_library(candela-gl SHARED $<TARGET_OBJECTS:candela-gl-objects>)
 add_library(Candela::candela-gl ALIAS candela-gl)
 target_link_libraries(candela-gl PUBLIC candela PRIVATE candela_build_flags)
+target_include_directories(candela-gl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(candela-gl PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # glGetString(GL_VERSION) names the release.
 target_compile_definitions(candela-gl-objects PRIVATE CANDELA_VERSION_STRING="${PROJECT_VERSION}")

@@ -65,6 +65,9 @@ void accum(Context& c, GLenum op, float value) {
   c.pipeline.finish();
   pipeline::resize_accum_buffer(c.accum_buffer, c.framebuffer.width(), c.framebuffer.height());
   pipeline::apply_accum(c.accum_buffer, accum_op, value, rect, c.framebuffer.color, mask);
+  // GL_RETURN writes every sample of a multisampled framebuffer.
+  if (accum_op == pipeline::AccumOp::kReturn)
+    pipeline::broadcast_color_to_samples(c.sample_buffers, c.framebuffer.color, rect);
 }
 
 }  // namespace

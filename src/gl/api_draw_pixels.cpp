@@ -111,10 +111,22 @@ void covered_pixels(const ZoomAxis& axis, int n, int& begin, int& end) {
 // operations only the scissor test and the stencil write mask apply (spec
 // §4.3.1, "Stencil indices … are written to the stencil buffer"; Mesa's
 // draw_stencil_pixels likewise), the index masked to the buffer's 8 bits.
+void write_stencil_rectangle(Context& c, pipeline::StencilTarget& stencil,
+                             const UnpackedImage& image, const ZoomAxis& horizontal,
+                             const ZoomAxis& vertical);
+
 void draw_stencil_rectangle(Context& c, const UnpackedImage& image, const ZoomAxis& horizontal,
                             const ZoomAxis& vertical) {
   c.pipeline.finish();
-  pipeline::StencilTarget& stencil = c.framebuffer.stencil;
+  // Every sample of a multisampled framebuffer takes the index (§4.3.1).
+  for (int s = 0; s < std::max(c.sample_buffers.samples(), 1); ++s)
+    write_stencil_rectangle(c, s == 0 ? c.framebuffer.stencil : c.sample_buffers.extra(s).stencil,
+                            image, horizontal, vertical);
+}
+
+void write_stencil_rectangle(Context& c, pipeline::StencilTarget& stencil,
+                             const UnpackedImage& image, const ZoomAxis& horizontal,
+                             const ZoomAxis& vertical) {
   raster::PixelRect rect = c.framebuffer.bounds();
   if (c.state.scissor.test) rect = raster::intersect(rect, make_draw_state(c).scissor);
   const uint32_t mask = c.state.stencil.write_mask & 0xFFu;

@@ -15,6 +15,7 @@
 #include "gl/server_state.hpp"
 #include "pipeline/accum_buffer.hpp"
 #include "pipeline/framebuffer.hpp"
+#include "pipeline/multisample.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/vertex.hpp"
 
@@ -24,6 +25,7 @@ namespace candela::gl {
 struct ContextConfig {
   GLenum format = OSMESA_RGBA;
   int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
+  int samples = 0;  // OSMESA_SAMPLES_CANDELA: 0 (single-sampled), 4 or 8
 };
 
 // Vertices between glBegin and glEnd (spec §2.6).
@@ -69,6 +71,9 @@ struct Context {
   // The framebuffer: OSMesaMakeCurrent binds the caller's colour memory;
   // the depth buffer is ours and follows its size.
   pipeline::Framebuffer framebuffer;
+  // Its samples when config.samples > 1 (framebuffer.samples points here
+  // once a buffer is bound).
+  pipeline::SampleBuffers sample_buffers;
   bool made_current_before = false;  // the first MakeCurrent sets the viewport
   pipeline::Pipeline pipeline;
   // The accumulation buffer (config.accum_bits > 0), sized to the

@@ -180,6 +180,9 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.line_width = s.line.width;
   d.point_smooth = s.point.smooth;
   d.line_smooth = s.line.smooth;
+  d.multisample = {s.multisample.multisample,           s.multisample.sample_alpha_to_coverage,
+                   s.multisample.sample_alpha_to_one,   s.multisample.sample_coverage,
+                   s.multisample.sample_coverage_value, s.multisample.sample_coverage_invert};
   d.line_stipple = {s.line.stipple, s.line.stipple_factor, s.line.stipple_pattern};
   d.polygon_stipple = {s.polygon.stipple, s.polygon_stipple_pattern};
 

@@ -123,6 +123,9 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glBlendEquationSeparate),
     CANDELA_ENTRY(glBlendColor),
     CANDELA_ENTRY(glLogicOp),
+    // api_multisample.cpp
+    CANDELA_ENTRY(glSampleCoverage),
+    CANDELA_ENTRY(glSampleCoverageARB),
     // api_fog.cpp
     CANDELA_ENTRY(glFogf),
     CANDELA_ENTRY(glFogi),

@@ -276,8 +276,12 @@ constexpr std::array kGetTable {
       CANDELA_CONSTANT(GL_MAX_ELEMENTS_VERTICES, K::kInteger, kMaxElementsVertices),
       CANDELA_CONSTANT(GL_MAX_TEXTURE_UNITS, K::kInteger, pipeline::kMaxTextureUnits),
       CANDELA_CONSTANT(GL_MAX_TEXTURE_LOD_BIAS, K::kFloat, kMaxTextureLodBias),
-      CANDELA_CONSTANT(GL_SAMPLE_BUFFERS, K::kInteger, 0),
-      CANDELA_CONSTANT(GL_SAMPLES, K::kInteger, 0),
+      CANDELA_GET(GL_SAMPLE_BUFFERS, K::kInteger, 1, v[0] = c.config.samples > 1 ? 1 : 0),
+      CANDELA_GET(GL_SAMPLES, K::kInteger, 1, v[0] = c.config.samples > 1 ? c.config.samples : 0),
+      CANDELA_GET(GL_SAMPLE_COVERAGE_VALUE, K::kFloat, 1,
+                  v[0] = c.state.multisample.sample_coverage_value),
+      CANDELA_GET(GL_SAMPLE_COVERAGE_INVERT, K::kBoolean, 1,
+                  v[0] = c.state.multisample.sample_coverage_invert),
 
       // Framebuffer dependent values (table 6.35).
       CANDELA_GET(GL_RED_BITS, K::kInteger, 1, v[0] = color_bits(c, 0)),

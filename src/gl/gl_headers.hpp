@@ -9,6 +9,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+#include <GL/osmesa_candela.h>
 
 // Candela's own entry points (docs/extensions.md), exported as the GL ones
 // are and handed out by OSMesaGetProcAddress.

@@ -43,8 +43,19 @@ bool is_rgb_format(GLenum format) {
   }
 }
 
-OSMesaContext create_context(GLenum format, int depth_bits, int stencil_bits, int accum_bits) {
+// OSMESA_SAMPLES_CANDELA: the smallest supported count that is at least the
+// one asked for, as glRenderbufferStorageMultisample rounds.
+std::optional<int> supported_samples(int samples) {
+  if (samples == 0 || samples == 1) return 0;
+  if (samples >= 2 && samples <= pipeline::kMaxSamples) return samples <= 4 ? 4 : 8;
+  return std::nullopt;
+}
+
+OSMesaContext create_context(GLenum format, int depth_bits, int stencil_bits, int accum_bits,
+                             int samples = 0) {
   if (!is_rgb_format(format) || accum_bits < 0) return nullptr;
+  const std::optional<int> sample_count = supported_samples(samples);
+  if (!sample_count) return nullptr;
   std::optional<int> depth = mesa_depth_bits(depth_bits, stencil_bits);
   if (!depth) return nullptr;
   ContextConfig config;
@@ -52,6 +63,7 @@ OSMesaContext create_context(GLenum format, int depth_bits, int stencil_bits, in
   config.depth_bits = *depth;
   config.stencil_bits = stencil_bits > 0 ? 8 : 0;
   config.accum_bits = accum_bits > 0 ? 16 : 0;
+  config.samples = *sample_count;
   return new osmesa_context(config);
 }
 
@@ -131,6 +143,12 @@ void bind_buffer(Context& context, void* buffer, pipeline::ColorFormat format, i
     stencil.height = height;
     stencil.values.assign(static_cast<size_t>(width) * static_cast<size_t>(height), 0);
   }
+  // Multisampled: the samples start as the buffer's contents, and sample 0
+  // shares the depth and stencil buffers above.
+  if (context.config.samples > 1) {
+    context.sample_buffers.resize(fb, context.config.samples);
+    fb.samples = &context.sample_buffers;
+  }
   if (!context.made_current_before) {
     // Mesa: the first binding sizes the viewport (clamped to its maximum)
     // and the scissor box to the buffer (spec §2.11.1 "when a GL context is
@@ -162,7 +180,7 @@ OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stenc
 
 OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
   GLenum format = OSMESA_RGBA;
-  int depth_bits = 0, stencil_bits = 0, accum_bits = 0, major = 1, minor = 0;
+  int depth_bits = 0, stencil_bits = 0, accum_bits = 0, samples = 0, major = 1, minor = 0;
   for (const int* a = attribList; a && a[0] != 0; a += 2) {
     int value = a[1];
     switch (a[0]) {
@@ -178,6 +196,9 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
       case OSMESA_ACCUM_BITS:
         accum_bits = value;
         break;
+      case OSMESA_SAMPLES_CANDELA:
+        samples = value;
+        break;
       case OSMESA_PROFILE:
         if (value != OSMESA_COMPAT_PROFILE) return nullptr;  // no core profile in GL 1.5
         break;
@@ -192,7 +213,7 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
     }
   }
   if (major != 1 || minor < 0 || minor > 5) return nullptr;  // we give GL 1.5
-  return candela::gl::create_context(format, depth_bits, stencil_bits, accum_bits);
+  return candela::gl::create_context(format, depth_bits, stencil_bits, accum_bits, samples);
 }
 
 void OSMesaDestroyContext(OSMesaContext ctx) {

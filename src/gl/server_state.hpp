@@ -160,10 +160,13 @@ struct EvalState {
   uint32_t map2_enabled = 0;  // bit i: GL_MAP2_COLOR_4 + i
 };
 
-// GL_MULTISAMPLE_BIT (no multisample buffers: stored, not applied).
+// GL_MULTISAMPLE_BIT (§3.2.1, §4.1.3): applied when the context has
+// samples (OSMESA_SAMPLES_CANDELA, pipeline/multisample.hpp).
 struct MultisampleState {
   bool multisample = true;
   bool sample_alpha_to_coverage = false, sample_alpha_to_one = false, sample_coverage = false;
+  float sample_coverage_value = 1.0f;  // glSampleCoverage, clamped to [0, 1]
+  bool sample_coverage_invert = false;
 };
 
 // GL_DEPTH_BUFFER_BIT.

@@ -2,8 +2,9 @@
 
 namespace candela::pipeline {
 
-void Scene::reset(int width, int height) {
+void Scene::reset(int width, int height, bool multisample) {
   clear();
+  multisample_ = multisample;
   tiles_x_ = (std::max(width, 0) + raster::kTileSize - 1) / raster::kTileSize;
   tiles_y_ = (std::max(height, 0) + raster::kTileSize - 1) / raster::kTileSize;
   bins_.resize(static_cast<size_t>(tiles_x_) * static_cast<size_t>(tiles_y_));
@@ -42,14 +43,22 @@ uint32_t Scene::add_image(std::shared_ptr<const PixelImage> image) {
 void Scene::add_triangle(const SetupTriangle& triangle) {
   const auto index = static_cast<uint32_t>(triangles_.size());
   triangles_.push_back(triangle);
-  const raster::TileRange range = raster::tiles_overlapped(triangle.edges);
+  if (multisample_) {
+    raster::PixelRect& bounds = triangles_.back().edges.bounds;
+    bounds = raster::intersect(
+        {bounds.x_begin - 1, bounds.y_begin - 1, bounds.x_end + 1, bounds.y_end + 1},
+        states_[triangle.state].clip);
+  }
+  const raster::TileRange range = raster::tiles_overlapped(triangles_.back().edges);
   const int x0 = std::max(range.x0, 0), y0 = std::max(range.y0, 0);
   const int x1 = std::min(range.x1, tiles_x_), y1 = std::min(range.y1, tiles_y_);
-  const bool single = (x1 - x0) * (y1 - y0) == 1;
+  // A box of one tile needs no corner test (the box is not empty); a
+  // multisampled triangle none at pixel centres.
+  const bool corner_test = !multisample_ && (x1 - x0) * (y1 - y0) > 1;
   for (int ty = y0; ty < y1; ++ty) {
     for (int tx = x0; tx < x1; ++tx) {
-      // A box of one tile needs no corner test: the box is not empty.
-      if (!single && raster::test_tile(triangle.edges, {tx, ty}) == raster::RegionTest::kOutside)
+      if (corner_test &&
+          raster::test_tile(triangle.edges, {tx, ty}) == raster::RegionTest::kOutside)
         continue;
       std::vector<uint32_t>& bin = bins_[static_cast<size_t>(ty * tiles_x_ + tx)];
       if (bin.empty()) occupied_.push_back(ty * tiles_x_ + tx);

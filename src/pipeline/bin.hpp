@@ -28,7 +28,10 @@ namespace candela::pipeline {
 class Scene {
  public:
   // Sizes the tile grid for a framebuffer; the scene must be empty.
-  void reset(int width, int height);
+  // `multisample`: triangles are rasterized at sample positions up to half
+  // a pixel from the centres (raster.cpp), so their candidate boxes grow
+  // by a pixel and tiles are not dropped by the pixel-centre corner test.
+  void reset(int width, int height, bool multisample = false);
   uint32_t add_state(const FragmentState& state);
   void add_triangle(const SetupTriangle& triangle);
   // Phong shading: the draw's lighting (once per draw) and a triangle's planes,
@@ -63,6 +66,7 @@ class Scene {
 
  private:
   int tiles_x_ = 0, tiles_y_ = 0;
+  bool multisample_ = false;
   std::vector<std::vector<uint32_t>> bins_;
   std::vector<int> occupied_;  // tiles with a non-empty bin, in first-use order
   std::vector<SetupTriangle> triangles_;

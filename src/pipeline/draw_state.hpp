@@ -187,6 +187,19 @@ struct Fog {
   bool from_fog_coord = false;  // GL_FOG_COORD_SRC = GL_FOG_COORD; else |z_eye|
 };
 
+// Multisampling state (§3.2.1, §4.1.3): GL_MULTISAMPLE (rasterize at the
+// sample positions; off, every sample takes the pixel centre's coverage),
+// GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, and
+// GL_SAMPLE_COVERAGE with glSampleCoverage's value and invert flag.
+struct Multisample {
+  bool enabled = true;
+  bool alpha_to_coverage = false;
+  bool alpha_to_one = false;
+  bool sample_coverage = false;
+  float coverage_value = 1.0f;
+  bool coverage_invert = false;
+};
+
 struct DrawState {
   // Vertex stage.
   Mat4 modelview = Mat4::identity();
@@ -206,6 +219,7 @@ struct DrawState {
   float line_width = 1.0f;    // glLineWidth
   bool point_smooth = false;  // GL_POINT_SMOOTH: antialiased points (smooth_coverage.hpp)
   bool line_smooth = false;   // GL_LINE_SMOOTH: antialiased lines
+  Multisample multisample;    // used when the framebuffer has samples (multisample.hpp)
   LineStipple line_stipple;
   PolygonStipple polygon_stipple;
   bool from_display_list = false;  // the draw replays a display list (assemble.hpp QuadSplit)

@@ -11,6 +11,7 @@
 #include "pipeline/fragment_ops.hpp"
 #include "pipeline/fragment_phong.hpp"
 #include "pipeline/fragment_texture.hpp"
+#include "pipeline/multisample.hpp"
 #include "pipeline/smooth_coverage.hpp"
 
 namespace candela::pipeline {
@@ -127,6 +128,21 @@ SpanFunction choose_depth(DepthKey key) {
       key, []<DepthKey kKey>() -> SpanFunction { return process_span<kSmooth, kKey>; });
 }
 
+// §3.2.1, §4.1.3: what a framebuffer with samples does with the draw's
+// multisample state; nothing without samples.
+void set_multisample_state(const Multisample& multisample, const Framebuffer& framebuffer,
+                           FragmentState& f) {
+  if (framebuffer.samples == nullptr || !framebuffer.samples->active()) return;
+  f.samples = framebuffer.samples->samples();
+  f.multisample = multisample.enabled;
+  if (!multisample.enabled) return;
+  if (multisample.sample_coverage)
+    f.sample_mask =
+        sample_coverage_mask(multisample.coverage_value, multisample.coverage_invert, f.samples);
+  f.alpha_to_coverage = multisample.alpha_to_coverage;
+  f.alpha_to_one = multisample.alpha_to_one;
+}
+
 }  // namespace
 
 uint64_t stipple_mask(const std::array<uint32_t, 32>& rows, int x0, int y, int count) {
@@ -171,16 +187,22 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
   f.blend = state.blend;
   f.logic_op = state.logic_op;
   if (!general) f.texturing = make_fragment_texturing(state.textures);
-  const bool smooth_primitives = state.point_smooth || state.line_smooth;
+  set_multisample_state(state.multisample, framebuffer, f);
+  // Under multisampling, points and lines are rasterized by their regions
+  // whatever GL_POINT_SMOOTH and GL_LINE_SMOOTH say (§3.3.3, §3.4.4).
+  const bool smooth_primitives = (state.point_smooth || state.line_smooth) && !f.multisample;
   f.general = general || f.texturing || smooth_primitives || f.fog.enabled ||
-              f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled || f.logic_op.enabled;
+              f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled || f.logic_op.enabled ||
+              f.alpha_to_coverage || f.alpha_to_one;
   const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
   const bool smooth = state.shade_model != ShadeModel::kFlat;
+  // The extras route is the general one; multisampled points and lines take
+  // it whatever the draw's state (their regions are extras).
+  f.depth_span = choose_depth_test(key);
+  f.extras_span = smooth ? process_span_extras<true> : process_span_extras<false>;
   // GL_PHONG_WIN without lighting shades like GL_SMOOTH (docs/extensions.md).
   if (f.general) {
-    f.depth_span = choose_depth_test(key);
     f.triangle_span = smooth ? process_span_general<true> : process_span_general<false>;
-    f.extras_span = smooth ? process_span_extras<true> : process_span_extras<false>;
   } else {
     f.triangle_span = smooth ? choose_depth<true>(key) : choose_depth<false>(key);
   }

@@ -83,6 +83,15 @@ struct FragmentState {
   StencilTest stencil;
   Blend blend;
   LogicOp logic_op;
+  // Multisampling (multisample.hpp), when the framebuffer has samples:
+  // rasterize at the sample positions (GL_MULTISAMPLE), the samples a
+  // fragment may reach (bit s: sample s; glSampleCoverage), and the alpha
+  // operations of §4.1.3, which take the general route.
+  int samples = 0;
+  bool multisample = false;
+  uint32_t sample_mask = ~0u;
+  bool alpha_to_coverage = false;
+  bool alpha_to_one = false;
   bool general = false;
   DepthSpanFunction depth_span = nullptr;
   ColorSpanWriter write_color = nullptr;

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cmath>
 
+#include "pipeline/multisample.hpp"
+
 namespace candela::pipeline {
 namespace {
 
@@ -205,6 +207,21 @@ void blend_span_float(const Blend& blend, const ColorTarget& target, int y, int 
   });
 }
 
+// §4.1.3 on the fragments of `mask` for sample s: alpha to coverage drops
+// the fragments whose alpha does not reach the sample, alpha to one sets
+// the alpha of the rest to 1.
+uint64_t multisample_alpha_span(const FragmentState& state, int s, uint64_t mask,
+                                SpanColors& colors) {
+  for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
+    const auto i = static_cast<size_t>(std::countr_zero(bits));
+    if (state.alpha_to_coverage && !alpha_covers_sample(colors.a[i], s, state.samples))
+      mask &= ~(uint64_t{1} << i);
+    else if (state.alpha_to_one)
+      colors.a[i] = 1.0f;
+  }
+  return mask;
+}
+
 }  // namespace
 
 void fog_span(const SetupTriangle& triangle, const Fog& fog, int y, int x0, uint64_t mask,
@@ -344,7 +361,13 @@ void complete_span(const SetupTriangle& triangle, const FragmentState& state,
                    Framebuffer& framebuffer, int y, int x0, int count, uint64_t mask,
                    SpanColors& colors, const SmoothShape* smooth) {
   if (state.fog.enabled) fog_span(triangle, state.fog, y, x0, mask, colors);
-  if (smooth) mask = apply_smooth_coverage(*smooth, y, x0, mask, colors);
+  if (smooth && state.multisample)
+    mask =
+        region_sample_mask(*smooth, sample_positions(state.samples)[triangle.sample], y, x0, mask);
+  else if (smooth)
+    mask = apply_smooth_coverage(*smooth, y, x0, mask, colors);
+  if (state.alpha_to_coverage || state.alpha_to_one)
+    mask = multisample_alpha_span(state, triangle.sample, mask, colors);
   if (mask == 0) return;
   if (state.alpha_test.enabled)
     mask =

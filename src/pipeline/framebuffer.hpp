@@ -71,10 +71,16 @@ struct StencilTarget {
   int bits = 0;  // 0 = no stencil buffer, else 8
 };
 
+class SampleBuffers;
+
 struct Framebuffer {
   ColorTarget color;
   DepthTarget depth;
   StencilTarget stencil;
+  // Multisampling (multisample.hpp): the samples' buffers, owned by whoever
+  // owns the framebuffer, or null. With them, `color` is the resolved image
+  // and `depth` and `stencil` are sample 0's.
+  SampleBuffers* samples = nullptr;
 
   int width() const { return color.width; }
   int height() const { return color.height; }

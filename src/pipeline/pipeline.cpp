@@ -15,6 +15,7 @@
 #include "pipeline/fragment.hpp"
 #include "pipeline/fragment_phong.hpp"
 #include "pipeline/fragment_texture.hpp"
+#include "pipeline/multisample.hpp"
 #include "pipeline/raster.hpp"
 #include "pipeline/setup.hpp"
 #include "pipeline/setup_line.hpp"
@@ -32,12 +33,16 @@ struct FramebufferLayout {
   ColorFormat format = ColorFormat::kRgba8;
   const uint32_t* depth = nullptr;
   int depth_width = 0, depth_height = 0, depth_bits = 0;
+  const SampleBuffers* samples = nullptr;
+  int sample_count = 0;
   friend bool operator==(const FramebufferLayout&, const FramebufferLayout&) = default;
 };
 
 FramebufferLayout layout_of(const Framebuffer& f) {
-  return {f.color.pixels, f.color.width,         f.color.height, f.color.row_length, f.color.y_up,
-          f.color.format, f.depth.values.data(), f.depth.width,  f.depth.height,     f.depth.bits};
+  return {f.color.pixels,        f.color.width, f.color.height,
+          f.color.row_length,    f.color.y_up,  f.color.format,
+          f.depth.values.data(), f.depth.width, f.depth.height,
+          f.depth.bits,          f.samples,     f.samples ? f.samples->samples() : 0};
 }
 
 // Scenes hold at most this many set-up triangles (about 0.5 MB, so a scene
@@ -159,7 +164,8 @@ struct Pipeline::Impl {
     flush();
     target = &framebuffer;
     target_layout = layout;
-    scene.reset(framebuffer.width(), framebuffer.height());
+    scene.reset(framebuffer.width(), framebuffer.height(),
+                framebuffer.samples != nullptr && framebuffer.samples->active());
   }
 
   void flush() {
@@ -328,21 +334,24 @@ void Pipeline::Impl::add_point(const DrawContext& draw, const WindowVertex& p,
                                const std::optional<TexturedTriangle>& textured) {
   std::array<SetupTriangle, 2> quad;
   const float size = draw.state.point_size;
-  if (!draw.state.point_smooth) {
+  const bool multisample = draw.fragment.multisample;
+  if (!draw.state.point_smooth && !multisample) {
     const int count = setup_window_point(p, size, draw.clip, {}, quad);
     return add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
   }
-  // The disc's bounding square plus a margin for the square's snapping.
-  const SmoothShape disc{false, {p.x, p.y}, {}, 0.5f * size};
+  // The region's bounding square plus a margin for the square's snapping:
+  // the disc, or under multisampling without GL_POINT_SMOOTH the square
+  // (§3.3.3), which the samples then test.
+  const SmoothShape region{false, !draw.state.point_smooth, {p.x, p.y}, {}, 0.5f * size};
   const int count = setup_window_point(p, size + 3.0f, draw.clip, {}, quad);
-  add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured, &disc);
+  add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured, &region);
 }
 
 void Pipeline::Impl::add_segment(const DrawContext& draw, const WindowVertex& from,
                                  const WindowVertex& to,
                                  const std::optional<TexturedTriangle>& textured) {
   std::array<SetupTriangle, 2> quad;
-  if (!draw.state.line_smooth) {
+  if (!draw.state.line_smooth && !draw.fragment.multisample) {
     const int count = setup_window_line(from, to, draw.line, draw.clip, {}, quad);
     return add_quads(draw, {quad.data(), static_cast<size_t>(count)}, textured);
   }
@@ -351,7 +360,9 @@ void Pipeline::Impl::add_segment(const DrawContext& draw, const WindowVertex& fr
   // The line set-up's quad (an x- or y-major parallelogram) around the
   // rectangle: √2 times as wide (its height across the major axis is at
   // most that) plus a margin, and 1.5 pixels longer at each end.
-  const SmoothShape rectangle{true, {from.x, from.y}, {to.x, to.y}, 0.5f * draw.state.line_width};
+  // The rectangle is the region of smooth and of multisampled lines alike.
+  const SmoothShape rectangle{
+      true, false, {from.x, from.y}, {to.x, to.y}, 0.5f * draw.state.line_width};
   LineSetupOptions options = draw.line;
   options.width = draw.state.line_width * 1.4143f + 3.0f;
   const float extend = 1.5f / length;
@@ -634,7 +645,10 @@ void Pipeline::draw_image(const DrawState& state, std::shared_ptr<const PixelIma
 void Pipeline::clear(const ClearRequest& request, Framebuffer& framebuffer) {
   impl_->bind(framebuffer);
   impl_->flush();
-  clear_framebuffer(framebuffer, request);
+  if (framebuffer.samples != nullptr)
+    clear_samples(*framebuffer.samples, framebuffer, request);
+  else
+    clear_framebuffer(framebuffer, request);
 }
 
 void Pipeline::finish() {

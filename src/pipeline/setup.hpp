@@ -108,6 +108,9 @@ struct SetupTriangle {
   // A filled polygon's (§3.5.2: the polygon stipple masks polygons only, not
   // the lines and points of polygon mode LINE / POINT or of line primitives).
   bool filled_polygon = false;
+  // Multisampling: the sample this copy of the triangle is rasterized for
+  // (raster.cpp moves a copy to each sample's position), 0 otherwise.
+  uint8_t sample = 0;
 
   double depth_at(int px, int py) const { return z_origin + z_dx * px + z_dy * py; }
 };

@@ -8,7 +8,7 @@
 //   (centre, diameter = the point size) or a line's rectangle (the segment,
 //   width = the line width, no caps) — and a span's fragments.
 // Produces: the fragments whose pixel the region meets, their alpha times
-//   the coverage.
+//   the coverage; under multisampling, the fragments whose sample it holds.
 //
 // Coverage is estimated on a 4 × 4 grid of sample points in the pixel
 // (the spec asks for the area, approximations allowed), so it is a
@@ -29,9 +29,14 @@ namespace candela::pipeline {
 
 struct SmoothShape {
   bool line = false;
+  bool square = false;  // point: the square of side 2·radius (a multisampled
+                        // point without GL_POINT_SMOOTH, §3.3.3), not the disc
   Vec2 a{}, b{};        // point: a is the centre; line: from a to b
   float radius = 0.0f;  // point: half the size; line: half the width
 };
+
+// Whether window position p lies in the shape's region (boundary included).
+bool region_contains(const SmoothShape& shape, Vec2 p);
 
 // The coverage of pixel (x, y) (the square [x, x + 1] × [y, y + 1]) in
 // sixteenths.
@@ -41,5 +46,10 @@ int smooth_coverage(const SmoothShape& shape, int x, int y);
 // coverage and returns the mask without the uncovered ones.
 uint64_t apply_smooth_coverage(const SmoothShape& shape, int y, int x0, uint64_t mask,
                                SpanColors& colors);
+
+// Multisampling (§3.3.3, §3.4.4 "multisample rasterization"): the fragments
+// of `mask` whose sample at `sample` (in pixels from the pixel's
+// bottom-left corner) lies in the region; alpha is left alone.
+uint64_t region_sample_mask(const SmoothShape& shape, Vec2 sample, int y, int x0, uint64_t mask);
 
 }  // namespace candela::pipeline

@@ -27,13 +27,13 @@ double alpha_sum(const TestTarget& target) {
 }
 
 TEST(SmoothCoverage, DiscAndRectangleSamples) {
-  const SmoothShape disc{false, {8.0f, 8.0f}, {}, 3.0f};
+  const SmoothShape disc{false, false, {8.0f, 8.0f}, {}, 3.0f};
   EXPECT_EQ(smooth_coverage(disc, 8, 8), 16);     // inside
   EXPECT_EQ(smooth_coverage(disc, 1, 1), 0);      // outside
   const int edge = smooth_coverage(disc, 10, 7);  // the circle crosses it
   EXPECT_GT(edge, 0);
   EXPECT_LT(edge, 16);
-  const SmoothShape line{true, {2.0f, 4.0f}, {12.0f, 4.0f}, 1.0f};
+  const SmoothShape line{true, false, {2.0f, 4.0f}, {12.0f, 4.0f}, 1.0f};
   EXPECT_EQ(smooth_coverage(line, 5, 3), 16);
   EXPECT_EQ(smooth_coverage(line, 5, 5), 0);
   EXPECT_EQ(smooth_coverage(line, 12, 3), 0);  // past the end: no caps
