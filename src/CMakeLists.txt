@@ -98,6 +98,7 @@ add_custom_target(candela-glut-font-data DEPENDS ${CANDELA_GLUT_FONT_DATA})
 
 add_library(candela-glut-objects OBJECT ${CANDELA_GLUT_SOURCES} ${CANDELA_GLUT_FONT_DATA})
 target_link_libraries(candela-glut-objects PUBLIC candela PRIVATE candela_build_flags)
+target_include_directories(candela-glut-objects PRIVATE ${PROJECT_SOURCE_DIR}/include)
 set_target_properties(candela-glut-objects PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_library(candela-glut SHARED $<TARGET_OBJECTS:candela-glut-objects>)

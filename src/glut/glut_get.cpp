@@ -39,6 +39,8 @@ int window_query(const Window& w, GLenum query) {
       return gl_integer(GL_ALPHA_BITS);
     case GLUT_WINDOW_DEPTH_SIZE:
       return gl_integer(GL_DEPTH_BITS);
+    case GLUT_WINDOW_NUM_SAMPLES:
+      return gl_integer(GL_SAMPLES);
     case GLUT_WINDOW_STENCIL_SIZE:
       return gl_integer(GL_STENCIL_BITS);
     case GLUT_WINDOW_ACCUM_RED_SIZE:
@@ -105,6 +107,8 @@ int glutGet(GLenum query) {
       return s.init_height;
     case GLUT_INIT_DISPLAY_MODE:
       return static_cast<int>(s.init_display_mode);
+    case GLUT_MULTISAMPLE:  // freeglut: the samples GLUT_MULTISAMPLE windows get
+      return s.multisample_samples;
     case GLUT_DISPLAY_MODE_POSSIBLE:
       // RGBA with any of depth, stencil, accumulation, double buffering.
       return (s.init_display_mode & (GLUT_INDEX | GLUT_STEREO | GLUT_LUMINANCE)) == 0;

@@ -1,6 +1,8 @@
 // glutInit and the glutInit* settings that apply to windows created later
 // (GLUT 3 specification §2), plus freeglut's glutSetOption / glutExit.
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -61,7 +63,14 @@ unsigned parse_display_string(const char* text) {
     if (end == std::string::npos) end = words.size();
     std::string word = words.substr(start, end - start);
     const size_t comparator = word.find_first_of("=<>!~");
+    // "samples=8" (or >=, <=, …) also says how many: the window gets that
+    // many or the next count the GL supports.
+    const size_t number =
+        comparator != std::string::npos ? word.find_first_not_of("=<>!~", comparator) : comparator;
+    const std::string bound = number != std::string::npos ? word.substr(number) : "";
     if (comparator != std::string::npos) word.resize(comparator);
+    if (word == "samples" && !bound.empty() && std::isdigit(static_cast<unsigned char>(bound[0])))
+      state().multisample_samples = std::atoi(bound.c_str());
     if (word == "alpha") mode |= GLUT_ALPHA;
     if (word == "double") single = false;
     if (word == "depth") mode |= GLUT_DEPTH;
@@ -141,6 +150,7 @@ void glutSetOption(GLenum option, int value) {
   if (option == GLUT_INIT_WINDOW_X) state().init_x = value;
   if (option == GLUT_INIT_WINDOW_Y) state().init_y = value;
   if (option == GLUT_INIT_DISPLAY_MODE) state().init_display_mode = static_cast<unsigned>(value);
+  if (option == GLUT_MULTISAMPLE && value >= 0) state().multisample_samples = value;
 }
 
 }  // extern "C"

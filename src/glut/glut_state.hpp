@@ -17,6 +17,7 @@
 #pragma GCC visibility push(default)
 #include <GL/freeglut.h>
 #include <GL/osmesa.h>
+#include <GL/osmesa_candela.h>
 #pragma GCC visibility pop
 
 #include <cstdint>
@@ -111,6 +112,9 @@ struct GlutState {
   bool in_input_callback = false;
   bool leave_main_loop = false;
   int action_on_window_close = GLUT_ACTION_EXIT;
+  // Samples per pixel of GLUT_MULTISAMPLE windows (freeglut's
+  // glutSetOption(GLUT_MULTISAMPLE, n), default 4).
+  int multisample_samples = 4;
 };
 
 GlutState& state();

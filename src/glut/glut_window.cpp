@@ -10,6 +10,30 @@
 namespace candela::glut {
 namespace {
 
+// The window's context. GLUT_MULTISAMPLE asks Candela's OSMesa for samples
+// (OSMESA_SAMPLES_CANDELA); an OSMesa without the attribute (Mesa's, under
+// the tests' GLUT over Mesa) refuses it, and the window is single-sampled,
+// as GLUT falls back when no multisample visual exists.
+OSMesaContext create_context(unsigned mode) {
+  const int depth = (mode & GLUT_DEPTH) ? 24 : 0, stencil = (mode & GLUT_STENCIL) ? 8 : 0;
+  const int accum = (mode & GLUT_ACCUM) ? 16 : 0;
+  if ((mode & GLUT_MULTISAMPLE) && state().multisample_samples > 1) {
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              depth,
+                              OSMESA_STENCIL_BITS,
+                              stencil,
+                              OSMESA_ACCUM_BITS,
+                              accum,
+                              OSMESA_SAMPLES_CANDELA,
+                              state().multisample_samples,
+                              0};
+    if (OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr)) return context;
+  }
+  return OSMesaCreateContextExt(OSMESA_RGBA, depth, stencil, accum, nullptr);
+}
+
 int create_window(const char* function, const char* title, int parent, int x, int y, int width,
                   int height) {
   require_initialized(function);
@@ -23,10 +47,7 @@ int create_window(const char* function, const char* title, int parent, int x, in
   window->width = std::max(width, 1);
   window->height = std::max(height, 1);
   window->display_mode = s.init_display_mode;
-  const unsigned mode = window->display_mode;
-  window->context =
-      OSMesaCreateContextExt(OSMESA_RGBA, (mode & GLUT_DEPTH) ? 24 : 0,
-                             (mode & GLUT_STENCIL) ? 8 : 0, (mode & GLUT_ACCUM) ? 16 : 0, nullptr);
+  window->context = create_context(window->display_mode);
   if (!window->context) fatal("ERROR:  could not create a GL context for window %d", window->id);
   Window& created = *window;
   s.windows[created.id] = std::move(window);

@@ -168,7 +168,7 @@ if(CONFORMANCE_COMPARE)
 add_library(glut_over_mesa STATIC ${glut_adapter_sources} ${CANDELA_GLUT_FONT_DATA}
   ${PROJECT_SOURCE_DIR}/src/core/png_io.cpp ${PROJECT_SOURCE_DIR}/src/core/file_io.cpp)
 add_dependencies(glut_over_mesa candela-glut-font-data)
-target_include_directories(glut_over_mesa PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(glut_over_mesa PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/include)
 # Never instrumented, like the rest of Mesa's side: it is the oracle.
 target_link_libraries(glut_over_mesa PUBLIC ${conformance_osmesa} ${CONFORMANCE_GLU_LIBRARY}
   PNG::PNG Threads::Threads)

@@ -76,6 +76,24 @@ TEST_F(GlutProgramTest, SingleBufferedFrameGoesToTheTitleByDefault) {
   EXPECT_TRUE(is(picture.at(1, 1), 0, 0, 255));
 }
 
+// GLUT_MULTISAMPLE gives 4 samples (freeglut's default), "samples=8" 8:
+// column 10, cut at x = 10.4, holds 2 of the 4 samples (x 0.125, 0.375) or
+// 3 of the 8 (x 1/16, 3/16, 5/16).
+TEST_F(GlutProgramTest, MultisampleWindowsResolveTheirSamples) {
+  ProgramRun r = run("multisample", "");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "samples 4\n");
+  ImageRgba8 picture = image("multisample.png");
+  EXPECT_TRUE(is(picture.at(9, 4), 255, 255, 255));
+  EXPECT_TRUE(is(picture.at(10, 4), 128, 128, 128));
+  EXPECT_TRUE(is(picture.at(11, 4), 0, 0, 0));
+  r = run("multisample", "", "string");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "samples 8\n");
+  picture = image("multisample.png");
+  EXPECT_TRUE(is(picture.at(10, 4), 96, 96, 96));
+}
+
 // Frame f reads floor(f · 1000 / 60) ms: the 100 ms timer first runs in
 // frame 6 (100 ms) and again in frame 12 (200 ms).
 TEST_F(GlutProgramTest, TimersRunOnTheSimulatedClockAndEveryFrameIsWritten) {
