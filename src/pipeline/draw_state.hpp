@@ -215,11 +215,12 @@ struct DrawState {
   PolygonMode polygon_mode_back = PolygonMode::kFill;
   raster::CullState cull;  // GL_CULL_FACE, glCullFace, glFrontFace
   PolygonOffset polygon_offset;
-  float point_size = 1.0f;    // glPointSize
-  float line_width = 1.0f;    // glLineWidth
-  bool point_smooth = false;  // GL_POINT_SMOOTH: antialiased points (smooth_coverage.hpp)
-  bool line_smooth = false;   // GL_LINE_SMOOTH: antialiased lines
-  Multisample multisample;    // used when the framebuffer has samples (multisample.hpp)
+  float point_size = 1.0f;      // glPointSize
+  float line_width = 1.0f;      // glLineWidth
+  bool point_smooth = false;    // GL_POINT_SMOOTH: antialiased points (smooth_coverage.hpp)
+  bool line_smooth = false;     // GL_LINE_SMOOTH: antialiased lines
+  bool polygon_smooth = false;  // GL_POLYGON_SMOOTH: antialiased filled polygons
+  Multisample multisample;      // used when the framebuffer has samples (multisample.hpp)
   LineStipple line_stipple;
   PolygonStipple polygon_stipple;
   bool from_display_list = false;  // the draw replays a display list (assemble.hpp QuadSplit)

@@ -189,8 +189,10 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
   if (!general) f.texturing = make_fragment_texturing(state.textures);
   set_multisample_state(state.multisample, framebuffer, f);
   // Under multisampling, points and lines are rasterized by their regions
-  // whatever GL_POINT_SMOOTH and GL_LINE_SMOOTH say (§3.3.3, §3.4.4).
-  const bool smooth_primitives = (state.point_smooth || state.line_smooth) && !f.multisample;
+  // whatever GL_POINT_SMOOTH and GL_LINE_SMOOTH say, and polygons ignore
+  // GL_POLYGON_SMOOTH (§3.3.3, §3.4.4, §3.5.6).
+  const bool smooth_primitives =
+      (state.point_smooth || state.line_smooth || state.polygon_smooth) && !f.multisample;
   f.general = general || f.texturing || smooth_primitives || f.fog.enabled ||
               f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled || f.logic_op.enabled ||
               f.alpha_to_coverage || f.alpha_to_one;

@@ -87,7 +87,7 @@ void process_phong_span_general(const SetupTriangle& triangle, const PhongTriang
   phong_colors(triangle, phong, lighting, y, x0, mask, colors);
   if (extras.textured && state.texturing)
     texture_span(triangle, *extras.textured, *state.texturing, y, x0, mask, colors);
-  complete_span(triangle, state, framebuffer, y, x0, count, mask, colors);
+  complete_span(triangle, state, framebuffer, y, x0, count, mask, colors, extras.smooth);
 }
 
 }  // namespace

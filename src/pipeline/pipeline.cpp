@@ -273,12 +273,16 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
                                   PolygonMode mode, const PhongVertex* phong,
                                   const TextureVertex* textures, bool back_material) {
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
+  const bool smooth = draw.state.polygon_smooth && !draw.fragment.multisample;
   for (size_t k = 1; k + 1 < polygon.size(); ++k) {
     std::optional<SetupTriangle> setup =
         setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset,
                               draw.state.shade_model == ShadeModel::kFlat);
     if (!setup) continue;
-    if (!phong && !textures) {
+    // GL_POLYGON_SMOOTH: the widened triangle, trimmed by its coverage.
+    std::optional<SmoothShape> coverage;
+    if (smooth) coverage = widen_for_polygon_smooth(setup->edges, draw.clip);
+    if (!phong && !textures && !smooth) {
       add(draw, {&*setup, 1});
       continue;
     }
@@ -290,7 +294,8 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
     if (textures)
       textured = setup_textured_triangle(corners, {&textures[0], &textures[k], &textures[k + 1]},
                                          draw.texture_units);
-    add_with_planes(draw, *setup, lit ? &*lit : nullptr, textured ? &*textured : nullptr);
+    add_with_planes(draw, *setup, lit ? &*lit : nullptr, textured ? &*textured : nullptr,
+                    coverage ? &*coverage : nullptr);
   }
 }
 

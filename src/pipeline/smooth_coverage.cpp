@@ -20,7 +20,42 @@ bool region_contains(const SmoothShape& shape, Vec2 p) {
          across * across <= shape.radius * shape.radius * length_squared;
 }
 
+namespace {
+
+// The 4 × 4 sub-samples of pixel (x, y) inside the triangle, from its
+// integer edge functions: sub-sample (i, j) lies (64·i − 96, 64·j − 96)
+// fixed-point units from the centre.
+int triangle_coverage(const std::array<raster::EdgeFunction, 3>& edges, int x, int y) {
+  std::array<int64_t, 3> centre{};
+  for (size_t k = 0; k < 3; ++k) centre[k] = edges[k].at_pixel_centre(x, y) + edges[k].bias;
+  int covered = 0;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int64_t dx = 64 * i - 96, dy = 64 * j - 96;
+      bool inside = true;
+      for (size_t k = 0; k < 3; ++k)
+        inside = inside && centre[k] + edges[k].a * dx + edges[k].b * dy >= 0;
+      covered += inside;
+    }
+  return covered;
+}
+
+}  // namespace
+
+SmoothShape widen_for_polygon_smooth(raster::TriangleSetup& setup, raster::PixelRect clip) {
+  SmoothShape shape;
+  shape.triangle = true;
+  shape.edges = setup.edges;
+  for (raster::EdgeFunction& edge : setup.edges)
+    edge.c += (std::abs(edge.a) + std::abs(edge.b)) * (raster::kSubpixelScale / 2);
+  const raster::PixelRect& box = setup.bounds;
+  setup.bounds =
+      raster::intersect({box.x_begin - 1, box.y_begin - 1, box.x_end + 1, box.y_end + 1}, clip);
+  return shape;
+}
+
 int smooth_coverage(const SmoothShape& shape, int x, int y) {
+  if (shape.triangle) return triangle_coverage(shape.edges, x, y);
   int covered = 0;
   for (int j = 0; j < 4; ++j)
     for (int i = 0; i < 4; ++i)
