@@ -11,4 +11,16 @@
  * read-back. */
 #define OSMESA_SAMPLES_CANDELA 0x4301
 
+/* OSMesaCreateContextAttribs attribute: non-zero makes the framebuffer
+ * sRGB-capable (EXT_framebuffer_sRGB): while the program enables
+ * GL_FRAMEBUFFER_SRGB, colours are stored sRGB-encoded and blending works
+ * in linear on the decoded destination. */
+#define OSMESA_SRGB_CANDELA 0x4302
+
+/* OSMesaCreateContextAttribs attribute: non-zero makes GL_DITHER (on by
+ * default) dither colour writes to the buffer's bits with a 4x4 Bayer
+ * matrix, as an OSMESA_RGB_565 display would want. Mesa never dithers, so
+ * the default, 0, matches it. */
+#define OSMESA_DITHER_CANDELA 0x4303
+
 #endif

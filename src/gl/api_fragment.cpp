@@ -5,6 +5,7 @@
 
 #include "gl/api_accum.hpp"
 #include "gl/dispatch.hpp"
+#include "pipeline/fragment_display.hpp"
 
 namespace candela::gl {
 namespace {
@@ -65,6 +66,10 @@ void clear(Context& c, GLbitfield mask) {
   Vec4 value = c.state.color_buffer.clear_value;
   if (!pipeline::is_float_format(c.framebuffer.color.format))
     value = {clamp_unit(value.x), clamp_unit(value.y), clamp_unit(value.z), clamp_unit(value.w)};
+  // With GL_FRAMEBUFFER_SRGB the clear colour is encoded like a fragment's
+  // (OSMesa probe of an sRGB framebuffer object: 0.5 clears to 188).
+  if (c.framebuffer.color.srgb && c.state.color_buffer.framebuffer_srgb)
+    value = pipeline::encode_srgb_color(value);
   request.color_value = value;
   request.depth_value = c.state.depth.clear_value;
   request.color_mask = c.state.color_buffer.mask;

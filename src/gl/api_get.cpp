@@ -19,7 +19,8 @@ namespace {
 constexpr const char* kExtensions =
     "GL_ARB_multisample GL_ARB_multitexture GL_ARB_texture_border_clamp GL_ARB_texture_env_add "
     "GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
-    "GL_ARB_texture_mirrored_repeat GL_EXT_stencil_wrap GL_EXT_texture_env_add "
+    "GL_ARB_texture_mirrored_repeat GL_EXT_framebuffer_sRGB GL_EXT_stencil_wrap "
+    "GL_EXT_texture_env_add "
     "GL_EXT_texture_lod_bias GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
     "GL_SGIS_texture_lod GL_WIN_phong_shading";
 

@@ -90,6 +90,7 @@ constexpr std::array kFlags{
     server<CANDELA_FIELD(transform.normalize)>(GL_NORMALIZE),
     server<CANDELA_FIELD(transform.rescale_normal)>(GL_RESCALE_NORMAL),
     server<CANDELA_FIELD(color_buffer.dither)>(GL_DITHER),
+    server<CANDELA_FIELD(color_buffer.framebuffer_srgb)>(GL_FRAMEBUFFER_SRGB),
     // Stored for later issues, as Mesa accepts them.
     server<CANDELA_FIELD(lighting.lighting)>(GL_LIGHTING),
     server<CANDELA_FIELD(lighting.color_material)>(GL_COLOR_MATERIAL),

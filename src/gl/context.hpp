@@ -25,7 +25,9 @@ namespace candela::gl {
 struct ContextConfig {
   GLenum format = OSMESA_RGBA;
   int depth_bits = 0, stencil_bits = 0, accum_bits = 0;
-  int samples = 0;  // OSMESA_SAMPLES_CANDELA: 0 (single-sampled), 4 or 8
+  int samples = 0;      // OSMESA_SAMPLES_CANDELA: 0 (single-sampled), 4 or 8
+  bool srgb = false;    // OSMESA_SRGB_CANDELA: an sRGB-capable framebuffer
+  bool dither = false;  // OSMESA_DITHER_CANDELA: GL_DITHER dithers
 };
 
 // Vertices between glBegin and glEnd (spec §2.6).

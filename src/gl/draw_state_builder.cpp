@@ -181,6 +181,8 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.point_smooth = s.point.smooth;
   d.line_smooth = s.line.smooth;
   d.polygon_smooth = s.polygon.smooth;
+  d.dither = s.color_buffer.dither;
+  d.framebuffer_srgb = s.color_buffer.framebuffer_srgb;
   d.multisample = {s.multisample.multisample,           s.multisample.sample_alpha_to_coverage,
                    s.multisample.sample_alpha_to_one,   s.multisample.sample_coverage,
                    s.multisample.sample_coverage_value, s.multisample.sample_coverage_invert};

@@ -276,6 +276,7 @@ constexpr std::array kGetTable {
       CANDELA_CONSTANT(GL_MAX_ELEMENTS_VERTICES, K::kInteger, kMaxElementsVertices),
       CANDELA_CONSTANT(GL_MAX_TEXTURE_UNITS, K::kInteger, pipeline::kMaxTextureUnits),
       CANDELA_CONSTANT(GL_MAX_TEXTURE_LOD_BIAS, K::kFloat, kMaxTextureLodBias),
+      CANDELA_GET(GL_FRAMEBUFFER_SRGB_CAPABLE_EXT, K::kBoolean, 1, v[0] = c.config.srgb),
       CANDELA_GET(GL_SAMPLE_BUFFERS, K::kInteger, 1, v[0] = c.config.samples > 1 ? 1 : 0),
       CANDELA_GET(GL_SAMPLES, K::kInteger, 1, v[0] = c.config.samples > 1 ? c.config.samples : 0),
       CANDELA_GET(GL_SAMPLE_COVERAGE_VALUE, K::kFloat, 1,

@@ -51,8 +51,15 @@ std::optional<int> supported_samples(int samples) {
   return std::nullopt;
 }
 
+// What OSMesaCreateContextAttribs adds to OSMesaCreateContextExt's four.
+struct CandelaAttributes {
+  int samples = 0;
+  bool srgb = false, dither = false;
+};
+
 OSMesaContext create_context(GLenum format, int depth_bits, int stencil_bits, int accum_bits,
-                             int samples = 0) {
+                             CandelaAttributes extra = {}) {
+  const int samples = extra.samples;
   if (!is_rgb_format(format) || accum_bits < 0) return nullptr;
   const std::optional<int> sample_count = supported_samples(samples);
   if (!sample_count) return nullptr;
@@ -64,6 +71,8 @@ OSMesaContext create_context(GLenum format, int depth_bits, int stencil_bits, in
   config.stencil_bits = stencil_bits > 0 ? 8 : 0;
   config.accum_bits = accum_bits > 0 ? 16 : 0;
   config.samples = *sample_count;
+  config.srgb = extra.srgb;
+  config.dither = extra.dither;
   return new osmesa_context(config);
 }
 
@@ -130,6 +139,8 @@ void bind_buffer(Context& context, void* buffer, pipeline::ColorFormat format, i
   fb.color.width = width;
   fb.color.height = height;
   fb.color.format = format;
+  fb.color.srgb = context.config.srgb;
+  fb.color.dither = context.config.dither;
   pipeline::DepthTarget& depth = fb.depth;
   if (depth.bits > 0 && (depth.width != width || depth.height != height)) {
     depth.width = width;
@@ -180,7 +191,8 @@ OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stenc
 
 OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
   GLenum format = OSMESA_RGBA;
-  int depth_bits = 0, stencil_bits = 0, accum_bits = 0, samples = 0, major = 1, minor = 0;
+  int depth_bits = 0, stencil_bits = 0, accum_bits = 0, major = 1, minor = 0;
+  candela::gl::CandelaAttributes extra;
   for (const int* a = attribList; a && a[0] != 0; a += 2) {
     int value = a[1];
     switch (a[0]) {
@@ -197,7 +209,13 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
         accum_bits = value;
         break;
       case OSMESA_SAMPLES_CANDELA:
-        samples = value;
+        extra.samples = value;
+        break;
+      case OSMESA_SRGB_CANDELA:
+        extra.srgb = value != 0;
+        break;
+      case OSMESA_DITHER_CANDELA:
+        extra.dither = value != 0;
         break;
       case OSMESA_PROFILE:
         if (value != OSMESA_COMPAT_PROFILE) return nullptr;  // no core profile in GL 1.5
@@ -213,7 +231,7 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
     }
   }
   if (major != 1 || minor < 0 || minor > 5) return nullptr;  // we give GL 1.5
-  return candela::gl::create_context(format, depth_bits, stencil_bits, accum_bits, samples);
+  return candela::gl::create_context(format, depth_bits, stencil_bits, accum_bits, extra);
 }
 
 void OSMesaDestroyContext(OSMesaContext ctx) {

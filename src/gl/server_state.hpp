@@ -184,6 +184,7 @@ struct ColorBufferState {
   Vec4 clear_value{0, 0, 0, 0};
   GLenum draw_buffer = GL_FRONT;
   bool dither = true;
+  bool framebuffer_srgb = false;  // GL_FRAMEBUFFER_SRGB (EXT_framebuffer_sRGB)
   bool alpha_test = false, blend = false, color_logic_op = false, index_logic_op = false;
   GLenum alpha_func = GL_ALWAYS;  // glAlphaFunc (§4.1.4)
   float alpha_reference = 0.0f;   // clamped to [0, 1]

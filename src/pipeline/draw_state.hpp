@@ -244,6 +244,8 @@ struct DrawState {
   Blend blend;
   LogicOp logic_op;  // replaces blending when enabled (§4.1.10)
   std::array<bool, 4> color_mask{true, true, true, true};
+  bool dither = true;             // GL_DITHER (§4.1.9), for buffers that honour it
+  bool framebuffer_srgb = false;  // GL_FRAMEBUFFER_SRGB, for sRGB-capable buffers
 };
 
 }  // namespace candela::pipeline

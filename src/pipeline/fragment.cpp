@@ -188,6 +188,9 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
   f.logic_op = state.logic_op;
   if (!general) f.texturing = make_fragment_texturing(state.textures);
   set_multisample_state(state.multisample, framebuffer, f);
+  f.srgb = framebuffer.color.srgb && state.framebuffer_srgb;
+  f.dither = framebuffer.color.dither && state.dither && !is_float_format(framebuffer.color.format);
+  f.channel_bits = color_channel_bits(framebuffer.color.format);
   // Under multisampling, points and lines are rasterized by their regions
   // whatever GL_POINT_SMOOTH and GL_LINE_SMOOTH say, and polygons ignore
   // GL_POLYGON_SMOOTH (§3.3.3, §3.4.4, §3.5.6).
@@ -195,7 +198,7 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
       (state.point_smooth || state.line_smooth || state.polygon_smooth) && !f.multisample;
   f.general = general || f.texturing || smooth_primitives || f.fog.enabled ||
               f.alpha_test.enabled || f.stencil.enabled || f.blend.enabled || f.logic_op.enabled ||
-              f.alpha_to_coverage || f.alpha_to_one;
+              f.alpha_to_coverage || f.alpha_to_one || f.srgb || f.dither;
   const DepthKey key = f.depth_test ? depth_key(state.depth_func) : DepthKey::kNoDepthTest;
   const bool smooth = state.shade_model != ShadeModel::kFlat;
   // The extras route is the general one; multisampled points and lines take

@@ -92,6 +92,11 @@ struct FragmentState {
   uint32_t sample_mask = ~0u;
   bool alpha_to_coverage = false;
   bool alpha_to_one = false;
+  // The display stage (fragment_display.hpp): encode to sRGB (blending then
+  // decodes the destination), dither to the buffer's channel bits.
+  bool srgb = false;
+  bool dither = false;
+  std::array<int, 4> channel_bits{};
   bool general = false;
   DepthSpanFunction depth_span = nullptr;
   ColorSpanWriter write_color = nullptr;

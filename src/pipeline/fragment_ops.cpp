@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 
+#include "pipeline/fragment_display.hpp"
 #include "pipeline/multisample.hpp"
 
 namespace candela::pipeline {
@@ -182,8 +183,11 @@ void blend_span_unorm8(const Blend& blend, const ColorTarget& target, int y, int
   });
 }
 
+// In float. `decode_srgb`: the destination holds sRGB-encoded colours
+// (GL_FRAMEBUFFER_SRGB): blended in linear after decoding its R, G and B,
+// as llvmpipe blends sRGB buffers (and as EXT_framebuffer_sRGB asks).
 void blend_span_float(const Blend& blend, const ColorTarget& target, int y, int x0, uint64_t mask,
-                      SpanColors& colors) {
+                      SpanColors& colors, bool decode_srgb = false) {
   const bool unclamped = is_float_format(target.format);
   const float top = unclamped ? INFINITY : 1.0f;
   BlendInputs<float> in{};
@@ -192,7 +196,8 @@ void blend_span_float(const Blend& blend, const ColorTarget& target, int y, int 
   const auto multiply = [](float a, float b) { return a * b; };
   for_each_fragment(mask, [&](int i) {
     const auto p = static_cast<size_t>(i);
-    const Vec4 d = read_color(target, x0 + i, y);
+    Vec4 d = read_color(target, x0 + i, y);
+    if (decode_srgb) d = decode_srgb_color(d);
     const float src[4] = {colors.r[p], colors.g[p], colors.b[p], colors.a[p]};
     for (int c = 0; c < 4; ++c) {
       in.src[c] = unclamped ? src[c] : std::clamp(src[c], 0.0f, 1.0f);
@@ -297,8 +302,10 @@ uint64_t stencil_and_depth_span(const SetupTriangle& triangle, const FragmentSta
 }
 
 void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, uint64_t mask,
-                SpanColors& colors) {
-  if (is_unorm8_format(target.format))
+                SpanColors& colors, bool srgb) {
+  if (srgb)
+    blend_span_float(blend, target, y, x0, mask, colors, /*decode_srgb=*/true);
+  else if (is_unorm8_format(target.format))
     blend_span_unorm8(blend, target, y, x0, mask, colors);
   else
     blend_span_float(blend, target, y, x0, mask, colors);
@@ -378,7 +385,9 @@ void complete_span(const SetupTriangle& triangle, const FragmentState& state,
   if (state.logic_op.enabled)
     logic_op_span(state.logic_op.op, framebuffer.color, y, x0, mask, colors);
   else if (state.blend.enabled)
-    blend_span(state.blend, framebuffer.color, y, x0, mask, colors);
+    blend_span(state.blend, framebuffer.color, y, x0, mask, colors, state.srgb);
+  if (state.srgb) encode_srgb_span(mask, colors);
+  if (state.dither) dither_span(state.channel_bits, y, x0, mask, colors);
   state.write_color(framebuffer.color, y, x0, count, mask, colors, state.color_mask);
 }
 

@@ -46,9 +46,10 @@ uint64_t stencil_and_depth_span(const SetupTriangle& triangle, const FragmentSta
                                 Framebuffer& framebuffer, int y, int x0, int count, uint64_t mask);
 
 // Replace the colours of the fragments in `mask` by the blended ones, or by
-// the logic op of source and destination.
+// the logic op of source and destination. `srgb`: the destination is
+// sRGB-encoded (GL_FRAMEBUFFER_SRGB), blended in linear.
 void blend_span(const Blend& blend, const ColorTarget& target, int y, int x0, uint64_t mask,
-                SpanColors& colors);
+                SpanColors& colors, bool srgb = false);
 void logic_op_span(uint8_t op, const ColorTarget& target, int y, int x0, uint64_t mask,
                    SpanColors& colors);
 

@@ -57,6 +57,11 @@ struct ColorTarget {
   int row_length = 0;  // in pixels, >= width (OSMESA_ROW_LENGTH; 0 means width)
   bool y_up = true;    // OSMESA_Y_UP: row 0 of memory is the bottom row
   ColorFormat format = ColorFormat::kRgba8;
+  // The display stage (fragment_display.hpp): the buffer holds sRGB-encoded
+  // colours when the draw enables GL_FRAMEBUFFER_SRGB (OSMESA_SRGB_CANDELA),
+  // and honours GL_DITHER (OSMESA_DITHER_CANDELA; Mesa never dithers).
+  bool srgb = false;
+  bool dither = false;
 };
 
 struct DepthTarget {
