@@ -19,6 +19,12 @@ using testing::TestTarget;
 using testing::vertex;
 using testing::window_state;
 
+// The axis-aligned quad [x0, x1] × [y0, y1] in one colour.
+std::vector<VertexInput> quad(float x0, float y0, float x1, float y1, Vec4 color) {
+  return {vertex(x0, y0, 0, color), vertex(x1, y0, 0, color), vertex(x1, y1, 0, color),
+          vertex(x0, y1, 0, color)};
+}
+
 TEST(FragmentDisplay, SrgbRoundTripsAndLeavesAlpha) {
   for (float v : {0.0f, 0.001f, 0.2f, 0.5f, 0.7f, 1.0f}) {
     const Vec4 encoded = encode_srgb_color({v, v, v, v});
@@ -38,10 +44,7 @@ TEST(FragmentDisplay, SrgbBuffersStoreEncodedColoursAndBlendInLinear) {
   state.framebuffer_srgb = true;
   Pipeline pipeline(1);
   const Vec4 blue{0.2f, 0.7f, 1.0f, 1.0f};
-  testing::draw(
-      pipeline, state, Primitive::kQuads,
-      {vertex(0, 0, 0, blue), vertex(1, 0, 0, blue), vertex(1, 1, 0, blue), vertex(0, 1, 0, blue)},
-      target);
+  testing::draw(pipeline, state, Primitive::kQuads, quad(0, 0, 1, 1, blue), target);
   EXPECT_EQ(target.memory[0], 124);
   EXPECT_EQ(target.memory[1], 218);
   EXPECT_EQ(target.memory[2], 255);
@@ -50,20 +53,14 @@ TEST(FragmentDisplay, SrgbBuffersStoreEncodedColoursAndBlendInLinear) {
   state.blend.src_rgb = state.blend.src_alpha = BlendFactor::kSrcAlpha;
   state.blend.dst_rgb = state.blend.dst_alpha = BlendFactor::kOneMinusSrcAlpha;
   const Vec4 red{1, 0, 0, 0.5f};
-  testing::draw(
-      pipeline, state, Primitive::kQuads,
-      {vertex(1, 0, 0, red), vertex(2, 0, 0, red), vertex(2, 1, 0, red), vertex(1, 1, 0, red)},
-      target);
+  testing::draw(pipeline, state, Primitive::kQuads, quad(1, 0, 2, 1, red), target);
   EXPECT_EQ(target.memory[4], 225);
   EXPECT_EQ(target.memory[5], 137);
   // GL_FRAMEBUFFER_SRGB off: stored as given.
   state.blend.enabled = false;
   state.framebuffer_srgb = false;
   const Vec4 grey{0.5f, 0.5f, 0.5f, 1};
-  testing::draw(
-      pipeline, state, Primitive::kQuads,
-      {vertex(2, 0, 0, grey), vertex(3, 0, 0, grey), vertex(3, 1, 0, grey), vertex(2, 1, 0, grey)},
-      target);
+  testing::draw(pipeline, state, Primitive::kQuads, quad(2, 0, 3, 1, grey), target);
   EXPECT_EQ(target.memory[8], 128);
 }
 
@@ -77,10 +74,7 @@ TEST(FragmentDisplay, DitherAveragesAFlatColourToItself) {
     DrawState state = window_state(16, 16);
     Pipeline pipeline(1);
     const Vec4 c{0.4f, 0.4f, 0.4f, 1};
-    testing::draw(
-        pipeline, state, Primitive::kQuads,
-        {vertex(0, 0, 0, c), vertex(16, 0, 0, c), vertex(16, 16, 0, c), vertex(0, 16, 0, c)},
-        target);
+    testing::draw(pipeline, state, Primitive::kQuads, quad(0, 0, 16, 16, c), target);
     double sum = 0;
     std::set<int> levels;
     for (int y = 0; y < 16; ++y)
@@ -106,14 +100,13 @@ TEST(FragmentDisplay, DitherNeedsGlDitherAndLeavesFloatBuffersAlone) {
   state.dither = false;
   Pipeline pipeline(1);
   const Vec4 c{0.4f, 0.4f, 0.4f, 1};
-  const std::vector<VertexInput> quad{vertex(0, 0, 0, c), vertex(8, 0, 0, c), vertex(8, 8, 0, c),
-                                      vertex(0, 8, 0, c)};
-  testing::draw(pipeline, state, Primitive::kQuads, quad, target);
+  const std::vector<VertexInput> square = quad(0, 0, 8, 8, c);
+  testing::draw(pipeline, state, Primitive::kQuads, square, target);
   for (int x = 0; x < 8; ++x) EXPECT_EQ(std::lround(target.color(x, 3).x * 31.0f), 12);
   TestTarget floats(8, 8, 0, ColorFormat::kRgbaFloat);
   floats.framebuffer.color.dither = true;
   state.dither = true;
-  testing::draw(pipeline, state, Primitive::kQuads, quad, floats);
+  testing::draw(pipeline, state, Primitive::kQuads, square, floats);
   EXPECT_FLOAT_EQ(floats.color(5, 5).x, 0.4f);
 }
 

@@ -55,13 +55,7 @@ static void copy_out(Harness* h) {
 #else
 static void begin_srgb(Harness* h) {
   const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_SRGB_CANDELA, 1, 0};
-  h->context = OSMesaCreateContextAttribs(attributes, NULL);
-  h->buffer = calloc((size_t)h->width * (size_t)h->height, 4);
-  if (!h->context || !h->buffer ||
-      !OSMesaMakeCurrent(h->context, h->buffer, GL_UNSIGNED_BYTE, h->width, h->height)) {
-    fprintf(stderr, "no sRGB context\n");
-    exit(3);
-  }
+  harness_begin_attributes(h, attributes);
 }
 
 static void copy_out(Harness* h) {

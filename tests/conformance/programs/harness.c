@@ -33,6 +33,16 @@ void harness_begin_format(Harness* h, GLenum format, GLenum type, int depth_bits
   }
 }
 
+void harness_begin_attributes(Harness* h, const int* attributes) {
+  h->context = OSMesaCreateContextAttribs(attributes, NULL);
+  h->buffer = calloc((size_t)h->width * (size_t)h->height, 4);
+  if (!h->context || !h->buffer ||
+      !OSMesaMakeCurrent(h->context, h->buffer, GL_UNSIGNED_BYTE, h->width, h->height)) {
+    fprintf(stderr, "OSMesaCreateContextAttribs or OSMesaMakeCurrent failed\n");
+    exit(3);
+  }
+}
+
 void harness_begin(Harness* h) {
   harness_begin_format(h, OSMESA_RGBA, GL_UNSIGNED_BYTE, 24, 4);
 }

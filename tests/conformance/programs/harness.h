@@ -39,6 +39,10 @@ void harness_begin(Harness* h);
 void harness_begin_format(Harness* h, GLenum format, GLenum type, int depth_bits,
                           int bytes_per_pixel);
 
+/* As harness_begin with a context from OSMesaCreateContextAttribs(attributes)
+ * (a zero-terminated list) on an RGBA/UNSIGNED_BYTE buffer. */
+void harness_begin_attributes(Harness* h, const int* attributes);
+
 /* glFinish, glReadPixels(RGBA, UNSIGNED_BYTE), writes the PNG (top row
  * first), destroys the context. Returns the process exit status. */
 int harness_finish(Harness* h);

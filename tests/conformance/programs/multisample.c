@@ -75,13 +75,7 @@ static void begin_multisampled(Harness* h) {
                             OSMESA_SAMPLES_CANDELA,
                             kSamples,
                             0};
-  h->context = OSMesaCreateContextAttribs(attributes, NULL);
-  h->buffer = calloc((size_t)h->width * (size_t)h->height, 4);
-  if (!h->context || !h->buffer ||
-      !OSMesaMakeCurrent(h->context, h->buffer, GL_UNSIGNED_BYTE, h->width, h->height)) {
-    fprintf(stderr, "no multisampled context\n");
-    exit(3);
-  }
+  harness_begin_attributes(h, attributes);
 }
 
 static void resolve(Harness* h) {
