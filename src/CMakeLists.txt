@@ -139,4 +139,9 @@ set_source_files_properties(scene/tinygltf_implementation.cpp PROPERTIES
 # benchmarks link it.
 file(GLOB CANDELA_RAYTRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gi/raytrace/*.cpp)
 add_library(candela-raytrace STATIC ${CANDELA_RAYTRACE_SOURCES})
+# The AVX2 traversal (its own functions carry the target attribute) must
+# round the triangle test exactly as the SSE path: no fused multiply-adds
+# the compiler would otherwise form once FMA is enabled.
+set_source_files_properties(gi/raytrace/wide_bvh8_avx2.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(candela-raytrace PUBLIC candela PRIVATE candela_build_flags)

@@ -5,6 +5,7 @@
 
 #include "core/transform.hpp"
 #include "gi/raytrace/intersect.hpp"
+#include "gi/raytrace/wide_bvh8_avx2.hpp"
 
 namespace candela::gi {
 namespace {
@@ -15,26 +16,17 @@ bool is_usable_triangle(Vec3 a, Vec3 b, Vec3 c) {
   return n.x != 0.0f || n.y != 0.0f || n.z != 0.0f;
 }
 
-MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& options) {
-  std::vector<Aabb> boxes(mesh.triangles.size());
-  const size_t vertex_count = mesh.positions.size();
-  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
-    const geom::Triangle& t = mesh.triangles[i];
-    if (t[0] >= vertex_count || t[1] >= vertex_count || t[2] >= vertex_count) continue;
-    const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
-    if (!is_usable_triangle(a, b, c)) continue;  // its box stays empty: left out
-    boxes[i].extend(a), boxes[i].extend(b), boxes[i].extend(c);
-  }
-  MeshBlas blas;
-  const Bvh binary = build_bvh(boxes, options);
-  blas.bvh = collapse_to_wide(binary);
-  for (uint32_t index : binary.primitive_order) blas.bounds.extend(boxes[index]);
-  // Each leaf lane's slots [child, child + count) become groups of four.
-  for (WideBvhNode& node : blas.bvh.nodes)
-    for (int lane = 0; lane < 4; ++lane) {
+// Each leaf lane's slots [child, child + count) of the binary tree's
+// primitive order become groups of four triangles.
+template <class Tree>
+void pack_leaf_groups(const TriangleGeometry& mesh, const Bvh& binary, Tree& tree,
+                      std::vector<TriangleGroup>& groups) {
+  constexpr int kWidth = static_cast<int>(sizeof(tree.nodes[0].child) / sizeof(uint32_t));
+  for (auto& node : tree.nodes)
+    for (int lane = 0; lane < kWidth; ++lane) {
       if (node.child[lane] == kEmptyChild || node.count[lane] == 0) continue;
       const uint32_t first = node.child[lane], count = node.count[lane];
-      node.child[lane] = static_cast<uint32_t>(blas.groups.size());
+      node.child[lane] = static_cast<uint32_t>(groups.size());
       node.count[lane] = (count + 3) / 4;
       for (uint32_t start = 0; start < count; start += 4) {
         TriangleGroup group{};
@@ -50,9 +42,31 @@ MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& op
           }
           group.primitive[k] = start + k < count ? index : kNoPrimitive;
         }
-        blas.groups.push_back(group);
+        groups.push_back(group);
       }
     }
+}
+
+MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& options, bool wide8) {
+  std::vector<Aabb> boxes(mesh.triangles.size());
+  const size_t vertex_count = mesh.positions.size();
+  for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const geom::Triangle& t = mesh.triangles[i];
+    if (t[0] >= vertex_count || t[1] >= vertex_count || t[2] >= vertex_count) continue;
+    const Vec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+    if (!is_usable_triangle(a, b, c)) continue;  // its box stays empty: left out
+    boxes[i].extend(a), boxes[i].extend(b), boxes[i].extend(c);
+  }
+  MeshBlas blas;
+  const Bvh binary = build_bvh(boxes, options);
+  for (uint32_t index : binary.primitive_order) blas.bounds.extend(boxes[index]);
+  if (wide8) {
+    blas.bvh8 = collapse_to_wide8(binary);
+    pack_leaf_groups(mesh, binary, blas.bvh8, blas.groups);
+  } else {
+    blas.bvh = collapse_to_wide(binary);
+    pack_leaf_groups(mesh, binary, blas.bvh, blas.groups);
+  }
   blas.triangle_count = binary.primitive_order.size();
   return blas;
 }
@@ -94,10 +108,11 @@ bool is_finite_matrix(const Mat4& m) {
 
 }  // namespace
 
-Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
+Accel::Accel(const AccelInput& input, const BvhBuildOptions& options, AccelSimd simd) {
   const auto started = std::chrono::steady_clock::now();
+  wide8_ = simd != AccelSimd::kSse && cpu_has_avx2_fma();
   for (const TriangleGeometry& mesh : input.meshes)
-    meshes_.push_back(build_mesh_blas(mesh, options));
+    meshes_.push_back(build_mesh_blas(mesh, options, wide8_));
   for (const SphereGeometry& set : input.sphere_sets)
     sphere_sets_.push_back(build_sphere_blas(set, options));
   std::vector<Aabb> boxes;
@@ -120,8 +135,9 @@ Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
   stats_.memory_bytes = top_.memory_bytes() + instances_.size() * sizeof(Instance);
   stats_.nodes = top_.nodes.size();
   for (const MeshBlas& m : meshes_) {
-    stats_.memory_bytes += m.bvh.memory_bytes() + m.groups.size() * sizeof(TriangleGroup);
-    stats_.nodes += m.bvh.nodes.size();
+    stats_.memory_bytes +=
+        m.bvh.memory_bytes() + m.bvh8.memory_bytes() + m.groups.size() * sizeof(TriangleGroup);
+    stats_.nodes += m.bvh.nodes.size() + m.bvh8.nodes.size();
     stats_.triangles += m.triangle_count;
   }
   for (const SphereBlas& s : sphere_sets_) {
@@ -131,6 +147,7 @@ Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
     stats_.spheres += s.spheres.size();
   }
   stats_.instances = instances_.size();
+  stats_.node_width = wide8_ ? 8 : 4;
 }
 
 Aabb Accel::bounds() const {
@@ -153,6 +170,17 @@ bool Accel::trace_instance(const Instance& instance, const Ray& ray, Hit& hit) c
   bool found = false;
   if (instance.kind == GeometryKind::kTriangles) {
     const MeshBlas& blas = meshes_[instance.geometry];
+    if (wide8_) {
+      MeshHit mesh_hit;
+      mesh_hit.t = hit.t;
+      if (!intersect_mesh_wide8(blas.bvh8, blas.groups, origin, direction, ray.t_min, kAnyHit,
+                                mesh_hit))
+        return false;
+      hit.t = mesh_hit.t, hit.b1 = mesh_hit.b1, hit.b2 = mesh_hit.b2;
+      hit.primitive = mesh_hit.primitive;
+      hit.instance = instance.input_index;
+      return true;
+    }
     const RayTriangleSetup triangle_setup = setup_ray_triangle(direction);
     traverse_wide_bvh(blas.bvh, box_setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
       const TriangleGroup& group = blas.groups[slot];

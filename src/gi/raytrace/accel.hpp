@@ -57,6 +57,12 @@ struct AccelInput {
   std::vector<InstanceInput> instances;
 };
 
+// Which traversal the meshes use: the 8-wide tree in AVX2 + FMA
+// (wide_bvh8_avx2.hpp) when the CPU has it, else the 4-wide tree in SSE.
+// kSse forces the fallback (tests compare both paths); kAvx2 on a CPU
+// without AVX2 still gets the SSE path.
+enum class AccelSimd : uint8_t { kAuto, kSse, kAvx2 };
+
 struct AccelStats {
   double build_seconds = 0.0;
   size_t memory_bytes = 0;  // nodes, leaf primitives, instances
@@ -64,13 +70,16 @@ struct AccelStats {
   size_t spheres = 0;
   size_t nodes = 0;  // all levels
   size_t instances = 0;
+  int node_width = 4;  // of the meshes' trees: 4 (SSE) or 8 (AVX2)
 };
 
-// The binary BVH is built, collapsed to the 4-wide tree that is traversed,
-// and dropped. Each leaf's triangles are packed four to a TriangleGroup
+// The binary BVH is built, collapsed to the 4-wide (SSE) or 8-wide (AVX2)
+// tree that is traversed — only one of `bvh`, `bvh8` is filled — and
+// dropped. Each leaf's triangles are packed four to a TriangleGroup
 // (intersect.hpp), and the wide tree's leaf lanes index the groups.
 struct MeshBlas {
   WideBvh bvh;
+  WideBvh8 bvh8;
   std::vector<TriangleGroup> groups;
   size_t triangle_count = 0;
   Aabb bounds;
@@ -94,7 +103,8 @@ struct Instance {
 class Accel {
  public:
   Accel() = default;
-  explicit Accel(const AccelInput& input, const BvhBuildOptions& options = {});
+  explicit Accel(const AccelInput& input, const BvhBuildOptions& options = {},
+                 AccelSimd simd = AccelSimd::kAuto);
 
   // The nearest hit in (ray.t_min, ray.t_max); false when none.
   bool intersect(const Ray& ray, Hit& hit) const;
@@ -113,6 +123,7 @@ class Accel {
   std::vector<MeshBlas> meshes_;
   std::vector<SphereBlas> sphere_sets_;
   std::vector<Instance> instances_;
+  bool wide8_ = false;
   Bvh top_;
   AccelStats stats_;
 };

@@ -16,16 +16,18 @@ uint32_t second_child(const BvhNode& node) {
   return node.offset;
 }
 
-// Fills wide node `wide_index` with up to four descendants of binary node
+// Fills wide node `wide_index` with up to kWidth descendants of binary node
 // `binary_index`, then recurses into its interior children.
-void collapse(const Bvh& bvh, uint32_t binary_index, uint32_t wide_index, WideBvh& out) {
+template <class Tree>
+void collapse(const Bvh& bvh, uint32_t binary_index, uint32_t wide_index, Tree& out) {
+  constexpr size_t kWidth = sizeof(out.nodes[0].child) / sizeof(uint32_t);
   const BvhNode& root = bvh.nodes[binary_index];
   std::vector<uint32_t> children;
   if (root.is_leaf()) {
     children.push_back(binary_index);
   } else {
     children = {binary_index + 1, second_child(root)};
-    while (children.size() < 4) {
+    while (children.size() < kWidth) {
       // Open the interior child of largest area.
       int best = -1;
       double best_area = -1.0;
@@ -41,8 +43,8 @@ void collapse(const Bvh& bvh, uint32_t binary_index, uint32_t wide_index, WideBv
     }
   }
   std::vector<std::pair<int, uint32_t>> interior;  // lane, binary node
-  for (int lane = 0; lane < 4; ++lane) {
-    WideBvhNode& node = out.nodes[wide_index];
+  for (int lane = 0; lane < static_cast<int>(kWidth); ++lane) {
+    auto& node = out.nodes[wide_index];
     if (static_cast<size_t>(lane) >= children.size()) {
       node.child[lane] = kEmptyChild, node.count[lane] = 0;
       node.min_x[lane] = node.min_y[lane] = node.min_z[lane] = kInfinity;
@@ -67,16 +69,25 @@ void collapse(const Bvh& bvh, uint32_t binary_index, uint32_t wide_index, WideBv
   }
 }
 
-}  // namespace
-
-WideBvh collapse_to_wide(const Bvh& bvh) {
-  WideBvh out;
+template <class Tree>
+Tree collapse_tree(const Bvh& bvh, size_t reserve) {
+  Tree out;
   if (bvh.nodes.empty()) return out;
-  out.nodes.reserve(bvh.nodes.size() / 2 + 1);
+  out.nodes.reserve(reserve);
   out.nodes.emplace_back();
   collapse(bvh, 0, 0, out);
   out.nodes.shrink_to_fit();
   return out;
+}
+
+}  // namespace
+
+WideBvh collapse_to_wide(const Bvh& bvh) {
+  return collapse_tree<WideBvh>(bvh, bvh.nodes.size() / 2 + 1);
+}
+
+WideBvh8 collapse_to_wide8(const Bvh& bvh) {
+  return collapse_tree<WideBvh8>(bvh, bvh.nodes.size() / 4 + 1);
 }
 
 }  // namespace candela::gi

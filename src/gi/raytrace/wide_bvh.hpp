@@ -9,7 +9,8 @@
 // Consumes: a Bvh (bvh.hpp) and rays (RayBoxSetup).
 // Produces: WideBvh, 128-byte nodes (four boxes in structure-of-arrays
 //   order, four child references); the traversal calls back for every leaf
-//   slot of the binary BVH's primitive_order, as traverse_bvh does.
+//   slot of the binary BVH's primitive_order, as traverse_bvh does. Also
+//   WideBvh8, the same collapse eight wide (traversed in AVX2).
 //
 // Why: a binary tree visits two nodes per level with a scalar test; four
 // boxes per SSE test halve the levels and use all lanes (Embree's BVH4).
@@ -43,6 +44,24 @@ struct WideBvh {
 };
 
 WideBvh collapse_to_wide(const Bvh& bvh);
+
+// The same tree eight wide (Embree's BVH8), for the AVX2 traversal of
+// wide_bvh8_avx2.hpp: 256-byte nodes, the same lane layout. Shallower than
+// the 4-wide tree (about half the levels), so a ray loads fewer nodes.
+struct alignas(64) WideBvh8Node {
+  float min_x[8], min_y[8], min_z[8];
+  float max_x[8], max_y[8], max_z[8];
+  uint32_t child[8];  // as WideBvhNode
+  uint32_t count[8];
+};
+static_assert(sizeof(WideBvh8Node) == 256);
+
+struct WideBvh8 {
+  std::vector<WideBvh8Node> nodes;  // 0 is the root
+  size_t memory_bytes() const { return nodes.size() * sizeof(WideBvh8Node); }
+};
+
+WideBvh8 collapse_to_wide8(const Bvh& bvh);
 
 #if defined(__SSE2__)
 // The four child boxes against the ray: a 4-bit mask of the lanes hit and
