@@ -7,6 +7,7 @@
 
 #include "core/transform.hpp"
 #include "gi/raytrace/intersect.hpp"
+#include "gi/raytrace/wide_bvh8_avx2.hpp"
 
 namespace candela::gi {
 namespace {
@@ -79,8 +80,9 @@ Ray random_ray(std::mt19937& random) {
   return ray;
 }
 
-void expect_matches_brute_force(const AccelInput& input, int ray_count, uint32_t seed) {
-  const Accel accel(input);
+void expect_matches_brute_force(const AccelInput& input, int ray_count, uint32_t seed,
+                                AccelSimd simd) {
+  const Accel accel(input, {}, simd);
   std::mt19937 random(seed);
   int hits = 0;
   for (int i = 0; i < ray_count; ++i) {
@@ -103,15 +105,65 @@ void expect_matches_brute_force(const AccelInput& input, int ray_count, uint32_t
   EXPECT_LT(hits, ray_count);
 }
 
-TEST(Accel, TriangleSoupMatchesBruteForce) {
+// Every test runs on both traversals: the SSE 4-wide tree and, where the
+// CPU has it, the AVX2 8-wide tree.
+class AccelPath : public ::testing::TestWithParam<AccelSimd> {};
+
+INSTANTIATE_TEST_SUITE_P(Simd, AccelPath, ::testing::Values(AccelSimd::kSse, AccelSimd::kAvx2),
+                         [](const ::testing::TestParamInfo<AccelSimd>& param) {
+                           return param.param == AccelSimd::kSse ? "Sse" : "Avx2";
+                         });
+
+TEST_P(AccelPath, UsesTheRequestedNodeWidth) {
+  AccelInput input;
+  input.meshes.push_back({{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}});
+  input.instances.push_back({});
+  const bool wide8 = GetParam() == AccelSimd::kAvx2 && cpu_has_avx2_fma();
+  EXPECT_EQ(Accel(input, {}, GetParam()).stats().node_width, wide8 ? 8 : 4);
+  if (GetParam() == AccelSimd::kAvx2 && !cpu_has_avx2_fma()) GTEST_SKIP() << "no AVX2 here";
+}
+
+TEST_P(AccelPath, TriangleSoupMatchesBruteForce) {
   std::mt19937 random(1);
   AccelInput input;
   input.meshes.push_back(random_soup(1500, random));
   input.instances.push_back({});
-  expect_matches_brute_force(input, 1500, 2);
+  expect_matches_brute_force(input, 1500, 2, GetParam());
 }
 
-TEST(Accel, SpheresMatchBruteForce) {
+// The two traversals run the same triangle test in the same rounding, so
+// they find the same distance bit for bit; only a tie between two
+// triangles at exactly that distance may name another primitive.
+TEST(Accel, SseAndAvx2PathsAgreeBitForBit) {
+  if (!cpu_has_avx2_fma()) GTEST_SKIP() << "no AVX2 here";
+  std::mt19937 random(11);
+  AccelInput input;
+  input.meshes.push_back(random_soup(3000, random));
+  input.instances.push_back({});
+  const Accel sse(input, {}, AccelSimd::kSse), avx2(input, {}, AccelSimd::kAvx2);
+  ASSERT_EQ(avx2.stats().node_width, 8);
+  int hits = 0, other_primitive = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Ray ray = random_ray(random);
+    Hit a, b;
+    const bool found = sse.intersect(ray, a);
+    ASSERT_EQ(avx2.intersect(ray, b), found) << "ray " << i;
+    ASSERT_EQ(avx2.occluded(ray), found) << "ray " << i;
+    if (!found) continue;
+    ++hits;
+    EXPECT_EQ(a.t, b.t) << "ray " << i;
+    if (a.primitive != b.primitive) {
+      ++other_primitive;
+      continue;
+    }
+    EXPECT_EQ(a.b1, b.b1) << "ray " << i;
+    EXPECT_EQ(a.b2, b.b2) << "ray " << i;
+  }
+  EXPECT_GT(hits, 500);
+  EXPECT_LE(other_primitive, 2);
+}
+
+TEST_P(AccelPath, SpheresMatchBruteForce) {
   std::mt19937 random(3);
   std::uniform_real_distribution<float> position(-5.0f, 5.0f), radius(0.05f, 0.6f);
   AccelInput input;
@@ -120,10 +172,10 @@ TEST(Accel, SpheresMatchBruteForce) {
     set.spheres.push_back({position(random), position(random), position(random), radius(random)});
   input.sphere_sets.push_back(set);
   input.instances.push_back({GeometryKind::kSpheres, 0, Mat4::identity()});
-  expect_matches_brute_force(input, 1000, 4);
+  expect_matches_brute_force(input, 1000, 4, GetParam());
 }
 
-TEST(Accel, InstancesShareAGeometryUnderTheirTransforms) {
+TEST_P(AccelPath, InstancesShareAGeometryUnderTheirTransforms) {
   std::mt19937 random(5);
   AccelInput input;
   input.meshes.push_back(random_soup(200, random));
@@ -134,13 +186,13 @@ TEST(Accel, InstancesShareAGeometryUnderTheirTransforms) {
   input.instances.push_back(
       {GeometryKind::kTriangles, 0, translate({-4, 0, 2}) * scale({0.3f, 0.3f, 0.3f})});
   input.instances.push_back({GeometryKind::kSpheres, 0, translate({0, -3, 0}) * scale({2, 1, 1})});
-  const Accel accel(input);
+  const Accel accel(input, {}, GetParam());
   EXPECT_EQ(accel.stats().instances, 4u);
   EXPECT_EQ(accel.stats().triangles, 200u);  // stored once
-  expect_matches_brute_force(input, 1500, 6);
+  expect_matches_brute_force(input, 1500, 6, GetParam());
 }
 
-TEST(Accel, DegenerateTrianglesAreNeverHit) {
+TEST_P(AccelPath, DegenerateTrianglesAreNeverHit) {
   AccelInput input;
   TriangleGeometry mesh;
   const float nan = std::nanf("");
@@ -151,7 +203,7 @@ TEST(Accel, DegenerateTrianglesAreNeverHit) {
   mesh.triangles = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {0, 1, 99}, {9, 10, 11}};
   input.meshes.push_back(mesh);
   input.instances.push_back({});
-  const Accel accel(input);
+  const Accel accel(input, {}, GetParam());
   EXPECT_EQ(accel.stats().triangles, 1u);
   Hit hit;
   // Along the collinear triangle, at the point: nothing degenerate is hit,
@@ -162,13 +214,13 @@ TEST(Accel, DegenerateTrianglesAreNeverHit) {
   EXPECT_FALSE(accel.intersect({{0.5f, 0.5f, 5}, {0, 0, 1}}, hit));
 }
 
-TEST(Accel, NonFiniteAndZeroRaysHitNothing) {
+TEST_P(AccelPath, NonFiniteAndZeroRaysHitNothing) {
   std::mt19937 random(7);
   AccelInput input;
   input.meshes.push_back(random_soup(100, random));
   input.instances.push_back({});
   input.instances.push_back({GeometryKind::kTriangles, 0, translate({0, 0, 1})});
-  const Accel accel(input);
+  const Accel accel(input, {}, GetParam());
   const float nan = std::nanf("");
   const Ray rays[] = {{{nan, 0, 0}, {0, 0, -1}},        {{0, 0, 10}, {nan, 0, -1}},
                       {{0, 0, 10}, {0, 0, 0}},          {{kInfinity, 0, 0}, {-1, 0, 0}},
@@ -181,12 +233,12 @@ TEST(Accel, NonFiniteAndZeroRaysHitNothing) {
   }
   // A singular instance matrix is dropped, not traced.
   input.instances.push_back({GeometryKind::kTriangles, 0, scale({0, 1, 1})});
-  EXPECT_EQ(Accel(input).stats().instances, 2u);
+  EXPECT_EQ(Accel(input, {}, GetParam()).stats().instances, 2u);
 }
 
 // A closed surface (a grid of triangles): rays aimed exactly at its
 // vertices and edge midpoints never slip through.
-TEST(Accel, WatertightAcrossSharedEdgesAndVertices) {
+TEST_P(AccelPath, WatertightAcrossSharedEdgesAndVertices) {
   constexpr int kGrid = 16;
   TriangleGeometry grid;
   for (int j = 0; j <= kGrid; ++j)
@@ -204,7 +256,7 @@ TEST(Accel, WatertightAcrossSharedEdgesAndVertices) {
   AccelInput input;
   input.meshes.push_back(grid);
   input.instances.push_back({});
-  const Accel accel(input);
+  const Accel accel(input, {}, GetParam());
   std::mt19937 random(8);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
   int misses = 0;

@@ -42,6 +42,47 @@ TEST(WideBvh, NodesAre128BytesAndEveryLeafSlotAppearsOnce) {
   }
 }
 
+// The eight-wide collapse: the same invariants, and fewer nodes than the
+// four-wide tree.
+TEST(WideBvh8, NodesAre256BytesAndEveryLeafSlotAppearsOnce) {
+  EXPECT_EQ(sizeof(WideBvh8Node), 256u);
+  for (const int count : {1, 5, 33, 4000}) {
+    const std::vector<Aabb> boxes = random_boxes(count, static_cast<uint32_t>(count) + 1, 0.7f);
+    const Bvh binary = build_bvh(boxes);
+    const WideBvh8 wide = collapse_to_wide8(binary);
+    ASSERT_FALSE(wide.nodes.empty());
+    std::vector<int> seen(binary.primitive_order.size(), 0);
+    std::vector<int> referenced(wide.nodes.size(), 0);
+    for (const WideBvh8Node& node : wide.nodes)
+      for (int lane = 0; lane < 8; ++lane) {
+        if (node.child[lane] == kEmptyChild) {
+          EXPECT_EQ(node.count[lane], 0u);
+          EXPECT_GT(node.min_x[lane], node.max_x[lane]);  // an empty box
+          continue;
+        }
+        if (node.count[lane] == 0) {
+          ASSERT_LT(node.child[lane], wide.nodes.size());
+          ++referenced[node.child[lane]];
+          continue;
+        }
+        for (uint32_t slot = node.child[lane]; slot < node.child[lane] + node.count[lane]; ++slot) {
+          ASSERT_LT(slot, seen.size());
+          ++seen[slot];
+          const Aabb& box = boxes[binary.primitive_order[slot]];
+          EXPECT_LE(node.min_y[lane], box.min.y);
+          EXPECT_GE(node.max_x[lane], box.max.x);
+        }
+      }
+    for (size_t slot = 0; slot < seen.size(); ++slot) EXPECT_EQ(seen[slot], 1) << slot;
+    // Every node but the root is some node's child, once.
+    EXPECT_EQ(referenced[0], 0);
+    for (size_t i = 1; i < referenced.size(); ++i) EXPECT_EQ(referenced[i], 1) << i;
+    if (count > 100) {
+      EXPECT_LT(wide.nodes.size(), collapse_to_wide(binary).nodes.size());
+    }
+  }
+}
+
 TEST(WideBvh, TraversalVisitsEveryBoxTheRayEnters) {
   const std::vector<Aabb> boxes = random_boxes(3000, 21, 0.7f);
   const Bvh binary = build_bvh(boxes);
