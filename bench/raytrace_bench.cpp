@@ -255,7 +255,13 @@ int main(int argc, char** argv) {
   print_json_line("mesh", "both", "triangles", static_cast<double>(mesh.triangles.size()),
                   "triangles");
   gi::Accel accel;
-  const double candela_build = median_seconds(3, [&] { accel = gi::Accel(input); });
+  gi::BvhBuildOptions options;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--max-leaf") == 0) options.max_leaf_size = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--traversal-cost") == 0)
+      options.traversal_cost = static_cast<float>(std::atof(argv[i + 1]));
+  }
+  const double candela_build = median_seconds(3, [&] { accel = gi::Accel(input, options); });
   print_json_line("build", "candela", "seconds", candela_build, "s");
   print_json_line("build", "candela", "memory",
                   static_cast<double>(accel.stats().memory_bytes) / 1048576.0, "MiB");

@@ -58,7 +58,11 @@ MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& op
     boxes[i].extend(a), boxes[i].extend(b), boxes[i].extend(c);
   }
   MeshBlas blas;
-  const Bvh binary = build_bvh(boxes, options);
+  // The SAH counts triangle groups, the unit the traversal tests: leaves
+  // come out fuller (less padding) and the tree shallower.
+  BvhBuildOptions mesh_options = options;
+  mesh_options.cost_block = kTriangleGroupWidth;
+  const Bvh binary = build_bvh(boxes, mesh_options);
   for (uint32_t index : binary.primitive_order) blas.bounds.extend(boxes[index]);
   if (wide8) {
     blas.bvh8 = collapse_to_wide8(binary);

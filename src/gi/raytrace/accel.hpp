@@ -73,7 +73,8 @@ struct AccelStats {
   int node_width = 4;  // of the meshes' trees: 4 (SSE) or 8 (AVX2)
 };
 
-// The binary BVH is built, collapsed to the 4-wide (SSE) or 8-wide (AVX2)
+// The binary BVH is built (its SAH counting groups of four triangles),
+// collapsed to the 4-wide (SSE) or 8-wide (AVX2)
 // tree that is traversed — only one of `bvh`, `bvh8` is filled — and
 // dropped. Each leaf's triangles are packed four to a TriangleGroup
 // (intersect.hpp), and the wide tree's leaf lanes index the groups.

@@ -37,6 +37,7 @@ class Builder {
       : primitives_(primitives), options_(options), bvh_(bvh) {
     options_.bin_count = std::clamp(options_.bin_count, 2, kMaxBins);
     options_.max_leaf_size = std::clamp(options_.max_leaf_size, 1, 255);
+    options_.cost_block = std::clamp(options_.cost_block, 1, 64);
   }
 
   void build(uint32_t begin, uint32_t end, int depth) {
@@ -51,7 +52,7 @@ class Builder {
     const uint32_t count = end - begin;
     const Split split =
         count > 1 && depth < kMaxDepth ? find_split(begin, end, bounds, centers) : Split{};
-    const double leaf_cost = options_.intersection_cost * static_cast<double>(count);
+    const double leaf_cost = options_.intersection_cost * blocks(count);
     uint32_t middle = begin;
     if (split.axis >= 0 && (split.cost < leaf_cost || count > kMaxLeafPrimitives())) {
       middle = partition(begin, end, centers, split);
@@ -73,6 +74,12 @@ class Builder {
  private:
   // A leaf may exceed max_leaf_size when the SAH says so, up to this.
   uint32_t kMaxLeafPrimitives() const { return static_cast<uint32_t>(options_.max_leaf_size) * 4; }
+
+  // The SIMD tests a leaf of `count` primitives takes.
+  double blocks(uint32_t count) const {
+    const uint32_t block = static_cast<uint32_t>(options_.cost_block);
+    return static_cast<double>((count + block - 1) / block);
+  }
 
   static void set_box(BvhNode& node, const Aabb& box) {
     for (int axis = 0; axis < 3; ++axis)
@@ -137,11 +144,11 @@ class Builder {
         sweep_count += counts[static_cast<size_t>(bin)];
         const uint32_t right = right_count[static_cast<size_t>(bin + 1)];
         if (sweep_count == 0 || right == 0) continue;
-        const double cost =
-            options_.traversal_cost + options_.intersection_cost *
-                                          (sweep.surface_area() * sweep_count +
-                                           right_area[static_cast<size_t>(bin + 1)] * right) /
-                                          parent_area;
+        const double cost = options_.traversal_cost +
+                            options_.intersection_cost *
+                                (sweep.surface_area() * blocks(sweep_count) +
+                                 right_area[static_cast<size_t>(bin + 1)] * blocks(right)) /
+                                parent_area;
         if (best.axis < 0 || cost < best.cost) best = {axis, bin, cost};
       }
     }

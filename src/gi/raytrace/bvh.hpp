@@ -73,6 +73,9 @@ struct BvhBuildOptions {
   // SAH costs of one node visit and one primitive test.
   float traversal_cost = 2.0f;
   float intersection_cost = 1.0f;
+  // Primitives tested together (a leaf's triangles go four to a SIMD test):
+  // the SAH charges a leaf of n primitives ceil(n / cost_block) tests.
+  int cost_block = 1;
 };
 
 struct Bvh {

@@ -109,6 +109,8 @@ inline bool intersect_triangle(const RayTriangleSetup& s, Vec3 origin, float t_m
 // Four triangles side by side (structure of arrays) for the SSE version of
 // the same test. Unused lanes have primitive kNoPrimitive (and copies of a
 // used lane's vertices, so they compute nothing unusual).
+inline constexpr int kTriangleGroupWidth = 4;
+
 struct alignas(16) TriangleGroup {
   float a[3][4], b[3][4], c[3][4];  // [axis][lane]
   uint32_t primitive[4];
