@@ -256,6 +256,7 @@ int main(int argc, char** argv) {
                   "triangles");
   gi::Accel accel;
   gi::BvhBuildOptions options;
+  options.threads = threads;
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--max-leaf") == 0) options.max_leaf_size = std::atoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--traversal-cost") == 0)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 
 #include "test_worlds.hpp"
@@ -71,6 +72,38 @@ TEST(Bvh, RandomBoxesGiveAWellFormedTree) {
     if (node.is_leaf()) {
       EXPECT_LE(node.count(), 16u);
     }
+}
+
+// The parallel build joins its subtrees in depth-first order: the very
+// same nodes and primitive order as the build on one thread.
+TEST(Bvh, ParallelBuildGivesTheSameTreeForAnyThreadCount) {
+  std::vector<Aabb> boxes = random_boxes(12000, 9);
+  boxes[17] = Aabb{};  // an empty box, left out by every build
+  const Bvh serial = build_bvh(boxes);
+  ASSERT_GT(serial.nodes.size(), 1000u);
+  for (const int threads : {2, 3, 8}) {
+    BvhBuildOptions options;
+    options.threads = threads;
+    const Bvh parallel = build_bvh(boxes, options);
+    ASSERT_EQ(parallel.nodes.size(), serial.nodes.size()) << threads;
+    EXPECT_EQ(parallel.primitive_order, serial.primitive_order) << threads;
+    size_t different = 0;
+    for (size_t i = 0; i < serial.nodes.size(); ++i)
+      different += std::memcmp(&parallel.nodes[i], &serial.nodes[i], sizeof(BvhNode)) != 0;
+    EXPECT_EQ(different, 0u) << threads;
+  }
+}
+
+// Counting primitives in blocks of four (the SIMD triangle groups) makes
+// fuller leaves: fewer nodes, still a well-formed tree.
+TEST(Bvh, CostBlocksMakeFullerLeaves) {
+  const std::vector<Aabb> boxes = random_boxes(5000, 10, 0.3f);
+  BvhBuildOptions options;
+  options.cost_block = 4;
+  const Bvh blocked = build_bvh(boxes, options);
+  expect_well_formed(blocked, boxes, boxes.size());
+  const Bvh plain = build_bvh(boxes);
+  EXPECT_LT(blocked.nodes.size() * 3, plain.nodes.size() * 2);
 }
 
 TEST(Bvh, EmptyAndNonFiniteBoxesAreLeftOut) {

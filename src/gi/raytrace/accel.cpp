@@ -22,6 +22,11 @@ template <class Tree>
 void pack_leaf_groups(const TriangleGeometry& mesh, const Bvh& binary, Tree& tree,
                       std::vector<TriangleGroup>& groups) {
   constexpr int kWidth = static_cast<int>(sizeof(tree.nodes[0].child) / sizeof(uint32_t));
+  size_t group_count = 0;
+  for (const auto& node : tree.nodes)
+    for (int lane = 0; lane < kWidth; ++lane)
+      if (node.child[lane] != kEmptyChild) group_count += (node.count[lane] + 3) / 4;
+  groups.reserve(groups.size() + group_count);
   for (auto& node : tree.nodes)
     for (int lane = 0; lane < kWidth; ++lane) {
       if (node.child[lane] == kEmptyChild || node.count[lane] == 0) continue;

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/thread_pool.hpp"
+
 namespace candela::gi {
 
 double Aabb::surface_area() const {
@@ -31,6 +33,19 @@ struct Split {
   double cost = 0.0;
 };
 
+// A range of primitives whose subtree is built apart (the parallel build).
+struct SubtreeTask {
+  uint32_t begin, end;
+  int depth;
+};
+
+// The placeholder node of a deferred subtree: count and axis bits all set,
+// which no built node has (the axis is 0–2).
+constexpr uint32_t kDeferred = 0xffffffffu;
+
+// Below this many primitives the build stays on the calling thread.
+constexpr size_t kParallelBuildMinimum = 4096;
+
 class Builder {
  public:
   Builder(std::vector<BuildPrimitive>& primitives, const BvhBuildOptions& options, Bvh& bvh)
@@ -40,9 +55,22 @@ class Builder {
     options_.cost_block = std::clamp(options_.cost_block, 1, 64);
   }
 
+  // Ranges of at most `size` primitives become deferred subtrees: a
+  // placeholder node (offset: the index in `tasks`) the caller builds later.
+  void defer_subtrees(uint32_t size, std::vector<SubtreeTask>* tasks) {
+    defer_size_ = size;
+    tasks_ = tasks;
+  }
+
   void build(uint32_t begin, uint32_t end, int depth) {
     const uint32_t node_index = static_cast<uint32_t>(bvh_.nodes.size());
     bvh_.nodes.emplace_back();
+    if (end - begin <= defer_size_) {
+      bvh_.nodes[node_index].offset = static_cast<uint32_t>(tasks_->size());
+      bvh_.nodes[node_index].count_axis = kDeferred;
+      tasks_->push_back({begin, end, depth});
+      return;
+    }
     Aabb bounds, centers;
     for (uint32_t i = begin; i < end; ++i) {
       bounds.extend(primitives_[i].box);
@@ -168,7 +196,56 @@ class Builder {
   std::vector<BuildPrimitive>& primitives_;
   BvhBuildOptions options_;
   Bvh& bvh_;
+  uint32_t defer_size_ = 0;
+  std::vector<SubtreeTask>* tasks_ = nullptr;
 };
+
+// Copies the top tree's node `index` and its descendants into `out` in
+// depth-first order, each deferred placeholder replaced by its subtree.
+void join_subtrees(const Bvh& top, uint32_t index, const std::vector<Bvh>& subtrees,
+                   std::vector<BvhNode>& out) {
+  const BvhNode& node = top.nodes[index];
+  if (node.count_axis == kDeferred) {
+    // Its interior offsets were relative to its own first node.
+    const uint32_t base = static_cast<uint32_t>(out.size());
+    for (BvhNode n : subtrees[node.offset].nodes) {
+      if (!n.is_leaf()) n.offset += base;
+      out.push_back(n);
+    }
+    return;
+  }
+  out.push_back(node);
+  if (node.is_leaf()) return;
+  const size_t self = out.size() - 1;
+  join_subtrees(top, index + 1, subtrees, out);
+  out[self].offset = static_cast<uint32_t>(out.size());
+  join_subtrees(top, node.offset, subtrees, out);
+}
+
+// The parallel build: the top on this thread down to ranges of about
+// 1/(16 × threads) of the primitives, those subtrees on the pool.
+void build_parallel(std::vector<BuildPrimitive>& primitives, const BvhBuildOptions& options,
+                    Bvh& bvh) {
+  const uint32_t count = static_cast<uint32_t>(primitives.size());
+  std::vector<SubtreeTask> tasks;
+  Bvh top;
+  Builder top_builder(primitives, options, top);
+  top_builder.defer_subtrees(count / (16u * static_cast<uint32_t>(options.threads)), &tasks);
+  top_builder.build(0, count, 0);
+  std::vector<Bvh> subtrees(tasks.size());
+  ThreadPool pool(options.threads);
+  // Each task partitions only its own range of `primitives`.
+  pool.parallel_for(static_cast<int64_t>(tasks.size()), [&](int64_t i) {
+    const SubtreeTask& task = tasks[static_cast<size_t>(i)];
+    Bvh& subtree = subtrees[static_cast<size_t>(i)];
+    Builder builder(primitives, options, subtree);
+    builder.build(task.begin, task.end, task.depth);
+  });
+  size_t total = top.nodes.size();
+  for (const Bvh& subtree : subtrees) total += subtree.nodes.size();
+  bvh.nodes.reserve(total);
+  join_subtrees(top, 0, subtrees, bvh.nodes);
+}
 
 bool is_finite_box(const Aabb& box) {
   return !box.empty() && std::isfinite(box.min.x) && std::isfinite(box.min.y) &&
@@ -188,8 +265,14 @@ Bvh build_bvh(std::span<const Aabb> boxes, const BvhBuildOptions& options) {
   if (primitives.empty()) return bvh;
   bvh.nodes.reserve(
       2 * primitives.size() / static_cast<size_t>(std::max(1, options.max_leaf_size)) + 1);
-  Builder builder(primitives, options, bvh);
-  builder.build(0, static_cast<uint32_t>(primitives.size()), 0);
+  if (options.threads > 1 && primitives.size() >= kParallelBuildMinimum) {
+    BvhBuildOptions parallel = options;
+    parallel.threads = std::min(options.threads, 256);
+    build_parallel(primitives, parallel, bvh);
+  } else {
+    Builder builder(primitives, options, bvh);
+    builder.build(0, static_cast<uint32_t>(primitives.size()), 0);
+  }
   bvh.primitive_order.resize(primitives.size());
   for (size_t i = 0; i < primitives.size(); ++i) bvh.primitive_order[i] = primitives[i].index;
   bvh.nodes.shrink_to_fit();

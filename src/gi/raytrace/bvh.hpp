@@ -76,6 +76,10 @@ struct BvhBuildOptions {
   // Primitives tested together (a leaf's triangles go four to a SIMD test):
   // the SAH charges a leaf of n primitives ceil(n / cost_block) tests.
   int cost_block = 1;
+  // Threads for the build (core/thread_pool.hpp): the top of the tree is
+  // split on the calling thread, its subtrees are built in parallel and
+  // joined in depth-first order, so the tree is the same for any count.
+  int threads = 1;
 };
 
 struct Bvh {
