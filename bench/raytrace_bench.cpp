@@ -5,8 +5,8 @@
 //
 // Workloads, on a ≥ 1 M-triangle mesh (an icosphere subdivided 8 times,
 // 1.31 M triangles, radially displaced so the BVH has real work):
-// - build: BVH build time and memory (Candela's binned SAH, one thread;
-//   Embree's default build, with the same threads);
+// - build: BVH build time and memory (Candela's binned SAH and Embree's
+//   default build, both on the same threads);
 // - primary: one ray per pixel of a 1024² pinhole camera, nearest hit;
 // - diffuse: from each primary hit, one cosine-distributed bounce ray
 //   (incoherent), nearest hit — the same rays for both.
@@ -16,6 +16,8 @@
 // thread_pool.hpp), and the hits are checked to agree.
 //
 // Usage: raytrace_bench [--threads N] [--pov SCENE.json [--cornell-only]]
+//   [--max-leaf N] [--traversal-cost C] (Candela's SAH options, for tuning)
+//   [--simd sse] (Candela's 4-wide SSE traversal instead of AVX2's 8-wide)
 // (the Cornell box comparison runs when the scene is given; its POV-Ray
 // side when `povray` is on PATH).
 #include <algorithm>
@@ -262,11 +264,16 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--traversal-cost") == 0)
       options.traversal_cost = static_cast<float>(std::atof(argv[i + 1]));
   }
-  const double candela_build = median_seconds(3, [&] { accel = gi::Accel(input, options); });
+  gi::AccelSimd simd = gi::AccelSimd::kAuto;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--simd") == 0 && std::strcmp(argv[i + 1], "sse") == 0)
+      simd = gi::AccelSimd::kSse;
+  const double candela_build = median_seconds(3, [&] { accel = gi::Accel(input, options, simd); });
   print_json_line("build", "candela", "seconds", candela_build, "s");
   print_json_line("build", "candela", "memory",
                   static_cast<double>(accel.stats().memory_bytes) / 1048576.0, "MiB");
   print_json_line("build", "candela", "nodes", static_cast<double>(accel.stats().nodes), "nodes");
+  print_json_line("build", "candela", "node_width", accel.stats().node_width, "lanes");
   const void* embree_scene = nullptr;
 #ifdef CANDELA_HAVE_EMBREE
   EmbreeScene embree;

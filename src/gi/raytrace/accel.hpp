@@ -74,10 +74,10 @@ struct AccelStats {
 };
 
 // The binary BVH is built (its SAH counting groups of four triangles),
-// collapsed to the 4-wide (SSE) or 8-wide (AVX2)
-// tree that is traversed — only one of `bvh`, `bvh8` is filled — and
-// dropped. Each leaf's triangles are packed four to a TriangleGroup
-// (intersect.hpp), and the wide tree's leaf lanes index the groups.
+// collapsed to the 4-wide (SSE) or 8-wide (AVX2) tree that is traversed —
+// only one of `bvh`, `bvh8` is filled — and dropped. Each leaf's triangles
+// are packed four to a TriangleGroup (intersect.hpp), and the wide tree's
+// leaf lanes index the groups.
 struct MeshBlas {
   WideBvh bvh;
   WideBvh8 bvh8;
