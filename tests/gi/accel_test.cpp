@@ -106,7 +106,8 @@ void expect_matches_brute_force(const AccelInput& input, int ray_count, uint32_t
 }
 
 // Every test runs on both traversals: the SSE 4-wide tree and, where the
-// CPU has it, the AVX2 8-wide tree.
+// CPU has it, the AVX2 8-wide tree (the brute-force tests with about half
+// the rays each, so that the pair costs what one test did).
 class AccelPath : public ::testing::TestWithParam<AccelSimd> {};
 
 INSTANTIATE_TEST_SUITE_P(Simd, AccelPath, ::testing::Values(AccelSimd::kSse, AccelSimd::kAvx2),
@@ -128,7 +129,7 @@ TEST_P(AccelPath, TriangleSoupMatchesBruteForce) {
   AccelInput input;
   input.meshes.push_back(random_soup(1500, random));
   input.instances.push_back({});
-  expect_matches_brute_force(input, 1500, 2, GetParam());
+  expect_matches_brute_force(input, 800, 2, GetParam());
 }
 
 // The two traversals run the same triangle test in the same rounding, so
@@ -172,7 +173,7 @@ TEST_P(AccelPath, SpheresMatchBruteForce) {
     set.spheres.push_back({position(random), position(random), position(random), radius(random)});
   input.sphere_sets.push_back(set);
   input.instances.push_back({GeometryKind::kSpheres, 0, Mat4::identity()});
-  expect_matches_brute_force(input, 1000, 4, GetParam());
+  expect_matches_brute_force(input, 600, 4, GetParam());
 }
 
 TEST_P(AccelPath, InstancesShareAGeometryUnderTheirTransforms) {
@@ -189,7 +190,7 @@ TEST_P(AccelPath, InstancesShareAGeometryUnderTheirTransforms) {
   const Accel accel(input, {}, GetParam());
   EXPECT_EQ(accel.stats().instances, 4u);
   EXPECT_EQ(accel.stats().triangles, 200u);  // stored once
-  expect_matches_brute_force(input, 1500, 6, GetParam());
+  expect_matches_brute_force(input, 800, 6, GetParam());
 }
 
 TEST_P(AccelPath, DegenerateTrianglesAreNeverHit) {

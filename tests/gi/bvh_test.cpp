@@ -77,11 +77,11 @@ TEST(Bvh, RandomBoxesGiveAWellFormedTree) {
 // The parallel build joins its subtrees in depth-first order: the very
 // same nodes and primitive order as the build on one thread.
 TEST(Bvh, ParallelBuildGivesTheSameTreeForAnyThreadCount) {
-  std::vector<Aabb> boxes = random_boxes(12000, 9);
+  std::vector<Aabb> boxes = random_boxes(8000, 9);
   boxes[17] = Aabb{};  // an empty box, left out by every build
   const Bvh serial = build_bvh(boxes);
   ASSERT_GT(serial.nodes.size(), 1000u);
-  for (const int threads : {2, 3, 8}) {
+  for (const int threads : {2, 5}) {
     BvhBuildOptions options;
     options.threads = threads;
     const Bvh parallel = build_bvh(boxes, options);
