@@ -33,9 +33,16 @@ struct Split {
   double cost = 0.0;
 };
 
+// Primitives [begin, end) of the build's array, their boxes' union and the
+// box of their centres.
+struct PrimitiveRange {
+  uint32_t begin = 0, end = 0;
+  Aabb bounds, centers;
+};
+
 // A range of primitives whose subtree is built apart (the parallel build).
 struct SubtreeTask {
-  uint32_t begin, end;
+  PrimitiveRange range;
   int depth;
 };
 
@@ -62,38 +69,43 @@ class Builder {
     tasks_ = tasks;
   }
 
-  void build(uint32_t begin, uint32_t end, int depth) {
+  void build(uint32_t begin, uint32_t end, int depth) { build(bounded_range(begin, end), depth); }
+
+  // A range whose box and centre box are known: the partition that made it
+  // accumulated them, so no level of the tree passes over its primitives
+  // twice.
+  void build(const PrimitiveRange& range, int depth) {
     const uint32_t node_index = static_cast<uint32_t>(bvh_.nodes.size());
     bvh_.nodes.emplace_back();
-    if (end - begin <= defer_size_) {
+    const uint32_t begin = range.begin, end = range.end, count = end - begin;
+    if (count <= defer_size_) {
       bvh_.nodes[node_index].offset = static_cast<uint32_t>(tasks_->size());
       bvh_.nodes[node_index].count_axis = kDeferred;
-      tasks_->push_back({begin, end, depth});
+      tasks_->push_back({range, depth});
       return;
     }
-    Aabb bounds, centers;
-    for (uint32_t i = begin; i < end; ++i) {
-      bounds.extend(primitives_[i].box);
-      centers.extend(primitives_[i].center);
-    }
-    set_box(bvh_.nodes[node_index], bounds);
-    const uint32_t count = end - begin;
-    const Split split =
-        count > 1 && depth < kMaxDepth ? find_split(begin, end, bounds, centers) : Split{};
+    set_box(bvh_.nodes[node_index], range.bounds);
+    const Split split = count > 1 && depth < kMaxDepth
+                            ? find_split(begin, end, range.bounds, range.centers)
+                            : Split{};
     const double leaf_cost = options_.intersection_cost * blocks(count);
-    uint32_t middle = begin;
+    PrimitiveRange halves[2];
     if (split.axis >= 0 && (split.cost < leaf_cost || count > kMaxLeafPrimitives())) {
-      middle = partition(begin, end, centers, split);
+      partition(range, split, halves);
     } else if (count > kMaxLeafPrimitives() && depth < kMaxDepth) {
-      middle = begin + count / 2;  // all centres coincide: halve by order
+      // All centres coincide: halve by order.
+      halves[0] = bounded_range(begin, begin + count / 2);
+      halves[1] = bounded_range(begin + count / 2, end);
+    } else {
+      halves[0].end = end;  // no split
     }
-    if (middle == begin || middle == end) {
+    if (halves[0].end == begin || halves[0].end == end) {
       make_leaf(node_index, begin, count);
       return;
     }
-    build(begin, middle, depth + 1);
+    build(halves[0], depth + 1);
     const uint32_t second = static_cast<uint32_t>(bvh_.nodes.size());
-    build(middle, end, depth + 1);
+    build(halves[1], depth + 1);
     const int axis = split.axis >= 0 ? split.axis : 0;
     bvh_.nodes[node_index].offset = second;
     bvh_.nodes[node_index].count_axis = static_cast<uint32_t>(axis) << 30;
@@ -183,14 +195,37 @@ class Builder {
     return best;
   }
 
-  uint32_t partition(uint32_t begin, uint32_t end, const Aabb& centers, const Split& split) {
-    const float low = centers.min[split.axis];
-    const float scale = static_cast<float>(options_.bin_count) / (centers.max[split.axis] - low);
-    const auto middle = std::partition(
-        primitives_.begin() + begin, primitives_.begin() + end, [&](const BuildPrimitive& p) {
-          return bin_of(p.center[split.axis], low, scale) <= split.bin;
-        });
-    return static_cast<uint32_t>(middle - primitives_.begin());
+  PrimitiveRange bounded_range(uint32_t begin, uint32_t end) const {
+    PrimitiveRange range{begin, end, {}, {}};
+    for (uint32_t i = begin; i < end; ++i) {
+      range.bounds.extend(primitives_[i].box);
+      range.centers.extend(primitives_[i].center);
+    }
+    return range;
+  }
+
+  // Splits the range at the plane between bins (left: bins [0, split.bin]),
+  // each side's boxes accumulated on the way.
+  void partition(const PrimitiveRange& range, const Split& split, PrimitiveRange halves[2]) {
+    const int axis = split.axis;
+    const float low = range.centers.min[axis];
+    const float scale = static_cast<float>(options_.bin_count) / (range.centers.max[axis] - low);
+    PrimitiveRange& left = halves[0];
+    PrimitiveRange& right = halves[1];
+    left = {range.begin, range.begin, {}, {}};
+    right = {range.end, range.end, {}, {}};
+    uint32_t i = range.begin, j = range.end;
+    while (i < j) {
+      BuildPrimitive& p = primitives_[i];
+      if (bin_of(p.center[axis], low, scale) <= split.bin) {
+        left.bounds.extend(p.box), left.centers.extend(p.center);
+        ++i;
+      } else {
+        std::swap(p, primitives_[--j]);
+        right.bounds.extend(primitives_[j].box), right.centers.extend(primitives_[j].center);
+      }
+    }
+    left.end = right.begin = i;
   }
 
   std::vector<BuildPrimitive>& primitives_;
@@ -239,7 +274,7 @@ void build_parallel(std::vector<BuildPrimitive>& primitives, const BvhBuildOptio
     const SubtreeTask& task = tasks[static_cast<size_t>(i)];
     Bvh& subtree = subtrees[static_cast<size_t>(i)];
     Builder builder(primitives, options, subtree);
-    builder.build(task.begin, task.end, task.depth);
+    builder.build(task.range, task.depth);
   });
   size_t total = top.nodes.size();
   for (const Bvh& subtree : subtrees) total += subtree.nodes.size();
