@@ -86,7 +86,11 @@ void expect_matches_brute_force(const AccelInput& input, int ray_count, uint32_t
   std::mt19937 random(seed);
   int hits = 0;
   for (int i = 0; i < ray_count; ++i) {
-    const Ray ray = random_ray(random);
+    Ray ray = random_ray(random);
+    // Some rays parallel to one or two axes: their slab distances are
+    // 0 × ∞ or ∞ − ∞ (NaN) on those axes, which must never cull.
+    if (i % 7 == 0) ray.direction.y = 0.0f;
+    if (i % 11 == 0) ray.direction.x = ray.direction.z = 0.0f;
     const BruteHit expected = brute_force(input, ray);
     Hit hit;
     const bool found = accel.intersect(ray, hit);
