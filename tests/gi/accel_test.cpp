@@ -168,6 +168,31 @@ TEST(Accel, SseAndAvx2PathsAgreeBitForBit) {
   EXPECT_LE(other_primitive, 2);
 }
 
+// The parallel build (subtrees and triangle groups on a pool) gives the
+// same structure as one thread: the same hits, bit for bit.
+TEST_P(AccelPath, BuildThreadsDoNotChangeTheHits) {
+  std::mt19937 random(12);
+  AccelInput input;
+  input.meshes.push_back(random_soup(9000, random));
+  input.instances.push_back({});
+  BvhBuildOptions two_threads;
+  two_threads.threads = 2;
+  const Accel serial(input, {}, GetParam()), parallel(input, two_threads, GetParam());
+  EXPECT_EQ(serial.stats().nodes, parallel.stats().nodes);
+  EXPECT_EQ(serial.stats().memory_bytes, parallel.stats().memory_bytes);
+  int hits = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Ray ray = random_ray(random);
+    Hit a, b;
+    ASSERT_EQ(serial.intersect(ray, a), parallel.intersect(ray, b)) << "ray " << i;
+    hits += a.found();
+    EXPECT_EQ(a.t, b.t) << "ray " << i;
+    EXPECT_EQ(a.primitive, b.primitive) << "ray " << i;
+    EXPECT_EQ(a.b1, b.b1) << "ray " << i;
+  }
+  EXPECT_GT(hits, 100);
+}
+
 TEST_P(AccelPath, SpheresMatchBruteForce) {
   std::mt19937 random(3);
   std::uniform_real_distribution<float> position(-5.0f, 5.0f), radius(0.05f, 0.6f);

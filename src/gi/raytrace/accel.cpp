@@ -1,8 +1,10 @@
 #include "gi/raytrace/accel.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "core/thread_pool.hpp"
 #include "core/transform.hpp"
 #include "gi/raytrace/intersect.hpp"
 #include "gi/raytrace/wide_bvh8_avx2.hpp"
@@ -16,40 +18,63 @@ bool is_usable_triangle(Vec3 a, Vec3 b, Vec3 c) {
   return n.x != 0.0f || n.y != 0.0f || n.z != 0.0f;
 }
 
+// Leaf `first_slot`..+count of the binary tree's primitive order, packed
+// into groups[first_group..] four triangles at a time.
+struct LeafGroups {
+  uint32_t first_slot, count, first_group;
+};
+
+void fill_leaf_groups(const TriangleGeometry& mesh, const Bvh& binary, const LeafGroups& leaf,
+                      TriangleGroup* groups) {
+  for (uint32_t start = 0; start < leaf.count; start += 4) {
+    TriangleGroup& group = groups[leaf.first_group + start / 4];
+    for (uint32_t k = 0; k < 4; ++k) {
+      // Unused lanes repeat the group's first triangle, marked unused.
+      const bool used = start + k < leaf.count;
+      const uint32_t index = binary.primitive_order[leaf.first_slot + (used ? start + k : start)];
+      const geom::Triangle& t = mesh.triangles[index];
+      for (int axis = 0; axis < 3; ++axis) {
+        group.a[axis][k] = mesh.positions[t[0]][axis];
+        group.b[axis][k] = mesh.positions[t[1]][axis];
+        group.c[axis][k] = mesh.positions[t[2]][axis];
+      }
+      group.primitive[k] = used ? index : kNoPrimitive;
+    }
+  }
+}
+
 // Each leaf lane's slots [child, child + count) of the binary tree's
-// primitive order become groups of four triangles.
+// primitive order become groups of four triangles, laid out in node
+// order (so the same for any thread count); the gathering of the
+// vertices, random accesses into the mesh, runs on `threads`.
 template <class Tree>
 void pack_leaf_groups(const TriangleGeometry& mesh, const Bvh& binary, Tree& tree,
-                      std::vector<TriangleGroup>& groups) {
+                      std::vector<TriangleGroup>& groups, int threads) {
   constexpr int kWidth = static_cast<int>(sizeof(tree.nodes[0].child) / sizeof(uint32_t));
-  size_t group_count = 0;
-  for (const auto& node : tree.nodes)
-    for (int lane = 0; lane < kWidth; ++lane)
-      if (node.child[lane] != kEmptyChild) group_count += (node.count[lane] + 3) / 4;
-  groups.reserve(groups.size() + group_count);
+  std::vector<LeafGroups> leaves;
+  uint32_t group_count = 0;
   for (auto& node : tree.nodes)
     for (int lane = 0; lane < kWidth; ++lane) {
       if (node.child[lane] == kEmptyChild || node.count[lane] == 0) continue;
-      const uint32_t first = node.child[lane], count = node.count[lane];
-      node.child[lane] = static_cast<uint32_t>(groups.size());
-      node.count[lane] = (count + 3) / 4;
-      for (uint32_t start = 0; start < count; start += 4) {
-        TriangleGroup group{};
-        for (uint32_t k = 0; k < 4; ++k) {
-          // Unused lanes repeat the group's first triangle, marked unused.
-          const uint32_t slot = first + (start + k < count ? start + k : start);
-          const uint32_t index = binary.primitive_order[slot];
-          const geom::Triangle& t = mesh.triangles[index];
-          for (int axis = 0; axis < 3; ++axis) {
-            group.a[axis][k] = mesh.positions[t[0]][axis];
-            group.b[axis][k] = mesh.positions[t[1]][axis];
-            group.c[axis][k] = mesh.positions[t[2]][axis];
-          }
-          group.primitive[k] = start + k < count ? index : kNoPrimitive;
-        }
-        groups.push_back(group);
-      }
+      leaves.push_back({node.child[lane], node.count[lane], group_count});
+      node.child[lane] = group_count;
+      node.count[lane] = (node.count[lane] + 3) / 4;
+      group_count += node.count[lane];
     }
+  groups.resize(group_count);
+  constexpr size_t kChunk = 1024;  // leaves per work item
+  const int64_t chunks = static_cast<int64_t>((leaves.size() + kChunk - 1) / kChunk);
+  const auto fill_chunk = [&](int64_t c) {
+    const size_t begin = static_cast<size_t>(c) * kChunk;
+    const size_t end = std::min(leaves.size(), begin + kChunk);
+    for (size_t i = begin; i < end; ++i) fill_leaf_groups(mesh, binary, leaves[i], groups.data());
+  };
+  if (threads > 1 && chunks > 1) {
+    ThreadPool pool(std::min(threads, 256));
+    pool.parallel_for(chunks, fill_chunk);
+  } else {
+    for (int64_t c = 0; c < chunks; ++c) fill_chunk(c);
+  }
 }
 
 MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& options, bool wide8) {
@@ -71,10 +96,10 @@ MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& op
   for (uint32_t index : binary.primitive_order) blas.bounds.extend(boxes[index]);
   if (wide8) {
     blas.bvh8 = collapse_to_wide8(binary);
-    pack_leaf_groups(mesh, binary, blas.bvh8, blas.groups);
+    pack_leaf_groups(mesh, binary, blas.bvh8, blas.groups, options.threads);
   } else {
     blas.bvh = collapse_to_wide(binary);
-    pack_leaf_groups(mesh, binary, blas.bvh, blas.groups);
+    pack_leaf_groups(mesh, binary, blas.bvh, blas.groups, options.threads);
   }
   blas.triangle_count = binary.primitive_order.size();
   return blas;
