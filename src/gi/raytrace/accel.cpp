@@ -1,10 +1,13 @@
 #include "gi/raytrace/accel.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "core/thread_pool.hpp"
 #include "core/transform.hpp"
 #include "gi/raytrace/intersect.hpp"
+#include "gi/raytrace/wide_bvh8_avx2.hpp"
 
 namespace candela::gi {
 namespace {
@@ -15,7 +18,66 @@ bool is_usable_triangle(Vec3 a, Vec3 b, Vec3 c) {
   return n.x != 0.0f || n.y != 0.0f || n.z != 0.0f;
 }
 
-MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& options) {
+// Leaf `first_slot`..+count of the binary tree's primitive order, packed
+// into groups[first_group..] four triangles at a time.
+struct LeafGroups {
+  uint32_t first_slot, count, first_group;
+};
+
+void fill_leaf_groups(const TriangleGeometry& mesh, const Bvh& binary, const LeafGroups& leaf,
+                      TriangleGroup* groups) {
+  for (uint32_t start = 0; start < leaf.count; start += 4) {
+    TriangleGroup& group = groups[leaf.first_group + start / 4];
+    for (uint32_t k = 0; k < 4; ++k) {
+      // Unused lanes repeat the group's first triangle, marked unused.
+      const bool used = start + k < leaf.count;
+      const uint32_t index = binary.primitive_order[leaf.first_slot + (used ? start + k : start)];
+      const geom::Triangle& t = mesh.triangles[index];
+      for (int axis = 0; axis < 3; ++axis) {
+        group.a[axis][k] = mesh.positions[t[0]][axis];
+        group.b[axis][k] = mesh.positions[t[1]][axis];
+        group.c[axis][k] = mesh.positions[t[2]][axis];
+      }
+      group.primitive[k] = used ? index : kNoPrimitive;
+    }
+  }
+}
+
+// Each leaf lane's slots [child, child + count) of the binary tree's
+// primitive order become groups of four triangles, laid out in node
+// order (so the same for any thread count); the gathering of the
+// vertices, random accesses into the mesh, runs on `threads`.
+template <class Tree>
+void pack_leaf_groups(const TriangleGeometry& mesh, const Bvh& binary, Tree& tree,
+                      std::vector<TriangleGroup>& groups, int threads) {
+  constexpr int kWidth = static_cast<int>(sizeof(tree.nodes[0].child) / sizeof(uint32_t));
+  std::vector<LeafGroups> leaves;
+  uint32_t group_count = 0;
+  for (auto& node : tree.nodes)
+    for (int lane = 0; lane < kWidth; ++lane) {
+      if (node.child[lane] == kEmptyChild || node.count[lane] == 0) continue;
+      leaves.push_back({node.child[lane], node.count[lane], group_count});
+      node.child[lane] = group_count;
+      node.count[lane] = (node.count[lane] + 3) / 4;
+      group_count += node.count[lane];
+    }
+  groups.resize(group_count);
+  constexpr size_t kChunk = 1024;  // leaves per work item
+  const int64_t chunks = static_cast<int64_t>((leaves.size() + kChunk - 1) / kChunk);
+  const auto fill_chunk = [&](int64_t c) {
+    const size_t begin = static_cast<size_t>(c) * kChunk;
+    const size_t end = std::min(leaves.size(), begin + kChunk);
+    for (size_t i = begin; i < end; ++i) fill_leaf_groups(mesh, binary, leaves[i], groups.data());
+  };
+  if (threads > 1 && chunks > 1) {
+    ThreadPool pool(std::min(threads, 256));
+    pool.parallel_for(chunks, fill_chunk);
+  } else {
+    for (int64_t c = 0; c < chunks; ++c) fill_chunk(c);
+  }
+}
+
+MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& options, bool wide8) {
   std::vector<Aabb> boxes(mesh.triangles.size());
   const size_t vertex_count = mesh.positions.size();
   for (size_t i = 0; i < mesh.triangles.size(); ++i) {
@@ -26,33 +88,19 @@ MeshBlas build_mesh_blas(const TriangleGeometry& mesh, const BvhBuildOptions& op
     boxes[i].extend(a), boxes[i].extend(b), boxes[i].extend(c);
   }
   MeshBlas blas;
-  const Bvh binary = build_bvh(boxes, options);
-  blas.bvh = collapse_to_wide(binary);
+  // The SAH counts triangle groups, the unit the traversal tests: leaves
+  // come out fuller (less padding) and the tree shallower.
+  BvhBuildOptions mesh_options = options;
+  mesh_options.cost_block = kTriangleGroupWidth;
+  const Bvh binary = build_bvh(boxes, mesh_options);
   for (uint32_t index : binary.primitive_order) blas.bounds.extend(boxes[index]);
-  // Each leaf lane's slots [child, child + count) become groups of four.
-  for (WideBvhNode& node : blas.bvh.nodes)
-    for (int lane = 0; lane < 4; ++lane) {
-      if (node.child[lane] == kEmptyChild || node.count[lane] == 0) continue;
-      const uint32_t first = node.child[lane], count = node.count[lane];
-      node.child[lane] = static_cast<uint32_t>(blas.groups.size());
-      node.count[lane] = (count + 3) / 4;
-      for (uint32_t start = 0; start < count; start += 4) {
-        TriangleGroup group{};
-        for (uint32_t k = 0; k < 4; ++k) {
-          // Unused lanes repeat the group's first triangle, marked unused.
-          const uint32_t slot = first + (start + k < count ? start + k : start);
-          const uint32_t index = binary.primitive_order[slot];
-          const geom::Triangle& t = mesh.triangles[index];
-          for (int axis = 0; axis < 3; ++axis) {
-            group.a[axis][k] = mesh.positions[t[0]][axis];
-            group.b[axis][k] = mesh.positions[t[1]][axis];
-            group.c[axis][k] = mesh.positions[t[2]][axis];
-          }
-          group.primitive[k] = start + k < count ? index : kNoPrimitive;
-        }
-        blas.groups.push_back(group);
-      }
-    }
+  if (wide8) {
+    blas.bvh8 = collapse_to_wide8(binary);
+    pack_leaf_groups(mesh, binary, blas.bvh8, blas.groups, options.threads);
+  } else {
+    blas.bvh = collapse_to_wide(binary);
+    pack_leaf_groups(mesh, binary, blas.bvh, blas.groups, options.threads);
+  }
   blas.triangle_count = binary.primitive_order.size();
   return blas;
 }
@@ -94,10 +142,11 @@ bool is_finite_matrix(const Mat4& m) {
 
 }  // namespace
 
-Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
+Accel::Accel(const AccelInput& input, const BvhBuildOptions& options, AccelSimd simd) {
   const auto started = std::chrono::steady_clock::now();
+  wide8_ = simd != AccelSimd::kSse && cpu_has_avx2_fma();
   for (const TriangleGeometry& mesh : input.meshes)
-    meshes_.push_back(build_mesh_blas(mesh, options));
+    meshes_.push_back(build_mesh_blas(mesh, options, wide8_));
   for (const SphereGeometry& set : input.sphere_sets)
     sphere_sets_.push_back(build_sphere_blas(set, options));
   std::vector<Aabb> boxes;
@@ -120,8 +169,9 @@ Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
   stats_.memory_bytes = top_.memory_bytes() + instances_.size() * sizeof(Instance);
   stats_.nodes = top_.nodes.size();
   for (const MeshBlas& m : meshes_) {
-    stats_.memory_bytes += m.bvh.memory_bytes() + m.groups.size() * sizeof(TriangleGroup);
-    stats_.nodes += m.bvh.nodes.size();
+    stats_.memory_bytes +=
+        m.bvh.memory_bytes() + m.bvh8.memory_bytes() + m.groups.size() * sizeof(TriangleGroup);
+    stats_.nodes += m.bvh.nodes.size() + m.bvh8.nodes.size();
     stats_.triangles += m.triangle_count;
   }
   for (const SphereBlas& s : sphere_sets_) {
@@ -131,6 +181,7 @@ Accel::Accel(const AccelInput& input, const BvhBuildOptions& options) {
     stats_.spheres += s.spheres.size();
   }
   stats_.instances = instances_.size();
+  stats_.node_width = wide8_ ? 8 : 4;
 }
 
 Aabb Accel::bounds() const {
@@ -153,6 +204,17 @@ bool Accel::trace_instance(const Instance& instance, const Ray& ray, Hit& hit) c
   bool found = false;
   if (instance.kind == GeometryKind::kTriangles) {
     const MeshBlas& blas = meshes_[instance.geometry];
+    if (wide8_) {
+      MeshHit mesh_hit;
+      mesh_hit.t = hit.t;
+      if (!intersect_mesh_wide8(blas.bvh8, blas.groups, origin, direction, ray.t_min, kAnyHit,
+                                mesh_hit))
+        return false;
+      hit.t = mesh_hit.t, hit.b1 = mesh_hit.b1, hit.b2 = mesh_hit.b2;
+      hit.primitive = mesh_hit.primitive;
+      hit.instance = instance.input_index;
+      return true;
+    }
     const RayTriangleSetup triangle_setup = setup_ray_triangle(direction);
     traverse_wide_bvh(blas.bvh, box_setup, ray.t_min, t_max, [&](uint32_t slot, float& t) {
       const TriangleGroup& group = blas.groups[slot];
