@@ -43,13 +43,7 @@ uint32_t Scene::add_image(std::shared_ptr<const PixelImage> image) {
 void Scene::add_triangle(const SetupTriangle& triangle) {
   const auto index = static_cast<uint32_t>(triangles_.size());
   triangles_.push_back(triangle);
-  if (multisample_) {
-    raster::PixelRect& bounds = triangles_.back().edges.bounds;
-    bounds = raster::intersect(
-        {bounds.x_begin - 1, bounds.y_begin - 1, bounds.x_end + 1, bounds.y_end + 1},
-        states_[triangle.state].clip);
-  }
-  const raster::TileRange range = raster::tiles_overlapped(triangles_.back().edges);
+  const raster::TileRange range = raster::tiles_overlapped(triangle.edges);
   const int x0 = std::max(range.x0, 0), y0 = std::max(range.y0, 0);
   const int x1 = std::min(range.x1, tiles_x_), y1 = std::min(range.y1, tiles_y_);
   // A box of one tile needs no corner test (the box is not empty); a

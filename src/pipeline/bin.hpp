@@ -29,8 +29,9 @@ class Scene {
  public:
   // Sizes the tile grid for a framebuffer; the scene must be empty.
   // `multisample`: triangles are rasterized at sample positions up to half
-  // a pixel from the centres (raster.cpp), so their candidate boxes grow
-  // by a pixel and tiles are not dropped by the pixel-centre corner test.
+  // a pixel from the centres (raster.cpp; their set-up grew their candidate
+  // boxes by a pixel), so tiles are not dropped by the pixel-centre corner
+  // test.
   void reset(int width, int height, bool multisample = false);
   uint32_t add_state(const FragmentState& state);
   void add_triangle(const SetupTriangle& triangle);

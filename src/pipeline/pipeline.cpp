@@ -274,14 +274,16 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
                                   const TextureVertex* textures, bool back_material) {
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   const bool smooth = draw.state.polygon_smooth && !draw.fragment.multisample;
+  // Coverage away from the pixel centres reaches a pixel beyond their box.
+  const int margin = smooth || draw.fragment.multisample ? 1 : 0;
   for (size_t k = 1; k + 1 < polygon.size(); ++k) {
     std::optional<SetupTriangle> setup =
         setup_window_triangle(polygon[0], polygon[k], polygon[k + 1], draw.clip, offset,
-                              draw.state.shade_model == ShadeModel::kFlat);
+                              draw.state.shade_model == ShadeModel::kFlat, margin);
     if (!setup) continue;
     // GL_POLYGON_SMOOTH: the widened triangle, trimmed by its coverage.
     std::optional<SmoothShape> coverage;
-    if (smooth) coverage = widen_for_polygon_smooth(setup->edges, draw.clip);
+    if (smooth) coverage = widen_for_polygon_smooth(setup->edges);
     if (!phong && !textures && !smooth) {
       add(draw, {&*setup, 1});
       continue;

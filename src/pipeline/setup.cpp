@@ -67,9 +67,10 @@ Plane to_float_plane(const PlaneGradient& g) {
 
 std::optional<SetupTriangle> setup_window_triangle(const WindowVertex& a, const WindowVertex& b,
                                                    const WindowVertex& c, raster::PixelRect clip,
-                                                   const DepthOffset& offset, bool flat) {
+                                                   const DepthOffset& offset, bool flat,
+                                                   int margin) {
   std::optional<raster::TriangleSetup> edges =
-      raster::setup_triangle({a.x, a.y}, {b.x, b.y}, {c.x, c.y}, clip);
+      raster::setup_triangle({a.x, a.y}, {b.x, b.y}, {c.x, c.y}, clip, margin);
   if (!edges) return std::nullopt;
   SetupTriangle t;
   t.edges = *edges;

@@ -128,8 +128,10 @@ inline Plane constant_plane(float value) {
 
 // Sets up (a, b, c) restricted to `clip`, or nullopt if no pixel can be hit.
 // `flat`: colours are constant (all three vertices carry the provoking one).
+// `margin`: raster::setup_triangle's (1 for coverage away from the centres).
 std::optional<SetupTriangle> setup_window_triangle(const WindowVertex& a, const WindowVertex& b,
                                                    const WindowVertex& c, raster::PixelRect clip,
-                                                   const DepthOffset& offset, bool flat);
+                                                   const DepthOffset& offset, bool flat,
+                                                   int margin = 0);
 
 }  // namespace candela::pipeline

@@ -42,15 +42,12 @@ int triangle_coverage(const std::array<raster::EdgeFunction, 3>& edges, int x, i
 
 }  // namespace
 
-SmoothShape widen_for_polygon_smooth(raster::TriangleSetup& setup, raster::PixelRect clip) {
+SmoothShape widen_for_polygon_smooth(raster::TriangleSetup& setup) {
   SmoothShape shape;
   shape.triangle = true;
   shape.edges = setup.edges;
   for (raster::EdgeFunction& edge : setup.edges)
     edge.c += (std::abs(edge.a) + std::abs(edge.b)) * (raster::kSubpixelScale / 2);
-  const raster::PixelRect& box = setup.bounds;
-  setup.bounds =
-      raster::intersect({box.x_begin - 1, box.y_begin - 1, box.x_end + 1, box.y_end + 1}, clip);
   return shape;
 }
 

@@ -53,9 +53,10 @@ bool region_contains(const SmoothShape& shape, Vec2 p);
 int smooth_coverage(const SmoothShape& shape, int x, int y);
 
 // Widens a filled triangle's set-up so that it reaches every pixel the
-// triangle touches (each edge moved out by half a pixel in x and in y, the
-// box by a pixel, within `clip`), and returns the shape of its exact edges.
-SmoothShape widen_for_polygon_smooth(raster::TriangleSetup& setup, raster::PixelRect clip);
+// triangle touches (each edge moved out by half a pixel in x and in y; the
+// set-up's box was grown by a pixel already, its margin), and returns the
+// shape of its exact edges.
+SmoothShape widen_for_polygon_smooth(raster::TriangleSetup& setup);
 
 // Multiplies the alpha of the fragments of `mask` (row y from x0) by their
 // coverage and returns the mask without the uncovered ones.

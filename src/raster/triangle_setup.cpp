@@ -33,7 +33,7 @@ PixelRect clamp_to_guard_band(PixelRect rect) {
 
 }  // namespace
 
-std::optional<TriangleSetup> setup_triangle(Vec2 v0, Vec2 v1, Vec2 v2, PixelRect clip) {
+std::optional<TriangleSetup> setup_triangle(Vec2 v0, Vec2 v1, Vec2 v2, PixelRect clip, int margin) {
   // Built in place inside the returned optional (one named return value, so
   // no copy of the ~160-byte setup); every rejection resets it.
   std::optional<TriangleSetup> result;
@@ -53,8 +53,9 @@ std::optional<TriangleSetup> setup_triangle(Vec2 v0, Vec2 v1, Vec2 v2, PixelRect
   // Bounds first: off-screen triangles are the cheapest to reject.
   const int32_t min_x = std::min({p0.x, p1.x, p2.x}), max_x = std::max({p0.x, p1.x, p2.x});
   const int32_t min_y = std::min({p0.y, p1.y, p2.y}), max_y = std::max({p0.y, p1.y, p2.y});
-  const PixelRect box{first_pixel_at_or_after(min_x), first_pixel_at_or_after(min_y),
-                      end_pixel_at_or_before(max_x), end_pixel_at_or_before(max_y)};
+  const PixelRect box{
+      first_pixel_at_or_after(min_x) - margin, first_pixel_at_or_after(min_y) - margin,
+      end_pixel_at_or_before(max_x) + margin, end_pixel_at_or_before(max_y) + margin};
   setup.bounds = intersect(box, clamp_to_guard_band(clip));
   setup.signed_twice_area = (int64_t{p1.x} - p0.x) * (int64_t{p2.y} - p0.y) -
                             (int64_t{p2.x} - p0.x) * (int64_t{p1.y} - p0.y);

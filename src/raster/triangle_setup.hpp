@@ -151,6 +151,10 @@ constexpr bool is_top_left_edge(int64_t a, int64_t b) {
 
 // Sets up the triangle (v0, v1, v2) clipped to `clip`. Both windings are
 // rasterized; cull on setup->counter_clockwise() before traversal if needed.
-std::optional<TriangleSetup> setup_triangle(Vec2 v0, Vec2 v1, Vec2 v2, PixelRect clip);
+// `margin` (0 or 1) grows the candidate box by that many pixels: for
+// coverage tested away from pixel centres (multisampling, polygon
+// antialiasing), where a sliver between centres still covers samples.
+std::optional<TriangleSetup> setup_triangle(Vec2 v0, Vec2 v1, Vec2 v2, PixelRect clip,
+                                            int margin = 0);
 
 }  // namespace candela::raster

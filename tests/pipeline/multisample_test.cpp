@@ -140,6 +140,22 @@ TEST(Multisample, EdgePixelsTakeIntermediateValues) {
   EXPECT_EQ(target.target.red(11, 1), 0);
 }
 
+TEST(Multisample, SliversBetweenPixelCentresStillCoverSamples) {
+  // y from 2.55 to 2.9: no pixel centre (2.5, 3.5) inside, but row 2's
+  // samples at y 2.625 and 2.875 are.
+  Pipeline pipeline(1);
+  MultisampleTarget target(16, 6, 4);
+  draw(pipeline, window_state(16, 6), Primitive::kQuads,
+       {vertex(1, 2.55f), vertex(15, 2.55f), vertex(15, 2.9f), vertex(1, 2.9f)},
+       target.framebuffer());
+  EXPECT_EQ(target.target.red(8, 2), 128);
+  TestTarget single(16, 6);
+  draw(pipeline, window_state(16, 6), Primitive::kQuads,
+       {vertex(1, 2.55f), vertex(15, 2.55f), vertex(15, 2.9f), vertex(1, 2.9f)},
+       single.framebuffer);
+  EXPECT_FALSE(single.lit(8, 2));
+}
+
 TEST(Multisample, DisabledMultisampleGivesTheSingleSampleImage) {
   std::mt19937 random(3);
   std::uniform_real_distribution<float> coordinate(-4.0f, 36.0f);
