@@ -140,3 +140,12 @@ set_source_files_properties(scene/tinygltf_implementation.cpp PROPERTIES
 file(GLOB CANDELA_RAYTRACE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gi/raytrace/*.cpp)
 add_library(candela-raytrace STATIC ${CANDELA_RAYTRACE_SOURCES})
 target_link_libraries(candela-raytrace PUBLIC candela PRIVATE candela_build_flags)
+
+# libcandela-radiosity: the radiosity renderer of src/gi/radiosity (DESIGN.md:
+# patches and elements, hemicube form factors through the pipeline, ray-cast
+# form factors on the ray tracer's BVH, the solvers, the solution file).
+# Static and not installed, as the ray tracer.
+file(GLOB CANDELA_RADIOSITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gi/radiosity/*.cpp)
+add_library(candela-radiosity STATIC ${CANDELA_RADIOSITY_SOURCES})
+target_link_libraries(candela-radiosity PUBLIC candela candela-raytrace
+  PRIVATE nlohmann_json::nlohmann_json candela_build_flags)

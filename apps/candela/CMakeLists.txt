@@ -23,7 +23,7 @@ set_target_properties(candela_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GRO
 set_source_files_properties(${cli_sources} PROPERTIES UNITY_GROUP cli_options)
 target_include_directories(candela_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(OpenEXR CONFIG REQUIRED)  # Debian libopenexr-dev: .exr output
-target_link_libraries(candela_app PUBLIC candela candela-scene candela-raytrace CLI11::CLI11
+target_link_libraries(candela_app PUBLIC candela candela-scene candela-raytrace candela-radiosity CLI11::CLI11
                       PRIVATE OpenEXR::OpenEXR candela_build_flags)
 
 add_executable(candela_cli main.cpp)
