@@ -73,9 +73,13 @@ class FormFactors {
     if (hemicube_) {
       hemicube_->add_form_factors(leaf_items_, p.centre + p.normal * offset_, p.normal, near_, far_,
                                   receive);
+      // One-sided receivers: an element turned away from the shooter takes
+      // nothing, even where it won the z-buffer.
       for (size_t k = 0; k < leaves_.size(); ++k) {
         const Element& e = mesh_.elements[leaves_[k]];
-        receive[k] = e.patch == patch || !(e.area > 0.0f) ? 0.0f : receive[k] * p.area / e.area;
+        const bool faces = dot(e.normal, p.centre - e.centre) > 0.0f;
+        receive[k] =
+            e.patch == patch || !faces || !(e.area > 0.0f) ? 0.0f : receive[k] * p.area / e.area;
       }
       return;
     }
@@ -93,6 +97,8 @@ class FormFactors {
     row.assign(mesh_.patches.size(), 0.0f);
     if (hemicube_) {
       hemicube_->add_form_factors(patch_items_, point + normal * offset_, normal, near_, far_, row);
+      for (uint32_t j = 0; j < mesh_.patches.size(); ++j)
+        if (dot(mesh_.patches[j].normal, point - mesh_.patches[j].centre) <= 0.0f) row[j] = 0.0f;
     } else {
       for (uint32_t j = 0; j < mesh_.patches.size(); ++j)
         if (j != own_patch)
