@@ -89,7 +89,10 @@ int run_info(const InfoOptions& options) {
       "  pathtrace: the same geometry; %zu area lights sampled directly, %zu emissive "
       "objects\n",
       area_lights, emissive_objects);
-  std::printf("  radiosity: not implemented yet (issue 8)\n");
+  std::printf(
+      "  radiosity: %zu emissive objects emit, %zu point/spot/directional lights ignored; "
+      "one-sided patches (the front faces receive)\n",
+      emissive_objects, scene.lights.size() - area_lights);
   return kExitSuccess;
 }
 

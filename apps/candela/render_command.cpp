@@ -1,8 +1,12 @@
 // `candela render [SCENE] [-o OUT] [--renderer R] [--shading S] [--size WxH]
 // [--threads N] [--aa N] [--samples N] [--seed N] [--gamma G|srgb] [--display FORMAT] [--dither D]
-// [--tonemap clip|reinhard|aces] [--exposure EV]
+// [--tonemap clip|reinhard|aces] [--exposure EV] [radiosity: --patch-size S
+// --element-size S --tolerance T --form-factors hemicube|raycast --solver
+// progressive|gauss-seidel --hemicube-resolution N --ray-samples N --refine N
+// --refine-threshold T --radiosity-save FILE --radiosity-load FILE]
 // [--strict]`: a scene file through the raster
-// renderer (render/raster_renderer.hpp); with no scene, the built-in
+// renderer (render/raster_renderer.hpp), the ray tracers or the radiosity
+// renderer (render/radiosity_renderer.hpp); with no scene, the built-in
 // default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
 // bad input costs no render time and leaves no file (exit 2).
 #include <cstdio>
@@ -16,6 +20,7 @@
 #include "commands.hpp"
 #include "demo/default_scene.hpp"
 #include "image_output.hpp"
+#include "render/radiosity_renderer.hpp"
 #include "render/raster_renderer.hpp"
 #include "render/raytrace_renderer.hpp"
 #include "scene/scene_reader.hpp"
@@ -42,6 +47,18 @@ struct RenderOptions {
   std::string tonemap = "clip";
   float exposure = 0.0f;
   bool strict = false;
+  // Radiosity.
+  float patch_size = 0.0f;
+  float element_size = 0.0f;
+  float tolerance = 0.01f;
+  std::string form_factors = "hemicube";
+  std::string solver = "progressive";
+  int hemicube_resolution = 128;
+  int ray_samples = 16;
+  int refine = 0;
+  float refine_threshold = 0.25f;
+  std::string radiosity_save;
+  std::string radiosity_load;
 };
 
 // --gamma, --display and --dither as the display stage's options
@@ -69,12 +86,6 @@ Result<raster::DisplayOptions> display_options(const RenderOptions& options) {
                                                      : raster::ToneCurve::kClip;
   display.tone.exposure = options.exposure;
   return display;
-}
-
-// The renderers the command line names that do not exist yet.
-const char* missing_renderer_issue(const std::string& renderer) {
-  if (renderer == "radiosity") return "the radiosity solver is issue 8";
-  return nullptr;
 }
 
 int usage_error(const std::string& message) {
@@ -139,11 +150,55 @@ int run_ray_traced(const RenderOptions& options, const scene::Scene& scene, Vec2
       what, started);
 }
 
+int run_radiosity(const RenderOptions& options, const scene::Scene& scene, Vec2i size,
+                  const raster::DisplayOptions& display,
+                  std::chrono::steady_clock::time_point started) {
+  render::RadiosityOptions radiosity;
+  radiosity.size = size;
+  radiosity.thread_count = options.threads;
+  radiosity.mesh.patch_size = options.patch_size;
+  radiosity.mesh.element_size = options.element_size;
+  radiosity.solver.tolerance = options.tolerance;
+  radiosity.solver.form_factors = options.form_factors == "raycast"
+                                      ? gi::radiosity::FormFactorMethod::kRayCast
+                                      : gi::radiosity::FormFactorMethod::kHemicube;
+  radiosity.solver.solver = options.solver == "gauss-seidel"
+                                ? gi::radiosity::SolverMethod::kGaussSeidel
+                                : gi::radiosity::SolverMethod::kProgressive;
+  radiosity.solver.hemicube_resolution = options.hemicube_resolution;
+  radiosity.solver.ray_samples = options.ray_samples;
+  radiosity.solver.refine_levels = options.refine;
+  radiosity.solver.refine_threshold = options.refine_threshold;
+  radiosity.save_path = options.radiosity_save;
+  radiosity.load_path = options.radiosity_load;
+  radiosity.progress = true;
+  Result<render::RadiosityResult> result = render::render_radiosity(scene, radiosity);
+  if (!result) {
+    std::fprintf(stderr, "candela: error: %s\n", result.error().c_str());
+    return kExitUsage;
+  }
+  for (const std::string& warning : result->warnings)
+    std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());
+  char what[384];
+  if (result->loaded) {
+    std::snprintf(what, sizeof what, "radiosity, solution %s, %zu triangles",
+                  options.radiosity_load.c_str(), result->display_triangles);
+  } else {
+    const gi::radiosity::SolveStats& stats = result->stats;
+    std::snprintf(what, sizeof what,
+                  "radiosity %s %s, %zu patches, %zu elements (%d refined), %d iterations, "
+                  "%.2f %% unshot, form factors %.1f ms, solve %.1f ms",
+                  options.solver.c_str(), options.form_factors.c_str(), result->patches,
+                  result->elements, stats.elements_refined, stats.iterations,
+                  static_cast<double>(stats.unshot_fraction) * 100.0,
+                  stats.form_factor_seconds * 1e3, stats.solve_seconds * 1e3);
+  }
+  return write_and_summarize(options.output, result->image, path_tracing_display(options, display),
+                             what, started);
+}
+
 int run_render(const RenderOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  if (const char* issue = missing_renderer_issue(options.renderer))
-    return usage_error("--renderer " + options.renderer + ": not implemented yet (" + issue +
-                       "); --renderer raster, raytrace or pathtrace are available");
   if (options.renderer == "raster" && options.samples > 256)
     return usage_error("--samples " + std::to_string(options.samples) +
                        ": the rasterizer takes 1 to 256 jittered samples");
@@ -179,6 +234,8 @@ int run_render(const RenderOptions& options) {
                        " supersampled is beyond the largest image the renderer makes");
   if (options.renderer == "raytrace" || options.renderer == "pathtrace")
     return run_ray_traced(options, *scene, size, display.value(), started);
+  if (options.renderer == "radiosity")
+    return run_radiosity(options, *scene, size, display.value(), started);
   render::RasterOptions raster{kShadings.at(options.shading),
                                size,
                                options.threads,
@@ -213,7 +270,7 @@ RunCommand add_render_command(CLI::App& app) {
       ->capture_default_str();
   render
       ->add_option("--renderer", options->renderer,
-                   "raster, raytrace (Whitted), pathtrace (radiosity: not yet)")
+                   "raster, raytrace (Whitted), pathtrace or radiosity (linear HDR radiance)")
       ->check(CLI::IsMember({"raster", "raytrace", "pathtrace", "radiosity"}))
       ->capture_default_str();
   render->add_option("--shading", options->shading, "flat, gouraud or phong (per fragment)")
@@ -265,6 +322,57 @@ RunCommand add_render_command(CLI::App& app) {
                    "8-bit outputs: scale the radiance by 2^EV before --tonemap")
       ->check(CLI::Range(-20.0f, 20.0f))
       ->capture_default_str();
+  render
+      ->add_option("--patch-size", options->patch_size,
+                   "radiosity: longest patch edge in scene units (default: scene diagonal / 8)")
+      ->check(CLI::PositiveNumber);
+  render
+      ->add_option("--element-size", options->element_size,
+                   "radiosity: longest element edge (default: patch size / 2)")
+      ->check(CLI::PositiveNumber);
+  render
+      ->add_option("--tolerance", options->tolerance,
+                   "radiosity: stop when unshot power / emitted power (progressive) or the "
+                   "largest change (gauss-seidel) is below this")
+      ->check(CLI::Range(1e-7f, 1.0f))
+      ->capture_default_str();
+  render
+      ->add_option("--form-factors", options->form_factors,
+                   "radiosity: hemicube (item buffers through the pipeline) or raycast (BVH)")
+      ->check(CLI::IsMember({"hemicube", "raycast"}))
+      ->capture_default_str();
+  render
+      ->add_option("--solver", options->solver,
+                   "radiosity: progressive (shooting) or gauss-seidel (gathering)")
+      ->check(CLI::IsMember({"progressive", "gauss-seidel"}))
+      ->capture_default_str();
+  render
+      ->add_option("--hemicube-resolution", options->hemicube_resolution,
+                   "radiosity: pixels along the hemicube's top face")
+      ->check(CLI::Range(4, 2048))
+      ->capture_default_str();
+  render
+      ->add_option("--ray-samples", options->ray_samples,
+                   "radiosity raycast: visibility rays per source patch")
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
+  render
+      ->add_option("--refine", options->refine,
+                   "radiosity: adaptive subdivision passes where the solution is steep")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  render
+      ->add_option("--refine-threshold", options->refine_threshold,
+                   "radiosity: relative difference between an element and its vertices that "
+                   "splits it")
+      ->check(CLI::Range(0.001f, 10.0f))
+      ->capture_default_str();
+  render->add_option("--radiosity-save", options->radiosity_save,
+                     "radiosity: write the solution (JSON, docs/radiosity.md) to this file");
+  render
+      ->add_option("--radiosity-load", options->radiosity_load,
+                   "radiosity: display this saved solution instead of solving")
+      ->check(CLI::ExistingFile);
   render->add_flag("--strict", options->strict,
                    "unknown keys in the scene are errors, not warnings");
   return [options] { return run_render(*options); };

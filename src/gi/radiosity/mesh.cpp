@@ -156,7 +156,7 @@ RadiosityMesh build_mesh(std::span<const InputTriangle> triangles,
   mesh.welder = VertexWelder(mesh.scene_size * 1e-5f);
   const float patch_size = options.patch_size > 0.0f && std::isfinite(options.patch_size)
                                ? options.patch_size
-                               : mesh.scene_size / 16.0f;
+                               : mesh.scene_size / 8.0f;
   const float element_size = options.element_size > 0.0f && std::isfinite(options.element_size)
                                  ? options.element_size
                                  : patch_size * 0.5f;

@@ -43,7 +43,7 @@ struct InputTriangle {
 };
 
 struct MeshOptions {
-  float patch_size = 0.0f;    // longest patch edge; 0: the scene's diagonal / 16
+  float patch_size = 0.0f;    // longest patch edge; 0: the scene's diagonal / 8
   float element_size = 0.0f;  // longest element edge; 0: patch_size / 2
   int max_patch_split = 64;   // at most 64 × 64 patches per input triangle
 };
