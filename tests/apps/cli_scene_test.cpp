@@ -208,15 +208,32 @@ TEST_F(CliSceneTest, RayTracersRenderAndSummarize) {
   }
 }
 
-TEST_F(CliSceneTest, RenderersThatDoNotExistYetAreRejected) {
-  for (const char* renderer : {"radiosity"}) {
-    const CliRun r = run({"render", kScenes + "/spheres.json", "--renderer", renderer, "-o",
-                          path("out.png").string()});
-    EXPECT_EQ(r.exit_code, 2) << renderer;
-    EXPECT_TRUE(contains(r.err, "not implemented yet")) << r.err;
-    EXPECT_TRUE(contains(r.err, renderer)) << r.err;
-    EXPECT_FALSE(fs::exists(path("out.png")));
-  }
+TEST_F(CliSceneTest, RadiositySolvesSavesAndReloadsItsSolution) {
+  const std::string solution = path("box.radiosity.json").string();
+  const CliRun solved = run({"render", kScenes + "/cornell-box.json", "--renderer", "radiosity",
+                             "-o", path("rad.pfm").string(), "--size", "24x16", "--patch-size",
+                             "300", "--tolerance", "0.05", "--radiosity-save", solution});
+  EXPECT_EQ(solved.exit_code, 0) << solved.err;
+  EXPECT_TRUE(contains(solved.err, "iterations")) << solved.err;
+  EXPECT_TRUE(contains(solved.err, "patches")) << solved.err;
+  EXPECT_TRUE(fs::exists(path("rad.pfm")));
+  ASSERT_TRUE(fs::exists(solution));
+  const CliRun loaded =
+      run({"render", kScenes + "/cornell-box.json", "--renderer", "radiosity", "-o",
+           path("again.png").string(), "--size", "24x16", "--radiosity-load", solution});
+  EXPECT_EQ(loaded.exit_code, 0) << loaded.err;
+  EXPECT_TRUE(contains(loaded.err, "solution")) << loaded.err;
+  EXPECT_TRUE(fs::exists(path("again.png")));
+  // A file that is not a solution: bad input, no image.
+  const CliRun bad =
+      run({"render", kScenes + "/cornell-box.json", "--renderer", "radiosity", "-o",
+           path("bad.png").string(), "--radiosity-load", kScenes + "/cornell-box.json"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.err, "format")) << bad.err;
+  EXPECT_FALSE(fs::exists(path("bad.png")));
+}
+
+TEST_F(CliSceneTest, UnknownRenderersAndShadingsAreRejected) {
   const CliRun bogus = run({"render", kScenes + "/spheres.json", "--renderer", "magic"});
   EXPECT_EQ(bogus.exit_code, 2);
   const CliRun shading = run({"render", kScenes + "/spheres.json", "--shading", "toon"});
