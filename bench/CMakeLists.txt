@@ -28,3 +28,11 @@ if(TARGET raytrace_bench)
     message(STATUS "raytrace_bench: Embree not found (scripts/install-deps.sh bench); Candela only")
   endif()
 endif()
+# radiosity_bench: the radiosity solver on the Cornell box, hemicube and
+# ray-cast form factors side by side; the scene through the command line's
+# scene conversion.
+if(TARGET radiosity_bench)
+  target_link_libraries(radiosity_bench PRIVATE candela-radiosity candela_app)
+  target_compile_definitions(radiosity_bench PRIVATE
+    CANDELA_EXAMPLE_SCENES="${PROJECT_SOURCE_DIR}/examples/scenes")
+endif()

@@ -197,7 +197,9 @@ void run_progressive(RadiosityMesh& mesh, FormFactors& factors, const SolverOpti
                         : static_cast<int>(std::min<size_t>(mesh.patches.size() * 20, 1 << 30));
   std::vector<float> receive;
   stats.unshot_fraction = unshot_fraction(mesh);
+  const auto start = Clock::now();
   while (stats.unshot_fraction > options.tolerance && stats.iterations < limit) {
+    if (options.max_seconds > 0.0 && seconds_since(start) > options.max_seconds) break;
     shoot_once(mesh, factors, receive, stats);
     ++stats.iterations;
     stats.unshot_fraction = unshot_fraction(mesh);
@@ -233,7 +235,9 @@ void run_gauss_seidel(RadiosityMesh& mesh, FormFactors& factors, const SolverOpt
   stats.gauss_seidel_matrix_bytes = f.size() * sizeof(float);
   const int limit = options.max_iterations > 0 ? options.max_iterations : 200;
   float change = 1.0f;
+  const auto sweeps_start = Clock::now();
   while (stats.iterations < limit && change > options.tolerance) {
+    if (options.max_seconds > 0.0 && seconds_since(sweeps_start) > options.max_seconds) break;
     float largest = 1e-30f, biggest_change = 0.0f;
     for (size_t i = 0; i < n; ++i) {
       Vec3 gathered{};

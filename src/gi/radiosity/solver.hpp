@@ -52,7 +52,8 @@ struct SolverOptions {
   int max_iterations = 0;   // 0: 20 shots per patch (progressive) or 200 sweeps
   int refine_levels = 0;    // adaptive subdivision passes (0: none)
   float refine_threshold = 0.25f;
-  int thread_count = 0;  // ray-cast form factors (0: CANDELA_THREADS or all cores)
+  int thread_count = 0;      // ray-cast form factors (0: CANDELA_THREADS or all cores)
+  double max_seconds = 0.0;  // > 0: stop shooting or sweeping after this long (benchmarks)
   std::function<void(const SolveProgress&)> progress;  // after each shot or sweep
 };
 
