@@ -1,6 +1,7 @@
 #include "gi/radiosity/hemicube.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/transform.hpp"
@@ -29,6 +30,7 @@ void add_item_triangle(ItemTriangles& items, Vec3 a, Vec3 b, Vec3 c, uint32_t id
   for (const Vec3& p : {a, b, c}) {
     v.position = {p, 1.0f};
     items.vertices.push_back(v);
+    items.positions.push_back(p);
   }
   items.item_count = std::max(items.item_count, code);
 }
@@ -66,6 +68,26 @@ void Hemicube::render_face(const ItemTriangles& items, Vec3 centre, Vec3 directi
   framebuffer.depth.width = n, framebuffer.depth.height = height, framebuffer.depth.bits = 24;
   framebuffer.depth.values.assign(static_cast<size_t>(n) * height, (1u << 24) - 1u);
   std::fill(pixels_.begin(), pixels_.begin() + static_cast<std::ptrdiff_t>(n) * height, 0u);
+  // The face's frustum planes through the centre, as inward normals: left,
+  // right, top, and bottom (the side faces' bottom is the base plane).
+  const Vec3 right = normalize(cross(direction, up));
+  const std::array<Vec3, 4> planes{direction + right, direction - right, direction - up,
+                                   side ? up : direction + up};
+  face_vertices_.clear();
+  for (size_t t = 0; t + 2 < items.positions.size(); t += 3) {
+    bool outside = false;
+    for (const Vec3& plane : planes) {
+      outside = dot(items.positions[t] - centre, plane) < 0.0f &&
+                dot(items.positions[t + 1] - centre, plane) < 0.0f &&
+                dot(items.positions[t + 2] - centre, plane) < 0.0f;
+      if (outside) break;
+    }
+    if (!outside)
+      face_vertices_.insert(face_vertices_.end(),
+                            items.vertices.begin() + static_cast<std::ptrdiff_t>(t),
+                            items.vertices.begin() + static_cast<std::ptrdiff_t>(t + 3));
+  }
+  if (face_vertices_.empty()) return;
   pipeline::DrawState state;
   state.modelview = look_at(centre, centre + direction, up);
   // The side faces keep the upper half of the view: y from 0 to 1 at z = −1.
@@ -73,7 +95,7 @@ void Hemicube::render_face(const ItemTriangles& items, Vec3 centre, Vec3 directi
   state.viewport = {0, 0, n, height, 0.0, 1.0};
   state.shade_model = pipeline::ShadeModel::kFlat;
   state.depth_test_enabled = true;
-  pipeline_.draw(state, pipeline::Primitive::kTriangles, items.vertices, framebuffer);
+  pipeline_.draw(state, pipeline::Primitive::kTriangles, face_vertices_, framebuffer);
   pipeline_.finish();
 }
 

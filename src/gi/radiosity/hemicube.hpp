@@ -14,6 +14,10 @@
 //   item it belongs to), a point with its unit normal, clip distances.
 // Produces: per item id, F(dA → item) added into a caller's array.
 //
+// Each face draws only the triangles not wholly outside one of its frustum's
+// side planes (culled on the CPU: most of a scene lies behind or beside a
+// face, and the pipeline would transform it all five times otherwise).
+//
 // Pipeline state: lighting off, flat shading, no culling (back faces still
 // occlude), depth test GL_LESS on a 24-bit buffer, RGBA8 target; the item id
 // + 1 is the colour (R = bits 0-7, G = 8-15, B = 16-23), 0 = nothing seen.
@@ -33,6 +37,7 @@ inline constexpr uint32_t kMaxItems = (1u << 24) - 1u;
 
 struct ItemTriangles {
   std::vector<pipeline::VertexInput> vertices;  // three per triangle, the id in the colour
+  std::vector<Vec3> positions;                  // the same, for culling against the faces
   uint32_t item_count = 0;                      // ids are < item_count
 };
 
@@ -64,6 +69,7 @@ class Hemicube {
   int resolution_;
   std::vector<float> top_deltas_, side_deltas_;
   std::vector<uint32_t> pixels_;
+  std::vector<pipeline::VertexInput> face_vertices_;
   pipeline::Pipeline pipeline_;
 };
 
