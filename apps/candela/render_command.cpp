@@ -333,7 +333,7 @@ RunCommand add_render_command(CLI::App& app) {
   render
       ->add_option("--tolerance", options->tolerance,
                    "radiosity: stop when unshot power / emitted power (progressive) or the "
-                   "largest change (gauss-seidel) is below this")
+                   "change of a sweep (gauss-seidel) is below this")
       ->check(CLI::Range(1e-7f, 1.0f))
       ->capture_default_str();
   render

@@ -236,22 +236,25 @@ void run_gauss_seidel(RadiosityMesh& mesh, FormFactors& factors, const SolverOpt
   const int limit = options.max_iterations > 0 ? options.max_iterations : 200;
   float change = 1.0f;
   const auto sweeps_start = Clock::now();
+  double emitted = 0.0;
+  for (const Patch& p : mesh.patches) emitted += static_cast<double>(sum_of(p.emission) * p.area);
   while (stats.iterations < limit && change > options.tolerance) {
     if (options.max_seconds > 0.0 && seconds_since(sweeps_start) > options.max_seconds) break;
-    float largest = 1e-30f, biggest_change = 0.0f;
+    // The sweep's change in power over the emitted power: the same measure
+    // as progressive refinement's unshot energy.
+    double changed_power = 0.0;
     for (size_t i = 0; i < n; ++i) {
       Vec3 gathered{};
       const float* row = f.data() + i * n;
       for (size_t j = 0; j < n; ++j) gathered += mesh.patches[j].radiosity * row[j];
       Patch& p = mesh.patches[i];
       const Vec3 updated = p.emission + p.reflectivity * gathered;
-      biggest_change =
-          std::max(biggest_change, sum_of(max(updated - p.radiosity, p.radiosity - updated)));
-      largest = std::max(largest, sum_of(updated));
+      changed_power +=
+          static_cast<double>(sum_of(max(updated - p.radiosity, p.radiosity - updated)) * p.area);
       p.radiosity = updated;
       p.unshot = {};
     }
-    change = biggest_change / largest;
+    change = emitted > 0.0 ? static_cast<float>(changed_power / emitted) : 0.0f;
     ++stats.iterations;
     if (options.progress) options.progress({stats.iterations, limit, change});
   }

@@ -12,8 +12,9 @@
 //   images show the light not yet shot.
 // - Gauss–Seidel gathering (Cohen & Greenberg 1985): the full patch-to-patch
 //   form-factor matrix, one hemicube (or ray-cast row) per patch, then
-//   sweeps B_i = E_i + ρ_i Σ_j F_ij B_j in place until no patch changes by
-//   more than `tolerance` of the largest radiance; then every element
+//   sweeps B_i = E_i + ρ_i Σ_j F_ij B_j in place until a sweep changes the
+//   power Σ |ΔB_i| A_i by less than `tolerance` × the emitted power (the
+//   measure progressive refinement stops on); then every element
 //   gathers from the patches.
 // - Adaptive subdivision (Cohen et al. 1986): elements whose vertex
 //   radiosities differ from their own by more than `refine_threshold`
