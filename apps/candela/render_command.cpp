@@ -3,7 +3,7 @@
 // [--tonemap clip|reinhard|aces] [--exposure EV] [radiosity: --patch-size S
 // --element-size S --tolerance T --form-factors hemicube|raycast --solver
 // progressive|gauss-seidel --hemicube-resolution N --ray-samples N --refine N
-// --refine-threshold T --radiosity-save FILE --radiosity-load FILE]
+// --refine-threshold T --final-gather N --radiosity-save FILE --radiosity-load FILE]
 // [--strict]`: a scene file through the raster
 // renderer (render/raster_renderer.hpp), the ray tracers or the radiosity
 // renderer (render/radiosity_renderer.hpp); with no scene, the built-in
@@ -59,6 +59,7 @@ struct RenderOptions {
   float refine_threshold = 0.25f;
   std::string radiosity_save;
   std::string radiosity_load;
+  int final_gather = 0;
 };
 
 // --gamma, --display and --dither as the display stage's options
@@ -171,6 +172,7 @@ int run_radiosity(const RenderOptions& options, const scene::Scene& scene, Vec2i
   radiosity.solver.refine_threshold = options.refine_threshold;
   radiosity.save_path = options.radiosity_save;
   radiosity.load_path = options.radiosity_load;
+  radiosity.final_gather_samples = options.final_gather;
   radiosity.progress = true;
   Result<render::RadiosityResult> result = render::render_radiosity(scene, radiosity);
   if (!result) {
@@ -179,20 +181,7 @@ int run_radiosity(const RenderOptions& options, const scene::Scene& scene, Vec2i
   }
   for (const std::string& warning : result->warnings)
     std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());
-  char what[384];
-  if (result->loaded) {
-    std::snprintf(what, sizeof what, "radiosity, solution %s, %zu triangles",
-                  options.radiosity_load.c_str(), result->display_triangles);
-  } else {
-    const gi::radiosity::SolveStats& stats = result->stats;
-    std::snprintf(what, sizeof what,
-                  "radiosity %s %s, %zu patches, %zu elements (%d refined), %d iterations, "
-                  "%.2f %% unshot, form factors %.1f ms, solve %.1f ms",
-                  options.solver.c_str(), options.form_factors.c_str(), result->patches,
-                  result->elements, stats.elements_refined, stats.iterations,
-                  static_cast<double>(stats.unshot_fraction) * 100.0,
-                  stats.form_factor_seconds * 1e3, stats.solve_seconds * 1e3);
-  }
+  const std::string what = render::radiosity_summary(radiosity, result.value());
   return write_and_summarize(options.output, result->image, path_tracing_display(options, display),
                              what, started);
 }
@@ -346,21 +335,28 @@ RunCommand add_render_command(CLI::App& app) {
                    "radiosity: progressive (shooting) or gauss-seidel (gathering)")
       ->check(CLI::IsMember({"progressive", "gauss-seidel"}))
       ->capture_default_str();
-  render
-      ->add_option("--hemicube-resolution", options->hemicube_resolution,
-                   "radiosity: pixels along the hemicube's top face")
-      ->check(CLI::Range(4, 2048))
-      ->capture_default_str();
-  render
-      ->add_option("--ray-samples", options->ray_samples,
-                   "radiosity raycast: visibility rays per source patch")
-      ->check(CLI::Range(1, 4096))
-      ->capture_default_str();
-  render
-      ->add_option("--refine", options->refine,
-                   "radiosity: adaptive subdivision passes where the solution is steep")
-      ->check(CLI::Range(0, 8))
-      ->capture_default_str();
+  // The radiosity renderer's integer options, one table.
+  struct IntegerOption {
+    const char* name;
+    int RenderOptions::*member;
+    int low, high;
+    const char* help;
+  };
+  static constexpr IntegerOption kRadiosityIntegers[] = {
+      {"--hemicube-resolution", &RenderOptions::hemicube_resolution, 4, 2048,
+       "radiosity: pixels along the hemicube's top face"},
+      {"--ray-samples", &RenderOptions::ray_samples, 1, 4096,
+       "radiosity raycast: visibility rays per source patch"},
+      {"--refine", &RenderOptions::refine, 0, 8,
+       "radiosity: adaptive subdivision passes where the solution is steep"},
+      {"--final-gather", &RenderOptions::final_gather, 0, 4096,
+       "radiosity: per pixel, gather the solution with N rays instead of showing the Gouraud "
+       "mesh (0: off)"},
+  };
+  for (const IntegerOption& option : kRadiosityIntegers)
+    render->add_option(option.name, (*options).*option.member, option.help)
+        ->check(CLI::Range(option.low, option.high))
+        ->capture_default_str();
   render
       ->add_option("--refine-threshold", options->refine_threshold,
                    "radiosity: relative difference between an element and its vertices that "

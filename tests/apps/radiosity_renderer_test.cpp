@@ -145,3 +145,38 @@ TEST(RadiosityRenderer, TheImageIsTheDisplayMeshFromTheCamera) {
 
 }  // namespace
 }  // namespace candela::render
+
+namespace candela::render {
+namespace {
+
+TEST(RadiosityRenderer, FinalGatherAgreesWithTheDisplayedSolutionOnAverage) {
+  Result<scene::LoadedScene> loaded =
+      scene::read_scene_file(std::string(CANDELA_EXAMPLE_SCENES) + "/cornell-box.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error();
+  RadiosityOptions options;
+  options.mesh.patch_size = 200.0f;
+  options.solver.tolerance = 0.02f;
+  RadiosityResult result;
+  Result<gi::radiosity::DisplayMesh> mesh = solve_radiosity(loaded->scene, options, result);
+  ASSERT_TRUE(mesh.ok()) << mesh.error();
+  const ImageRgbaF shown = display_radiosity(mesh.value(), loaded->scene, {24, 24}, 1);
+  const ImageRgbaF gathered = final_gather(mesh.value(), loaded->scene, {24, 24}, 16, 1);
+  // The walls only (the light's pixels are its emission in both).
+  double shown_sum = 0.0, gathered_sum = 0.0;
+  for (size_t i = 0; i < shown.size(); ++i) {
+    ASSERT_TRUE(std::isfinite(gathered.data()[i].x));
+    if (shown.data()[i].x > 2.0f) continue;
+    shown_sum += luminance(shown.data()[i].xyz());
+    gathered_sum += luminance(gathered.data()[i].xyz());
+  }
+  EXPECT_GT(shown_sum, 0.0);
+  EXPECT_NEAR(gathered_sum / shown_sum, 1.0, 0.1);
+  // A loaded solution has no materials: the final gather falls back to the display.
+  gi::radiosity::DisplayMesh bare = mesh.value();
+  bare.triangle_emission.clear();
+  bare.triangle_reflectivity.clear();
+  EXPECT_EQ(final_gather(bare, loaded->scene, {24, 24}, 16, 1), shown);
+}
+
+}  // namespace
+}  // namespace candela::render

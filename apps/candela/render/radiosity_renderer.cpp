@@ -6,9 +6,13 @@
 #include <cstdio>
 
 #include "core/progress.hpp"
+#include "core/thread_pool.hpp"
 #include "core/transform.hpp"
+#include "gi/radiosity/form_factor.hpp"
 #include "gi/radiosity/hemicube.hpp"
 #include "gi/radiosity/solution_io.hpp"
+#include "gi/raytrace/camera.hpp"
+#include "gi/raytrace/random.hpp"
 #include "pipeline/pipeline.hpp"
 #include "render/raster_renderer.hpp"
 #include "scene/tessellate.hpp"
@@ -71,7 +75,123 @@ std::string info_json(const RadiosityOptions& options, const RadiosityResult& re
   return text;
 }
 
+// The displayed (Gouraud) radiance at a hit of the display mesh's BVH.
+Vec3 radiance_at(const rad::DisplayMesh& mesh, const gi::Hit& hit) {
+  const geom::Triangle& t = mesh.triangles[hit.primitive];
+  return mesh.radiance[t[0]] * (1.0f - hit.b1 - hit.b2) + mesh.radiance[t[1]] * hit.b1 +
+         mesh.radiance[t[2]] * hit.b2;
+}
+
+Vec3 triangle_normal(const rad::DisplayMesh& mesh, uint32_t triangle) {
+  const geom::Triangle& t = mesh.triangles[triangle];
+  return normalize(cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                         mesh.positions[t[2]] - mesh.positions[t[0]]));
+}
+
+// One pixel's final gather: E + ρ × the mean displayed radiance seen by
+// `grid`² stratified cosine-distributed rays from the visible point.
+Vec3 gather_pixel(const rad::DisplayMesh& mesh, const gi::Accel& accel, const gi::Ray& ray,
+                  const std::vector<uint32_t>& emitters, int grid, float offset, gi::Random& random,
+                  Vec3 background) {
+  gi::Hit hit;
+  if (!accel.intersect(ray, hit)) return background;
+  const Vec3 n = triangle_normal(mesh, hit.primitive);
+  if (dot(n, ray.direction) >= 0.0f) return radiance_at(mesh, hit);  // a back face, as displayed
+  const Vec3 point = ray.origin + ray.direction * hit.t + n * offset;
+  const Vec3 u =
+      normalize(std::abs(n.x) < 0.6f ? cross(n, Vec3{1, 0, 0}) : cross(n, Vec3{0, 1, 0}));
+  const Vec3 v = cross(n, u);
+  Vec3 sum{};
+  for (int j = 0; j < grid; ++j)
+    for (int i = 0; i < grid; ++i) {
+      // Malley's method: uniform on the disk, projected up to the hemisphere.
+      const float u1 = (static_cast<float>(i) + random.uniform()) / static_cast<float>(grid);
+      const float u2 = (static_cast<float>(j) + random.uniform()) / static_cast<float>(grid);
+      const float r = std::sqrt(u1), phi = 2.0f * 3.14159265f * u2;
+      const Vec3 direction = u * (r * std::cos(phi)) + v * (r * std::sin(phi)) +
+                             n * std::sqrt(std::max(0.0f, 1.0f - u1));
+      gi::Hit seen;
+      if (!accel.intersect({point, direction, 0.0f, gi::kInfinity}, seen)) continue;
+      // Emitters are gathered exactly below, not by chance hits.
+      if (dot(triangle_normal(mesh, seen.primitive), direction) < 0.0f &&
+          mesh.triangle_emission[seen.primitive] == Vec3{})
+        sum += radiance_at(mesh, seen);
+    }
+  Vec3 direct{};
+  for (uint32_t e : emitters) {
+    const geom::Triangle& t = mesh.triangles[e];
+    direct += mesh.triangle_emission[e] *
+              rad::ray_cast_form_factor(
+                  &accel, point, n,
+                  {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]}, 4, offset);
+  }
+  return mesh.triangle_emission[hit.primitive] +
+         mesh.triangle_reflectivity[hit.primitive] *
+             (direct + sum / static_cast<float>(grid * grid));
+}
+
 }  // namespace
+
+ImageRgbaF final_gather(const rad::DisplayMesh& mesh, const scene::Scene& scene, Vec2i size,
+                        int samples, int thread_count) {
+  ImageRgbaF image(size.x, size.y, Vec4{scene.background, 1.0f});
+  if (mesh.triangle_emission.size() != mesh.triangles.size() || mesh.triangles.empty())
+    return display_radiosity(mesh, scene, size, thread_count);
+  gi::AccelInput input;
+  input.meshes.push_back({mesh.positions, mesh.triangles});
+  input.instances.push_back({});
+  const gi::Accel accel(input);
+  const gi::Aabb bounds = accel.bounds();
+  const float offset = length(bounds.max - bounds.min) * 1e-5f;
+  gi::WorldCamera camera;
+  camera.orthographic = scene.camera.projection == scene::Projection::kOrthographic;
+  camera.fov_y = scene.camera.fov_y;
+  camera.left = scene.camera.left, camera.right = scene.camera.right;
+  camera.bottom = scene.camera.bottom, camera.top = scene.camera.top;
+  camera.size = size;
+  const Mat4 eye_to_world = inverse(view_matrix(scene.camera));
+  const int grid = std::max(1, static_cast<int>(std::ceil(std::sqrt(std::max(samples, 1)))));
+  std::vector<uint32_t> emitters;
+  for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
+    if (mesh.triangle_emission[t] != Vec3{}) emitters.push_back(t);
+  ThreadPool pool(thread_count > 0 ? thread_count : default_thread_count());
+  pool.parallel_for(size.y, [&](int64_t row) {
+    const int y = size.y - 1 - static_cast<int>(row);  // window row; image row 0 is the top
+    for (int x = 0; x < size.x; ++x) {
+      gi::Random random(
+          static_cast<uint64_t>(row) * static_cast<uint64_t>(size.x) + static_cast<uint64_t>(x), 7);
+      const gi::Ray eye =
+          gi::primary_ray(camera, {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
+      const gi::Ray world{transform_point(eye_to_world, eye.origin).xyz(),
+                          transform_vector(eye_to_world, eye.direction), 0.0f, gi::kInfinity};
+      image.at(x, static_cast<int>(row)) = {
+          gather_pixel(mesh, accel, world, emitters, grid, offset, random, scene.background), 1.0f};
+    }
+  });
+  return image;
+}
+
+std::string radiosity_summary(const RadiosityOptions& options, const RadiosityResult& result) {
+  char what[512];
+  if (result.loaded) {
+    std::snprintf(what, sizeof what, "radiosity, solution %s, %zu triangles, display %.1f ms",
+                  options.load_path.c_str(), result.display_triangles,
+                  result.display_seconds * 1e3);
+    return what;
+  }
+  const rad::SolveStats& stats = result.stats;
+  std::snprintf(
+      what, sizeof what,
+      "radiosity %s %s, %zu patches, %zu elements (%d refined), %d iterations, "
+      "%.2f %% unshot, form factors %.1f ms, solve %.1f ms, display %.1f ms%s",
+      options.solver.solver == rad::SolverMethod::kGaussSeidel ? "gauss-seidel" : "progressive",
+      options.solver.form_factors == rad::FormFactorMethod::kRayCast ? "raycast" : "hemicube",
+      result.patches, result.elements, stats.elements_refined, stats.iterations,
+      static_cast<double>(stats.unshot_fraction) * 100.0, stats.form_factor_seconds * 1e3,
+      stats.solve_seconds * 1e3, result.display_seconds * 1e3,
+      options.final_gather_samples > 0 ? " (final gather)" : "");
+  return what;
+}
 
 void radiosity_input(const scene::Scene& scene, std::vector<rad::InputTriangle>& triangles,
                      std::vector<rad::SurfaceMaterial>& materials) {
@@ -202,7 +322,13 @@ Result<RadiosityResult> render_radiosity(const scene::Scene& scene,
   result.display_triangles = mesh->triangles.size();
   const auto started = Clock::now();
   const Vec2i size = options.size.x > 0 ? options.size : scene.camera.size;
-  result.image = display_radiosity(mesh.value(), scene, size, options.thread_count);
+  if (options.final_gather_samples > 0 && mesh->triangle_emission.size() != mesh->triangles.size())
+    result.warnings.push_back(
+        "a loaded solution has no materials: --final-gather needs a solve; shown without it");
+  result.image = options.final_gather_samples > 0
+                     ? final_gather(mesh.value(), scene, size, options.final_gather_samples,
+                                    options.thread_count)
+                     : display_radiosity(mesh.value(), scene, size, options.thread_count);
   result.display_seconds = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
 }

@@ -35,6 +35,9 @@ struct RadiosityOptions {
   std::string save_path;  // non-empty: write the solution there
   std::string load_path;  // non-empty: display this solution instead of solving
   bool progress = false;  // a bar on stderr (terminal only, after a second)
+  // > 0: a final gather per pixel with this many rays (a square grid)
+  // instead of showing the Gouraud-interpolated mesh.
+  int final_gather_samples = 0;
 };
 
 struct RadiosityResult {
@@ -60,6 +63,20 @@ Result<RadiosityResult> render_radiosity(const scene::Scene& scene,
 Result<gi::radiosity::DisplayMesh> solve_radiosity(const scene::Scene& scene,
                                                    const RadiosityOptions& options,
                                                    RadiosityResult& result);
+
+// The summary line's description of a render ("radiosity progressive
+// hemicube, 674 patches, …").
+std::string radiosity_summary(const RadiosityOptions& options, const RadiosityResult& result);
+
+// The final gather (Cohen & Wallace 1993, §9.2 "the final gather"): per
+// pixel, the surface the camera ray meets lit by `samples` stratified
+// cosine-distributed rays that look up the display mesh's (Gouraud)
+// radiance where they land — E + ρ × their mean. Smooths the mesh's
+// interpolation artefacts at the price of noise; needs the per-triangle
+// materials a solve fills (a loaded solution has none: then the plain
+// display). Misses see nothing (radiosity has no environment).
+ImageRgbaF final_gather(const gi::radiosity::DisplayMesh& mesh, const scene::Scene& scene,
+                        Vec2i size, int samples, int thread_count);
 
 // The display mesh drawn from the scene's camera at `size`.
 ImageRgbaF display_radiosity(const gi::radiosity::DisplayMesh& mesh, const scene::Scene& scene,

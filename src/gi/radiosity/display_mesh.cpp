@@ -131,15 +131,18 @@ DisplayMesh build_display_mesh(const RadiosityMesh& mesh, Vec3 ambient) {
     if (boundary.size() == 3) {
       display.triangles.push_back(
           {output_vertex(boundary[0]), output_vertex(boundary[1]), output_vertex(boundary[2])});
-      continue;
+    } else {
+      // A fan from the centre, which shows the element's own radiance.
+      const auto centre = static_cast<uint32_t>(display.positions.size());
+      display.positions.push_back(element.centre);
+      display.radiance.push_back(displayed(mesh, element, ambient));
+      for (size_t k = 0; k < boundary.size(); ++k)
+        display.triangles.push_back({centre, output_vertex(boundary[k]),
+                                     output_vertex(boundary[(k + 1) % boundary.size()])});
     }
-    // A fan from the centre, which shows the element's own radiance.
-    const auto centre = static_cast<uint32_t>(display.positions.size());
-    display.positions.push_back(element.centre);
-    display.radiance.push_back(displayed(mesh, element, ambient));
-    for (size_t k = 0; k < boundary.size(); ++k)
-      display.triangles.push_back(
-          {centre, output_vertex(boundary[k]), output_vertex(boundary[(k + 1) % boundary.size()])});
+    const Patch& patch = mesh.patches[element.patch];
+    display.triangle_emission.resize(display.triangles.size(), patch.emission);
+    display.triangle_reflectivity.resize(display.triangles.size(), patch.reflectivity);
   }
   return display;
 }

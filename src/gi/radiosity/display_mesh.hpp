@@ -26,6 +26,10 @@ struct DisplayMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> radiance;  // per vertex, linear (HDR)
   std::vector<geom::Triangle> triangles;
+  // Per triangle, its patch's emission and ρ: what a final gather needs
+  // (render/radiosity_renderer.hpp). Not in the solution file: empty after
+  // loading one.
+  std::vector<Vec3> triangle_emission, triangle_reflectivity;
 };
 
 // Per mesh vertex: the area-weighted mean of the leaf elements using it as a
