@@ -156,6 +156,8 @@ TEST(RadiosityRenderer, FinalGatherAgreesWithTheDisplayedSolutionOnAverage) {
   RadiosityOptions options;
   options.mesh.patch_size = 200.0f;
   options.solver.tolerance = 0.02f;
+  options.solver.form_factors = gi::radiosity::FormFactorMethod::kRayCast;
+  options.solver.ray_samples = 4;
   RadiosityResult result;
   Result<gi::radiosity::DisplayMesh> mesh = solve_radiosity(loaded->scene, options, result);
   ASSERT_TRUE(mesh.ok()) << mesh.error();
