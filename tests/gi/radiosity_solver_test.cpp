@@ -39,10 +39,9 @@ TEST(RadiosityMesh, PatchesFollowThePatchSize) {
   }
   EXPECT_NEAR(area, 6.0f, 1e-4f);
   EXPECT_EQ(leaf_elements(mesh).size(), mesh.patches.size() * 4);
-  // Every wall's grid is welded; the walls' vertices are not welded across
-  // creases (their normals differ): 6 walls × (2 · 3 + 1)² ... per wall the
-  // grid of two triangles of side 3 shares its diagonal: 16 + 9 corners of
-  // the midpoints: 7 × 7 = 49 vertices per wall.
+  // Welded within a wall, not across creases (the normals differ): the two
+  // triangles of a wall make a 3 × 3 grid of patch squares sharing the
+  // diagonal, the elements' midpoints refine it to 7 × 7 vertices.
   EXPECT_EQ(mesh.vertices.size(), 6u * 49u);
 }
 
