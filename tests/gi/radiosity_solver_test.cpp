@@ -45,6 +45,19 @@ TEST(RadiosityMesh, PatchesFollowThePatchSize) {
   EXPECT_EQ(mesh.vertices.size(), 6u * 49u);
 }
 
+TEST(RadiosityMesh, TinySizesAreCoarsenedToTheElementBudget) {
+  const std::vector<InputTriangle> room = testing::closed_box(1.0f, 0, 1);
+  MeshOptions options;
+  options.patch_size = 1e-6f;
+  options.element_size = 1e-7f;
+  options.max_elements = 20000;
+  const RadiosityMesh mesh = build_mesh(room, kRoomMaterials, options);
+  const size_t leaves = leaf_elements(mesh).size();
+  EXPECT_LE(leaves, options.max_elements);
+  EXPECT_GT(leaves, options.max_elements / 20);  // coarsened by steps of 1.5, not to nothing
+  EXPECT_GT(mesh.patch_size, options.patch_size);
+}
+
 TEST(RadiosityMesh, BadInputIsSkipped) {
   const float nan = std::nanf("");
   std::vector<InputTriangle> triangles{
@@ -84,7 +97,7 @@ TEST(RadiositySolver, ClosedSphereConvergesToEOverOneMinusRho) {
   const std::vector<InputTriangle> sphere = testing::inside_of_sphere(1, 0);
   const SurfaceMaterial material{{0.5f, 1.0f, 2.0f}, {0.5f, 0.25f, 0.6f}};
   for (const FormFactorMethod method : {FormFactorMethod::kHemicube, FormFactorMethod::kRayCast}) {
-    RadiosityMesh mesh = build_mesh(sphere, {&material, 1}, {10.0f, 10.0f, 64});
+    RadiosityMesh mesh = build_mesh(sphere, {&material, 1}, {10.0f, 10.0f, 64, 4000000});
     SolverOptions options;
     options.form_factors = method;
     options.hemicube_resolution = 64;
@@ -216,7 +229,7 @@ TEST(RadiositySolver, AdaptiveSubdivisionRefinesTheShadowAndLeavesNoCracks) {
 
 TEST(RadiositySolver, AmbientTermIsZeroWhenConvergedAndPositiveBefore) {
   const std::vector<InputTriangle> room = testing::closed_box(1.0f, 0, 1);
-  RadiosityMesh mesh = build_mesh(room, kRoomMaterials, {0.5f, 0.5f, 64});
+  RadiosityMesh mesh = build_mesh(room, kRoomMaterials, {0.5f, 0.5f, 64, 4000000});
   const Vec3 before = ambient_radiance(mesh);
   EXPECT_GT(before.x, 0.0f);
   SolverOptions options;

@@ -225,6 +225,11 @@ Result<rad::DisplayMesh> solve_radiosity(const scene::Scene& scene, const Radios
                               " point, spot or directional lights have no area: radiosity "
                               "lights with emissive surfaces (area lights) only");
   rad::RadiosityMesh mesh = rad::build_mesh(triangles, materials, options.mesh);
+  if (options.mesh.patch_size > 0.0f && mesh.patch_size > options.mesh.patch_size * 1.001f)
+    result.warnings.push_back("patch and element sizes raised to " +
+                              std::to_string(mesh.patch_size) + " and " +
+                              std::to_string(mesh.element_size) + " to stay within " +
+                              std::to_string(options.mesh.max_elements) + " elements");
   if (mesh.elements.size() > rad::kMaxItems)
     return Error{"the mesh has " + std::to_string(mesh.elements.size()) +
                  " elements, more than the hemicube's item buffer holds: raise --patch-size"};

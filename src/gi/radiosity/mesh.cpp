@@ -76,16 +76,29 @@ void add_patch(RadiosityMesh& mesh, std::array<uint32_t, 3> vertices, uint32_t m
   mesh.patches[index].elements = std::move(current);
 }
 
+struct Split {
+  int n = 1;       // n × n patches
+  int levels = 0;  // four-way element splits per patch
+};
+
+Split split_of(const InputTriangle& t, float patch_size, float element_size, int max_split) {
+  const float longest = longest_edge(t.positions[0], t.positions[1], t.positions[2]);
+  Split split;
+  const float ratio = longest / patch_size;
+  split.n = ratio < static_cast<float>(max_split)
+                ? std::clamp(static_cast<int>(std::ceil(ratio)), 1, max_split)
+                : max_split;
+  const float patch_edge = longest / static_cast<float>(split.n);
+  while (split.levels < 6 &&
+         patch_edge / static_cast<float>(1 << split.levels) > element_size * 1.001f)
+    ++split.levels;
+  return split;
+}
+
 // Splits one input triangle into n × n patches (barycentric grid).
-void mesh_triangle(RadiosityMesh& mesh, const InputTriangle& t, uint32_t material, float patch_size,
-                   float element_size, int max_split) {
+void mesh_triangle(RadiosityMesh& mesh, const InputTriangle& t, uint32_t material, Split split) {
   const Vec3 a = t.positions[0], b = t.positions[1], c = t.positions[2];
-  const float longest = longest_edge(a, b, c);
-  const int n = std::clamp(static_cast<int>(std::ceil(longest / patch_size)), 1, max_split);
-  const float patch_edge = longest / static_cast<float>(n);
-  int levels = 0;
-  while (levels < 6 && patch_edge / static_cast<float>(1 << levels) > element_size * 1.001f)
-    ++levels;
+  const int n = split.n, levels = split.levels;
   const auto grid = [&](int i, int j) {
     const float u = static_cast<float>(i) / static_cast<float>(n);
     const float v = static_cast<float>(j) / static_cast<float>(n);
@@ -154,18 +167,32 @@ RadiosityMesh build_mesh(std::span<const InputTriangle> triangles,
   if (usable.empty()) return mesh;
   mesh.scene_size = std::max(length(high - low), 1e-6f);
   mesh.welder = VertexWelder(mesh.scene_size * 1e-5f);
-  const float patch_size = options.patch_size > 0.0f && std::isfinite(options.patch_size)
-                               ? options.patch_size
-                               : mesh.scene_size / 8.0f;
-  const float element_size = options.element_size > 0.0f && std::isfinite(options.element_size)
-                                 ? options.element_size
-                                 : patch_size * 0.5f;
+  float patch_size = options.patch_size > 0.0f && std::isfinite(options.patch_size)
+                         ? options.patch_size
+                         : mesh.scene_size / 8.0f;
+  float element_size = options.element_size > 0.0f && std::isfinite(options.element_size)
+                           ? options.element_size
+                           : patch_size * 0.5f;
   const float min_area = mesh.scene_size * mesh.scene_size * 1e-12f;
-  for (const InputTriangle* t : usable) {
-    if (geometry_of(t->positions[0], t->positions[1], t->positions[2]).area <= min_area) continue;
-    const uint32_t material = t->material < mesh.materials.size() ? t->material : 0;
-    mesh_triangle(mesh, *t, material, patch_size, element_size,
-                  std::max(1, options.max_patch_split));
+  std::erase_if(usable, [min_area](const InputTriangle* t) {
+    return geometry_of(t->positions[0], t->positions[1], t->positions[2]).area <= min_area;
+  });
+  // Sizes too small for the element budget grow until the mesh fits.
+  const int max_split = std::max(1, options.max_patch_split);
+  std::vector<Split> splits(usable.size());
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    double total = 0.0;
+    for (size_t i = 0; i < usable.size(); ++i) {
+      splits[i] = split_of(*usable[i], patch_size, element_size, max_split);
+      total += static_cast<double>(splits[i].n) * splits[i].n * std::pow(4.0, splits[i].levels);
+    }
+    if (total <= static_cast<double>(options.max_elements)) break;
+    patch_size *= 1.5f, element_size *= 1.5f;
+  }
+  mesh.patch_size = patch_size, mesh.element_size = element_size;
+  for (size_t i = 0; i < usable.size(); ++i) {
+    const uint32_t material = usable[i]->material < mesh.materials.size() ? usable[i]->material : 0;
+    mesh_triangle(mesh, *usable[i], material, splits[i]);
   }
   return mesh;
 }

@@ -46,6 +46,9 @@ struct MeshOptions {
   float patch_size = 0.0f;    // longest patch edge; 0: the scene's diagonal / 8
   float element_size = 0.0f;  // longest element edge; 0: patch_size / 2
   int max_patch_split = 64;   // at most 64 × 64 patches per input triangle
+  // Sizes that would make more elements grow (× 1.5 at a time) until the
+  // mesh fits (RadiosityMesh::patch_size says what was used).
+  size_t max_elements = 4'000'000;
 };
 
 struct Vertex {
@@ -102,7 +105,8 @@ struct RadiosityMesh {
   std::vector<Element> elements;  // every element, inner quadtree nodes too
   std::vector<SurfaceMaterial> materials;
   VertexWelder welder;
-  float scene_size = 1.0f;  // bounding-box diagonal
+  float scene_size = 1.0f;                       // bounding-box diagonal
+  float patch_size = 0.0f, element_size = 0.0f;  // the sizes used (MeshOptions::max_elements)
 };
 
 // Input triangles with a non-finite vertex or (near) zero area are skipped;
