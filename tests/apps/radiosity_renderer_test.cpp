@@ -52,8 +52,8 @@ TEST(RadiosityRenderer, CornellBoxMatchesThePathTracerOnTheWalls) {
   ASSERT_TRUE(loaded.ok()) << loaded.error();
   const scene::Scene& box = loaded->scene;
   RadiosityOptions options;
-  options.mesh.patch_size = 140.0f;
-  options.mesh.element_size = 70.0f;
+  options.mesh.patch_size = 110.0f;
+  options.mesh.element_size = 110.0f;
   options.solver.tolerance = 0.02f;
   options.solver.form_factors = rad::FormFactorMethod::kRayCast;
   options.solver.ray_samples = 4;
@@ -117,6 +117,10 @@ TEST(RadiosityRenderer, CornellBoxMatchesThePathTracerOnTheWalls) {
                               << luminance(radiosity) << " path traced " << luminance(reference);
   }
   EXPECT_LE(error_sum / static_cast<double>(probes.size()), 0.05);
+  RecordProperty("mean_relative_error",
+                 std::to_string(error_sum / static_cast<double>(probes.size())));
+  RecordProperty("solve_seconds",
+                 std::to_string(result.stats.form_factor_seconds + result.stats.solve_seconds));
 }
 
 TEST(RadiosityRenderer, TheImageIsTheDisplayMeshFromTheCamera) {
