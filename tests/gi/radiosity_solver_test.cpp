@@ -157,7 +157,7 @@ TEST(RadiositySolver, HemicubeAndRayCastSolutionsAgree) {
   RadiosityMesh by_hemicube = build_mesh(room, kRoomMaterials, mesh_options);
   RadiosityMesh by_rays = by_hemicube;
   SolverOptions options;
-  options.hemicube_resolution = 96;
+  options.hemicube_resolution = 64;
   options.tolerance = 2e-2f;
   const SolveStats hemicube_stats = solve(by_hemicube, &accel, options);
   options.form_factors = FormFactorMethod::kRayCast;
