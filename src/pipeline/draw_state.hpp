@@ -248,4 +248,14 @@ struct DrawState {
   bool framebuffer_srgb = false;  // GL_FRAMEBUFFER_SRGB, for sRGB-capable buffers
 };
 
+// §3.9: with separate specular lighting and texturing, the secondary colour
+// is added to the textured colour (the colour sum), so it travels apart
+// from the colour (vertex.hpp kVaryingSecondary).
+inline bool colour_sum_after_texturing(const DrawState& state) {
+  if (!state.lighting.enabled || !state.lighting.prepared.model.separate_specular) return false;
+  for (const TextureUnit& unit : state.textures)
+    if (unit.enabled()) return true;
+  return false;
+}
+
 }  // namespace candela::pipeline

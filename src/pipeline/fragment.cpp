@@ -111,8 +111,11 @@ void process_span_extras(const SetupTriangle& triangle, const SpanExtras& extras
   if (mask == 0) return;
   SpanColors colors;
   shade_span<kSmooth>(triangle, y, x0, count, colors);
-  if (extras.textured && state.texturing)
+  if (extras.textured && state.texturing) {
     texture_span(triangle, *extras.textured, *state.texturing, y, x0, mask, colors);
+    if (state.colour_sum_after_texturing)
+      add_secondary_span(triangle, *extras.textured, y, x0, mask, colors);
+  }
   complete_span(triangle, state, framebuffer, y, x0, count, mask, colors, extras.smooth);
 }
 
@@ -187,6 +190,7 @@ FragmentState make_fragment_state(const DrawState& state, const Framebuffer& fra
   f.blend = state.blend;
   f.logic_op = state.logic_op;
   if (!general) f.texturing = make_fragment_texturing(state.textures);
+  f.colour_sum_after_texturing = f.texturing && colour_sum_after_texturing(state);
   set_multisample_state(state.multisample, framebuffer, f);
   f.srgb = framebuffer.color.srgb && state.framebuffer_srgb;
   f.dither = framebuffer.color.dither && state.dither && !is_float_format(framebuffer.color.format);

@@ -107,6 +107,9 @@ struct FragmentState {
   // draws and draws of antialiased points or lines take the general route,
   // and their triangles that carry extras go through `extras_span`.
   std::shared_ptr<const FragmentTexturing> texturing;
+  // §3.9: the secondary colour is added after texturing (its planes are the
+  // textured triangle's kSecondarySlot).
+  bool colour_sum_after_texturing = false;
   ExtrasSpanFunction extras_span = nullptr;
 };
 

@@ -19,7 +19,8 @@ float clamp_to(float value, float high) {
 // colour varyings are interpolated too.
 template <bool kTrack>
 void light_span(const SetupTriangle& triangle, const PhongTriangle& phong,
-                const PhongLighting& lighting, int y, int x0, uint64_t mask, SpanColors& out) {
+                const PhongLighting& lighting, int y, int x0, uint64_t mask, SpanColors& out,
+                SpanColors* secondary) {
   const float w0 = triangle.inverse_w.at(x0, y), w_dx = triangle.inverse_w.dx;
   constexpr size_t kCount = kTrack ? kPhongVaryingCount : kPhongColor;  // position, normal
   std::array<float, kPhongVaryingCount> start{}, step{};
@@ -37,9 +38,15 @@ void light_span(const SetupTriangle& triangle, const PhongTriangle& phong,
     const float* n = &v[kPhongEyeNormal];
     const float* c = &v[kPhongColor];
     const Vec4 color = kTrack ? Vec4{c[0], c[1], c[2], c[3]} : Vec4{};
+    Vec4 apart{};
     const Vec4 lit = shade_phong_fragment(lighting, phong.back_material, {p[0], p[1], p[2]},
-                                          {n[0], n[1], n[2]}, color);
+                                          {n[0], n[1], n[2]}, color, secondary ? &apart : nullptr);
     const auto k = static_cast<size_t>(i);
+    if (secondary) {
+      secondary->r[k] = apart.x;
+      secondary->g[k] = apart.y;
+      secondary->b[k] = apart.z;
+    }
     out.r[k] = lit.x;
     out.g[k] = lit.y;
     out.b[k] = lit.z;
@@ -48,15 +55,17 @@ void light_span(const SetupTriangle& triangle, const PhongTriangle& phong,
 }
 
 // The lit colours of the fragments in `mask`, with or without colour
-// material tracking.
+// material tracking. `secondary`: the secondary colours go there instead of
+// into `colors` (the colour sum after texturing).
 void phong_colors(const SetupTriangle& triangle, const PhongTriangle& phong,
-                  const PhongLighting& lighting, int y, int x0, uint64_t mask, SpanColors& colors) {
+                  const PhongLighting& lighting, int y, int x0, uint64_t mask, SpanColors& colors,
+                  SpanColors* secondary = nullptr) {
   const ColorMaterial& cm = lighting.color_material;
   const bool track = lighting.color_material_enabled && (phong.back_material ? cm.back : cm.front);
   if (track)
-    light_span<true>(triangle, phong, lighting, y, x0, mask, colors);
+    light_span<true>(triangle, phong, lighting, y, x0, mask, colors, secondary);
   else
-    light_span<false>(triangle, phong, lighting, y, x0, mask, colors);
+    light_span<false>(triangle, phong, lighting, y, x0, mask, colors, secondary);
 }
 
 // process_span (fragment.cpp) with per-fragment lighting in place of the
@@ -84,9 +93,20 @@ void process_phong_span_general(const SetupTriangle& triangle, const PhongTriang
       surviving_fragments<DepthKey::kNoDepthTest>(triangle, state, framebuffer.depth, y, x0, count);
   if (mask == 0) return;
   SpanColors colors{};
-  phong_colors(triangle, phong, lighting, y, x0, mask, colors);
-  if (extras.textured && state.texturing)
-    texture_span(triangle, *extras.textured, *state.texturing, y, x0, mask, colors);
+  const bool textured = extras.textured && state.texturing;
+  // §3.9: with separate specular, the secondary colour waits for texturing.
+  SpanColors secondary{};
+  const bool apart = textured && state.colour_sum_after_texturing;
+  phong_colors(triangle, phong, lighting, y, x0, mask, colors, apart ? &secondary : nullptr);
+  if (textured) texture_span(triangle, *extras.textured, *state.texturing, y, x0, mask, colors);
+  if (apart) {
+    for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
+      const auto k = static_cast<size_t>(std::countr_zero(bits));
+      colors.r[k] = std::min(colors.r[k] + secondary.r[k], 1.0f);
+      colors.g[k] = std::min(colors.g[k] + secondary.g[k], 1.0f);
+      colors.b[k] = std::min(colors.b[k] + secondary.b[k], 1.0f);
+    }
+  }
   complete_span(triangle, state, framebuffer, y, x0, count, mask, colors, extras.smooth);
 }
 
@@ -148,7 +168,7 @@ PhongSpanFunction choose_phong_span(DepthKey key, bool general) {
 }
 
 Vec4 shade_phong_fragment(const PhongLighting& lighting, bool back_material, Vec3 eye_position,
-                          Vec3 eye_normal, Vec4 color) {
+                          Vec3 eye_normal, Vec4 color, Vec4* secondary) {
   const shade::PreparedLighting& prepared = lighting.prepared;
   Vec3 n = eye_normal;
   const float len = length(n);
@@ -159,7 +179,10 @@ Vec4 shade_phong_fragment(const PhongLighting& lighting, bool back_material, Vec
   const bool track = lighting.color_material_enabled && (back_material ? cm.back : cm.front);
   const shade::LitColor lit = shade::evaluate_lighting(
       prepared, track ? with_color_material(cm, base, color) : base, eye_position, n);
-  if (!prepared.model.separate_specular)
+  if (secondary && prepared.model.separate_specular)
+    *secondary = {clamp_to(lit.secondary.x, 1.0f), clamp_to(lit.secondary.y, 1.0f),
+                  clamp_to(lit.secondary.z, 1.0f), 0.0f};
+  if (!prepared.model.separate_specular || secondary)
     return {clamp_to(lit.primary.x, 1.0f), clamp_to(lit.primary.y, 1.0f),
             clamp_to(lit.primary.z, 1.0f), clamp_to(lit.primary.w, 1.0f)};
   // The colour sum of §3.9, as the vertex stage forms it (store_lit).

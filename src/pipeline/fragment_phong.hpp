@@ -75,7 +75,10 @@ PhongSpanFunction choose_phong_span(DepthKey key, bool general);
 
 // The colour one fragment gets, exactly as the span routine computes it from
 // the interpolated (not yet renormalised) varyings: for tests and tracing.
+// `secondary` (separate specular, textured draws): the secondary colour is
+// stored there and left out of the result, for the colour sum after
+// texturing (§3.9).
 Vec4 shade_phong_fragment(const PhongLighting& lighting, bool back_material, Vec3 eye_position,
-                          Vec3 eye_normal, Vec4 color);
+                          Vec3 eye_normal, Vec4 color, Vec4* secondary = nullptr);
 
 }  // namespace candela::pipeline

@@ -1,5 +1,6 @@
 #include "pipeline/fragment_texture.hpp"
 
+#include <algorithm>
 #include <bit>
 
 #include "pipeline/texture_env.hpp"
@@ -34,14 +35,30 @@ float quad_lod(const SetupTriangle& triangle, const std::array<Plane, 4>& planes
 
 }  // namespace
 
-TextureVertex texture_vertex_of(const ClipSpaceVertex& vertex) {
+TextureVertex texture_vertex_of(const ClipSpaceVertex& vertex, bool back) {
   TextureVertex coords;
-  for (size_t unit = 0; unit < coords.size(); ++unit) {
+  for (size_t unit = 0; unit < kMaxTextureUnits; ++unit) {
     const size_t first = static_cast<size_t>(kVaryingTexcoord0) + 4 * unit;
     coords[unit] = {vertex.varyings[first], vertex.varyings[first + 1], vertex.varyings[first + 2],
                     vertex.varyings[first + 3]};
   }
+  const auto secondary = static_cast<size_t>(back ? kVaryingBackSecondary : kVaryingSecondary);
+  coords[kSecondarySlot] = {vertex.varyings[secondary], vertex.varyings[secondary + 1],
+                            vertex.varyings[secondary + 2], 0.0f};
   return coords;
+}
+
+void add_secondary_span(const SetupTriangle& triangle, const TexturedTriangle& textured, int y,
+                        int x0, uint64_t mask, SpanColors& colors) {
+  const std::array<Plane, 4>& planes = textured.over_w[kSecondarySlot];
+  for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
+    const int i = std::countr_zero(bits);
+    const auto p = static_cast<size_t>(i);
+    const float w = 1.0f / triangle.inverse_w.at(x0 + i, y);
+    colors.r[p] = std::clamp(colors.r[p] + planes[0].at(x0 + i, y) * w, 0.0f, 1.0f);
+    colors.g[p] = std::clamp(colors.g[p] + planes[1].at(x0 + i, y) * w, 0.0f, 1.0f);
+    colors.b[p] = std::clamp(colors.b[p] + planes[2].at(x0 + i, y) * w, 0.0f, 1.0f);
+  }
 }
 
 std::shared_ptr<const FragmentTexturing> make_fragment_texturing(

@@ -34,10 +34,17 @@
 
 namespace candela::pipeline {
 
-// A vertex's texture coordinates, unit by unit.
-using TextureVertex = std::array<Vec4, kMaxTextureUnits>;
+// A vertex's texture coordinates, unit by unit, and in slot
+// kSecondarySlot its secondary colour (R, G, B, 0) when the colour sum comes
+// after texturing (draw_state.hpp colour_sum_after_texturing): its planes
+// are set up as a unit's are. Bit kSecondarySlot of a plane mask asks for
+// that slot.
+inline constexpr int kSecondarySlot = kMaxTextureUnits;
+inline constexpr uint32_t kSecondaryPlanes = 1u << kSecondarySlot;
+using TextureVertex = std::array<Vec4, kMaxTextureUnits + 1>;
 
-TextureVertex texture_vertex_of(const ClipSpaceVertex& vertex);
+// `back`: the back secondary colour (two-sided lighting, back faces).
+TextureVertex texture_vertex_of(const ClipSpaceVertex& vertex, bool back = false);
 
 // What a draw's textured fragments share.
 struct FragmentTexturing {
@@ -55,7 +62,8 @@ std::shared_ptr<const FragmentTexturing> make_fragment_texturing(
     const std::array<TextureUnit, kMaxTextureUnits>& units);
 
 struct TexturedTriangle {
-  std::array<std::array<Plane, 4>, kMaxTextureUnits> over_w{};  // (s, t, r, q) / w per unit
+  // (s, t, r, q) / w per unit, then the secondary colour / w.
+  std::array<std::array<Plane, 4>, kMaxTextureUnits + 1> over_w{};
 };
 
 // Planes through the three (unsnapped) window positions; units not in
@@ -68,6 +76,11 @@ TexturedTriangle setup_textured_triangle(const std::array<const WindowVertex*, 3
 // The same for a primitive whose coordinates are constant (a point).
 TexturedTriangle constant_textured_triangle(const TextureVertex& coords, float inverse_w,
                                             uint32_t enabled_units);
+
+// §3.9, the colour sum after texturing: adds the secondary colour planes of
+// `textured` to the fragments of `mask`, clamped to [0, 1].
+void add_secondary_span(const SetupTriangle& triangle, const TexturedTriangle& textured, int y,
+                        int x0, uint64_t mask, SpanColors& colors);
 
 // Replaces the colours of the fragments of `mask` (bit i: pixel x0 + i of
 // row y) by the textured ones.

@@ -76,6 +76,9 @@ struct DrawContext {
   bool outline_in_vertex_order = false;  // GL_POLYGON: see outline_polygon
   bool phong = false;                    // filled polygons are lit per fragment
   uint32_t texture_units = 0;            // bit i: texture unit i is enabled
+  // The textured triangles' plane slots: the units, and kSecondaryPlanes
+  // when the colour sum comes after texturing (fragment_texture.hpp).
+  uint32_t plane_slots = 0;
 };
 
 Vec4 color_of(const ClipSpaceVertex& v, int first = kVaryingColor) {
@@ -140,7 +143,7 @@ TexturedTriangle line_texture_planes(const DrawContext& draw, WindowVertex p, Wi
   LineSetupOptions options = draw.line;
   options.flat = false;
   std::array<SetupTriangle, 2> quad;
-  for (uint32_t bits = draw.texture_units; bits != 0; bits &= bits - 1) {
+  for (uint32_t bits = draw.plane_slots; bits != 0; bits &= bits - 1) {
     const auto unit = static_cast<size_t>(std::countr_zero(bits));
     p.color = a[unit];
     q.color = b[unit];
@@ -295,7 +298,7 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
     std::optional<TexturedTriangle> textured;
     if (textures)
       textured = setup_textured_triangle(corners, {&textures[0], &textures[k], &textures[k + 1]},
-                                         draw.texture_units);
+                                         draw.plane_slots);
     add_with_planes(draw, *setup, lit ? &*lit : nullptr, textured ? &*textured : nullptr,
                     coverage ? &*coverage : nullptr);
   }
@@ -333,7 +336,7 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   p.z += z_offset;
   std::optional<TexturedTriangle> textured;
   if (draw.texture_units != 0)
-    textured = constant_textured_triangle(texture_vertex_of(v), 1.0f, draw.texture_units);
+    textured = constant_textured_triangle(texture_vertex_of(v), 1.0f, draw.plane_slots);
   add_point(draw, p, textured);
 }
 
@@ -410,7 +413,7 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
     from.z += z_offset;
     std::optional<TexturedTriangle> textured;
     if (mode == PolygonMode::kPoint) {
-      if (textures) textured = constant_textured_triangle(textures[i], 1.0f, draw.texture_units);
+      if (textures) textured = constant_textured_triangle(textures[i], 1.0f, draw.plane_slots);
       add_point(draw, from, textured);
     } else {
       WindowVertex to = polygon[(i + 1) % n];
@@ -442,6 +445,9 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   // Texturing: each vertex's texture coordinates (clipping interpolated them).
   const bool textured = draw.texture_units != 0;
   std::array<TextureVertex, ClippedPolygon::kCapacity> textures;
+  // The colour sum after texturing: each vertex's back secondary colour.
+  const bool back_secondary = two_sided && (draw.plane_slots & kSecondaryPlanes) != 0;
+  std::array<Vec4, ClippedPolygon::kCapacity> back_secondaries{};
   size_t count = 0;
   if (triangle_inside(a, b, c, draw.planes)) {
     window[0] = to_window(draw.window, a);
@@ -462,6 +468,11 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       textures[1] = texture_vertex_of(b);
       textures[2] = texture_vertex_of(c);
     }
+    if (back_secondary) {
+      back_secondaries[0] = texture_vertex_of(a, true)[kSecondarySlot];
+      back_secondaries[1] = texture_vertex_of(b, true)[kSecondarySlot];
+      back_secondaries[2] = texture_vertex_of(c, true)[kSecondarySlot];
+    }
     for (size_t i = 0; i < 3; ++i) boundary[i] = (triangle.boundary_edges >> i) & 1u;
     count = 3;
   } else if (draw.outlines) {
@@ -474,6 +485,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       back[count] = color_of(v, kVaryingBackColor);
       if (draw.phong) phong[count] = clipped_phong_vertex(v, triangle);
       if (textured) textures[count] = texture_vertex_of(v);
+      if (back_secondary) back_secondaries[count] = texture_vertex_of(v, true)[kSecondarySlot];
       window[count++] = to_window(draw.window, v);
     }
   } else {
@@ -483,6 +495,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       back[count] = color_of(v, kVaryingBackColor);
       if (draw.phong) phong[count] = clipped_phong_vertex(v, triangle);
       if (textured) textures[count] = texture_vertex_of(v);
+      if (back_secondary) back_secondaries[count] = texture_vertex_of(v, true)[kSecondarySlot];
       window[count++] = to_window(draw.window, v);
     }
   }
@@ -494,10 +507,16 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   const bool use_back = two_sided && !facing.front;
   if (use_back)
     for (size_t i = 0; i < count; ++i) window[i].color = back[i];
+  if (use_back && back_secondary)
+    for (size_t i = 0; i < count; ++i) textures[i][kSecondarySlot] = back_secondaries[i];
   if (draw.state.shade_model == ShadeModel::kFlat) {
-    const Vec4 color =
-        color_of(vertices[triangle.provoking], use_back ? kVaryingBackColor : kVaryingColor);
+    const ClipSpaceVertex& provoking = vertices[triangle.provoking];
+    const Vec4 color = color_of(provoking, use_back ? kVaryingBackColor : kVaryingColor);
     for (size_t i = 0; i < count; ++i) window[i].color = color;
+    if (textured) {
+      const Vec4 secondary = texture_vertex_of(provoking, use_back)[kSecondarySlot];
+      for (size_t i = 0; i < count; ++i) textures[i][kSecondarySlot] = secondary;
+    }
   }
   const PolygonMode mode =
       facing.front ? draw.state.polygon_mode_front : draw.state.polygon_mode_back;
@@ -593,6 +612,8 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
                    primitive == Primitive::kPolygon,
                    transform.phong && triangles,
                    fragment.texturing ? fragment.texturing->enabled_units : 0u};
+  draw.plane_slots =
+      draw.texture_units | (fragment.colour_sum_after_texturing ? kSecondaryPlanes : 0u);
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);

@@ -41,7 +41,13 @@ inline constexpr int kVaryingTexcoord0 = 4;
 inline constexpr int kVaryingBackColor = kVaryingTexcoord0 + 4 * kMaxTextureUnits;
 // The fog coordinate (spec §3.10): |z_eye| or glFogCoord's value.
 inline constexpr int kVaryingFog = kVaryingBackColor + 4;
-inline constexpr int kVaryingCount = kVaryingFog + 1;
+// The secondary colour of separate specular lighting (§2.14.1, c_sec, R G
+// B), front and back, kept apart from the colour in textured draws only,
+// where the colour sum (§3.9) comes after texturing; elsewhere it is added
+// in the vertex stage and these stay zero.
+inline constexpr int kVaryingSecondary = kVaryingFog + 1;
+inline constexpr int kVaryingBackSecondary = kVaryingSecondary + 3;
+inline constexpr int kVaryingCount = kVaryingBackSecondary + 3;
 
 struct ClipSpaceVertex {
   Vec4 position;  // clip coordinates

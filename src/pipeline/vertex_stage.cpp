@@ -26,16 +26,24 @@ Vec3 eye_normal(const VertexTransform& transform, Vec3 normal) {
   return n;
 }
 
-// The lit colour into the colour varyings. With separate specular the
-// secondary colour is added back here (the colour sum of §3.9, exact while
-// no texture environment runs between them) and NOT clamped: Mesa
+// The lit colour into the colour varyings. With separate specular in a
+// textured draw (`secondary_apart`) the secondary colour goes to its own
+// varyings at `secondary_first`, for the colour sum after texturing (§3.9,
+// fragment_texture.hpp add_secondary_span). Untextured, it is added back
+// here (the same sum, no texture function between) and NOT clamped: Mesa
 // interpolates the two colours separately and clamps their sum per
 // fragment, and interpolating the sum of the clamped colours is the same
 // thing; the framebuffer's unorm conversion does the final clamp (a float
 // colour buffer sees sums up to 2 in highlights: see the lighting report).
-void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit,
-               bool separate_specular) {
+void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit, bool separate_specular,
+               bool secondary_apart, int secondary_first) {
   if (!separate_specular) return store_color(out, first, lit.primary);
+  if (secondary_apart) {
+    store_color(out, first, lit.primary);
+    for (int c = 0; c < 3; ++c)
+      out.varyings[static_cast<size_t>(secondary_first + c)] = lit.secondary[c];
+    return;
+  }
   const Vec4 sum{lit.primary.x + lit.secondary.x, lit.primary.y + lit.secondary.y,
                  lit.primary.z + lit.secondary.z, lit.primary.w};
   for (int c = 0; c < 4; ++c) {
@@ -65,12 +73,14 @@ void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit,
   const shade::Material& base_back = own ? l.vertex_materials[input.material].back : p.back;
   const shade::Material front =
       cm.front ? with_color_material(cm, base_front, input.color) : base_front;
-  store_lit(out, kVaryingColor, shade::evaluate_lighting(p, front, position, n), separate);
+  store_lit(out, kVaryingColor, shade::evaluate_lighting(p, front, position, n), separate,
+            transform.secondary_apart, kVaryingSecondary);
   if (!p.model.two_sided) return;
   const shade::Material back =
       cm.back ? with_color_material(cm, base_back, input.color) : base_back;
   store_lit(out, kVaryingBackColor,
-            shade::evaluate_lighting(p, back, position, Vec3{-n.x, -n.y, -n.z}), separate);
+            shade::evaluate_lighting(p, back, position, Vec3{-n.x, -n.y, -n.z}), separate,
+            transform.secondary_apart, kVaryingBackSecondary);
 }
 
 // §2.11.4 and the texture matrices, for the units that need them.
@@ -111,6 +121,7 @@ VertexTransform make_vertex_transform(const DrawState& state, bool phong_fills_o
     t.lighting = &state.lighting;
     t.phong = state.shade_model == ShadeModel::kPhong;
     t.vertex_colors = !(t.phong && phong_fills_only);
+    t.secondary_apart = colour_sum_after_texturing(state);
   }
   return t;
 }

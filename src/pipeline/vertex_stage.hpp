@@ -47,6 +47,9 @@ struct VertexTransform {
   // false skips the per-vertex lighting (a draw of filled polygons only).
   bool phong = false;
   bool vertex_colors = true;
+  // colour_sum_after_texturing: the secondary colour goes to its own
+  // varyings instead of into the colour.
+  bool secondary_apart = false;
   bool fog_from_coord = false;  // the fog varying is glFogCoord's value, not |z_eye|
   // GL_NORMALIZE, GL_RESCALE_NORMAL: they apply to the normals of texture
   // coordinate generation too, with or without lighting.

@@ -322,6 +322,41 @@ TEST(PhongShading, ClippedVerticesGetTheVaryingsClippingInterpolates) {
 
 // Robustness: NaN and huge normals or positions never crash; a zero normal
 // lights with ambient and emission only.
+// §3.9 with a texture: under GL_SEPARATE_SPECULAR_COLOR the texture
+// function takes the primary colour only and the specular (secondary)
+// colour is added after it, per fragment as per vertex. A black texture
+// under MODULATE leaves exactly the highlight; with the single colour
+// model the highlight is modulated away too.
+TEST(PhongShading, TexturedSeparateSpecularAddsTheHighlightAfterTheTexture) {
+  auto black = std::make_shared<TextureImage>();
+  TextureLevel level;
+  level.width = level.height = 1;
+  level.texels = {0xFF000000u};  // R 0, G 0, B 0, A 255
+  black->levels.push_back(level);
+  for (bool separate : {true, false}) {
+    for (ShadeModel shading : {ShadeModel::kPhong, ShadeModel::kSmooth}) {
+      DrawState state = phong_state();
+      state.shade_model = shading;
+      shade::LightingParameters lighting = scene_lighting();
+      lighting.model.separate_specular = separate;
+      lighting.front.shininess = 1.0f;  // a broad highlight: the vertices have it too
+      state.lighting.prepared = shade::prepare_lighting(lighting);
+      state.textures[0].image = black;
+      state.textures[0].env_mode = TextureEnvMode::kModulate;
+      TestTarget target(kSize, kSize);
+      Pipeline pipeline(1);
+      testing::draw(pipeline, state, Primitive::kTriangles, inputs(kSlanted), target);
+      float brightest = 0.0f;
+      for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) brightest = std::max(brightest, target.color(x, y).x);
+      if (separate)
+        EXPECT_GT(brightest, 0.2f) << static_cast<int>(shading);
+      else
+        EXPECT_EQ(brightest, 0.0f) << static_cast<int>(shading);
+    }
+  }
+}
+
 TEST(PhongShading, DegenerateInputDoesNotCrash) {
   for (float bad : {std::nanf(""), 1e30f, -1e30f, 0.0f}) {
     DrawState state = phong_state();
