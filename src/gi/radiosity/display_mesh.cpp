@@ -65,23 +65,11 @@ class VertexGrid {
   }
 
  private:
-  struct Key {
-    int64_t x, y, z;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      return static_cast<size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
-    }
-  };
-  Key key(Vec3 p) const {
-    return {static_cast<int64_t>(std::floor(p.x / cell_)),
-            static_cast<int64_t>(std::floor(p.y / cell_)),
-            static_cast<int64_t>(std::floor(p.z / cell_))};
-  }
+  using Key = GridCell;
+  Key key(Vec3 p) const { return grid_cell(p, cell_); }
   const RadiosityMesh& mesh_;
   float cell_ = 1.0f;
-  std::unordered_map<Key, std::vector<uint32_t>, KeyHash> cells_;
+  std::unordered_map<Key, std::vector<uint32_t>, GridCellHash> cells_;
 };
 
 Vec3 displayed(const RadiosityMesh& mesh, const Element& e, Vec3 ambient) {

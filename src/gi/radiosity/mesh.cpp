@@ -117,10 +117,10 @@ void mesh_triangle(RadiosityMesh& mesh, const InputTriangle& t, uint32_t materia
 
 }  // namespace
 
-VertexWelder::Key VertexWelder::key_of(Vec3 p) const {
-  return {static_cast<int64_t>(std::floor(p.x / quantum_)),
-          static_cast<int64_t>(std::floor(p.y / quantum_)),
-          static_cast<int64_t>(std::floor(p.z / quantum_))};
+GridCell grid_cell(Vec3 p, float cell) {
+  return {static_cast<int64_t>(std::floor(p.x / cell)),
+          static_cast<int64_t>(std::floor(p.y / cell)),
+          static_cast<int64_t>(std::floor(p.z / cell))};
 }
 
 uint32_t VertexWelder::weld(std::vector<Vertex>& vertices, Vec3 position, Vec3 normal) {

@@ -78,6 +78,19 @@ struct Patch {
   std::vector<uint32_t> elements;  // its top-level elements (quadtree roots)
 };
 
+// A position's cell in a grid of `cell`-sized cubes, and its hash: the
+// spatial index of the vertex welder and of the display mesh's edge search.
+struct GridCell {
+  int64_t x, y, z;
+  bool operator==(const GridCell&) const = default;
+};
+struct GridCellHash {
+  size_t operator()(const GridCell& k) const {
+    return static_cast<size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
+  }
+};
+GridCell grid_cell(Vec3 p, float cell);
+
 // Vertices by position (quantised, neighbouring cells searched) and normal.
 class VertexWelder {
  public:
@@ -85,16 +98,9 @@ class VertexWelder {
   uint32_t weld(std::vector<Vertex>& vertices, Vec3 position, Vec3 normal);
 
  private:
-  struct Key {
-    int64_t x, y, z;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    size_t operator()(const Key& k) const {
-      return static_cast<size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
-    }
-  };
-  Key key_of(Vec3 p) const;
+  using Key = GridCell;
+  using KeyHash = GridCellHash;
+  Key key_of(Vec3 p) const { return grid_cell(p, quantum_); }
   float quantum_;
   std::unordered_map<Key, std::vector<uint32_t>, KeyHash> cells_;
 };
