@@ -1,6 +1,16 @@
 # Compiler flags live on INTERFACE targets (as pbrt does) so each library and
 # executable opts in by linking them, and nothing leaks into consumers.
 
+# Link with gold where the toolchain has it (binutils ships it with GCC on
+# Debian): the default BFD linker takes 0.53 s to link a conformance program
+# against Mesa's large libOSMesa, gold 0.06 s, and CI links some 270 such
+# programs plus every test binary (measured on fog_mesa, 2026-12-13).
+include(CheckLinkerFlag)
+check_linker_flag(C "-fuse-ld=gold" CANDELA_HAVE_GOLD)
+if(CANDELA_HAVE_GOLD)
+  add_link_options(-fuse-ld=gold)
+endif()
+
 add_library(candela_warnings INTERFACE)
 target_compile_options(candela_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align
