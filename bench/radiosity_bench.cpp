@@ -40,7 +40,8 @@ float element_size_for(const std::vector<rad::InputTriangle>& triangles,
   float low = 1.0f, high = 2000.0f;
   for (int step = 0; step < 24; ++step) {
     const float size = std::sqrt(low * high);
-    const rad::RadiosityMesh mesh = rad::build_mesh(triangles, materials, {2.0f * size, size, 256, 4000000});
+    const rad::RadiosityMesh mesh =
+        rad::build_mesh(triangles, materials, {2.0f * size, size, 256, 4000000});
     if (rad::leaf_elements(mesh).size() > target)
       low = size;
     else
@@ -82,7 +83,8 @@ int main(int argc, char** argv) {
     const size_t target = std::stoul(count);
     const float size = element_size_for(triangles, materials, target);
     for (const std::string& method : split(methods_list)) {
-      rad::RadiosityMesh mesh = rad::build_mesh(triangles, materials, {2.0f * size, size, 256, 4000000});
+      rad::RadiosityMesh mesh =
+          rad::build_mesh(triangles, materials, {2.0f * size, size, 256, 4000000});
       rad::SolverOptions options;
       options.form_factors =
           method == "raycast" ? rad::FormFactorMethod::kRayCast : rad::FormFactorMethod::kHemicube;
