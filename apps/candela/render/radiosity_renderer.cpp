@@ -274,16 +274,10 @@ ImageRgbaF display_radiosity(const rad::DisplayMesh& mesh, const scene::Scene& s
   for (const Vec3& r : mesh.radiance) scale = std::max({scale, r.x, r.y, r.z});
   if (!(scale > 0.0f) || !std::isfinite(scale)) scale = 1.0f;
   const Mat4 view = view_matrix(scene.camera);
-  float nearest = 1e30f, farthest = 0.0f;
-  for (const Vec3& p : mesh.positions) {
-    const float depth = -transform_point(view, p).z;
-    nearest = std::min(nearest, depth), farthest = std::max(farthest, depth);
-  }
-  float far = scene.camera.far > 0.0f ? scene.camera.far
-                                      : (farthest > 0.0f ? farthest * 1.01f + 1e-3f : 100.0f);
-  float near =
-      scene.camera.near > 0.0f ? scene.camera.near : std::max(nearest * 0.99f, far * 1e-4f);
-  if (near >= far) near = far * 1e-4f;
+  scene::Bounds bounds;
+  for (const Vec3& p : mesh.positions) bounds.add(p);
+  float near = 0, far = 0;
+  clip_distances(scene, bounds, view, near, far);
   std::vector<pipeline::VertexInput> vertices;
   vertices.reserve(mesh.triangles.size() * 3);
   for (const geom::Triangle& t : mesh.triangles)

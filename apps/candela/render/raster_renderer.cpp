@@ -19,7 +19,8 @@ Vec4 opaque(Vec3 color) {
   return {color, 1.0f};
 }
 
-// Near and far planes enclosing the scene's bounds seen from the camera.
+}  // namespace
+
 void clip_distances(const scene::Scene& scene, const scene::Bounds& bounds, const Mat4& view,
                     float& near, float& far) {
   near = scene.camera.near, far = scene.camera.far;
@@ -38,6 +39,8 @@ void clip_distances(const scene::Scene& scene, const scene::Bounds& bounds, cons
   if (near <= 0.0f) near = std::max(nearest * 0.99f, far * 1e-4f);
   if (near >= far) near = far * 1e-4f;
 }
+
+namespace {
 
 shade::LightingParameters lighting_parameters(const scene::Scene& scene, const Mat4& view,
                                               RasterResult& result) {

@@ -34,6 +34,7 @@
 #include "core/image.hpp"
 #include "core/mat.hpp"
 #include "scene/scene.hpp"
+#include "scene/tessellate.hpp"
 
 namespace candela::render {
 
@@ -75,6 +76,10 @@ std::vector<Vec2> jitter_offsets(int samples, uint32_t seed);
 // The matrices render_raster uses (exposed for tests and `candela info`).
 Mat4 view_matrix(const scene::Camera& camera);
 Mat4 projection_matrix(const scene::Camera& camera, Vec2i size, float near, float far);
+// The camera's near and far planes, or where the scene gives none, planes
+// enclosing `bounds` seen through `view` (for every renderer that rasterizes).
+void clip_distances(const scene::Scene& scene, const scene::Bounds& bounds, const Mat4& view,
+                    float& near, float& far);
 
 const char* shading_name(Shading shading);
 
