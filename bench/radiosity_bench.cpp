@@ -1,13 +1,17 @@
 // The radiosity renderer on the Cornell box (examples/scenes/cornell-box.json)
-// at about 1k, 10k and 50k elements (four elements per patch): form-factor
-// time, solve time and shots to 1 % unshot energy, for hemicube and
-// ray-cast form factors side by side (DESIGN.md "Benchmarks": JSON lines).
+// at about 1k, 10k and 50k elements: form-factor time, solve time and shots
+// to 1 % unshot energy, for hemicube and ray-cast form factors side by side
+// (DESIGN.md "Benchmarks": JSON lines). Patches are split into 16 elements
+// by default (--elements-per-patch 4, 16 or 64: patch edge 2, 4 or 8
+// element edges), the substructuring that lets fewer shooters light many
+// receivers (Cohen et al. 1986).
 //
 //   radiosity_bench [--elements 1000,10000,50000] [--methods hemicube,raycast]
-//                   [--max-seconds S]   (per solve; default 300)
+//                   [--elements-per-patch N] [--max-seconds S]   (per solve; default 600)
 //
 // A solve stopped by --max-seconds reports "stopped_unshot" (the fraction
 // still unshot) and the shots so far instead of "shots_to_1pct".
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,12 +40,13 @@ std::vector<std::string> split(const std::string& text) {
 // The element size whose mesh has about `target` leaf elements (the count
 // falls as the size grows; bisection on the logarithm).
 float element_size_for(const std::vector<rad::InputTriangle>& triangles,
-                       const std::vector<rad::SurfaceMaterial>& materials, size_t target) {
+                       const std::vector<rad::SurfaceMaterial>& materials, size_t target,
+                       float patch_edges) {
   float low = 1.0f, high = 2000.0f;
   for (int step = 0; step < 24; ++step) {
     const float size = std::sqrt(low * high);
     const rad::RadiosityMesh mesh =
-        rad::build_mesh(triangles, materials, {2.0f * size, size, 256, 4000000});
+        rad::build_mesh(triangles, materials, {patch_edges * size, size, 256, 4000000});
     if (rad::leaf_elements(mesh).size() > target)
       low = size;
     else
@@ -54,8 +59,11 @@ float element_size_for(const std::vector<rad::InputTriangle>& triangles,
 
 int main(int argc, char** argv) {
   std::string elements_list = "1000,10000,50000", methods_list = "hemicube,raycast";
-  double max_seconds = 300.0;
+  double max_seconds = 600.0;
+  float patch_edges = 4.0f;  // 16 elements per patch
   for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--elements-per-patch") == 0)
+      patch_edges = std::sqrt(static_cast<float>(std::max(1, std::atoi(argv[i + 1]))));
     if (std::strcmp(argv[i], "--elements") == 0) elements_list = argv[i + 1];
     if (std::strcmp(argv[i], "--methods") == 0) methods_list = argv[i + 1];
     if (std::strcmp(argv[i], "--max-seconds") == 0) max_seconds = std::atof(argv[i + 1]);
@@ -81,10 +89,10 @@ int main(int argc, char** argv) {
   const candela::gi::Accel accel(input);
   for (const std::string& count : split(elements_list)) {
     const size_t target = std::stoul(count);
-    const float size = element_size_for(triangles, materials, target);
+    const float size = element_size_for(triangles, materials, target, patch_edges);
     for (const std::string& method : split(methods_list)) {
       rad::RadiosityMesh mesh =
-          rad::build_mesh(triangles, materials, {2.0f * size, size, 256, 4000000});
+          rad::build_mesh(triangles, materials, {patch_edges * size, size, 256, 4000000});
       rad::SolverOptions options;
       options.form_factors =
           method == "raycast" ? rad::FormFactorMethod::kRayCast : rad::FormFactorMethod::kHemicube;

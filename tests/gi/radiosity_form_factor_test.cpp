@@ -173,6 +173,34 @@ TEST(RadiosityFormFactor, HemicubeAgreesWithRayCastInAnOccludedRoom) {
   }
 }
 
+TEST(RadiosityFormFactor, AdaptiveSamplingKeepsTheErrorNearItsBudget) {
+  // Small sources over a floor, half hidden behind a wall: receivers far
+  // from a source take one ray, near ones many, and each stays within a few
+  // times the factor a ray stands for of the fully sampled value.
+  std::vector<InputTriangle> scene;
+  testing::add_quad(scene, {0.0f, 0.5f, 1.0f}, {0, 0.5f, 0}, {2.0f, 0, 0}, 0);  // a wall z = 1
+  const Accel accel = testing::accel_of(scene);
+  constexpr float kPerSample = 1e-3f;
+  int differing = 0;
+  for (int s = 0; s < 4; ++s) {
+    const float x = 0.3f + 0.5f * static_cast<float>(s),
+                size = 0.05f + 0.1f * static_cast<float>(s);
+    const SourceTriangle source{
+        {x, 1.5f, 1.0f}, {x + size, 1.5f, 1.0f}, {x, 1.5f, 1.0f + size}};  // facing −y
+    for (int i = 0; i < 40; ++i)
+      for (int j = 0; j < 40; ++j) {
+        const Vec3 point{0.05f * static_cast<float>(i), 0.0f, 0.05f * static_cast<float>(j)};
+        const float full = ray_cast_form_factor(&accel, point, {0, 1, 0}, source, 64, 1e-4f);
+        const float adaptive =
+            ray_cast_form_factor(&accel, point, {0, 1, 0}, source, 64, 1e-4f, kPerSample);
+        ASSERT_GE(adaptive, 0.0f);
+        EXPECT_NEAR(adaptive, full, 4.0f * kPerSample) << s << " " << i << " " << j;
+        differing += adaptive != full;
+      }
+  }
+  EXPECT_GT(differing, 0);  // fewer rays did change some values: the budget was used
+}
+
 TEST(RadiosityFormFactor, DegenerateInputGivesZero) {
   const float nan = std::nanf(""), inf = INFINITY;
   const std::vector<Vec3> bad{{nan, 0, 1}, {1, 0, 1}, {1, 1, 1}};

@@ -129,7 +129,10 @@ TEST(RadiositySolver, GaussSeidelAgreesWithProgressiveRefinement) {
   std::vector<SolveProgress> reported;
   options.progress = [&reported](const SolveProgress& p) { reported.push_back(p); };
   const SolveStats shot = solve(progressive, nullptr, options);
-  EXPECT_EQ(static_cast<int>(reported.size()), shot.iterations);
+  // One report per batch of shots, the last with the total.
+  ASSERT_FALSE(reported.empty());
+  EXPECT_EQ(reported.back().iteration, shot.iterations);
+  EXPECT_GE(static_cast<int>(reported.size()) * options.shots_per_batch, shot.iterations);
   EXPECT_GT(shot.iterations, 0);
   options.solver = SolverMethod::kGaussSeidel;
   const SolveStats gathered = solve(gathering, nullptr, options);
@@ -156,25 +159,35 @@ TEST(RadiositySolver, HemicubeAndRayCastSolutionsAgree) {
   mesh_options.element_size = 0.35f;
   RadiosityMesh by_hemicube = build_mesh(room, kRoomMaterials, mesh_options);
   RadiosityMesh by_rays = by_hemicube;
+  RadiosityMesh by_hemicube_alone = by_hemicube;
   SolverOptions options;
   options.hemicube_resolution = 64;
   options.tolerance = 2e-2f;
-  const SolveStats hemicube_stats = solve(by_hemicube, &accel, options);
-  options.form_factors = FormFactorMethod::kRayCast;
   options.ray_samples = 16;
+  const SolveStats hemicube_stats = solve(by_hemicube, &accel, options);
+  options.near_field_distance = 0.0f;  // every receiver by reciprocity from the hemicube
+  const SolveStats alone_stats = solve(by_hemicube_alone, &accel, options);
+  options.form_factors = FormFactorMethod::kRayCast;
   const SolveStats ray_stats = solve(by_rays, &accel, options);
   EXPECT_TRUE(hemicube_stats.converged);
+  EXPECT_TRUE(alone_stats.converged);
   EXPECT_TRUE(ray_stats.converged);
-  double difference = 0.0, total = 0.0;
   // As displayed: with the ambient term of the light not yet shot.
-  const std::vector<Vec3> hemicube_values =
-      vertex_radiance(by_hemicube, ambient_radiance(by_hemicube));
   const std::vector<Vec3> ray_values = vertex_radiance(by_rays, ambient_radiance(by_rays));
-  for (size_t v = 0; v < ray_values.size(); ++v) {
-    difference += std::abs(luminance_of(hemicube_values[v]) - luminance_of(ray_values[v]));
-    total += luminance_of(ray_values[v]);
-  }
-  EXPECT_LT(difference / total, 0.02);
+  const auto difference_from_rays = [&ray_values](const RadiosityMesh& mesh) {
+    const std::vector<Vec3> values = vertex_radiance(mesh, ambient_radiance(mesh));
+    double difference = 0.0, total = 0.0;
+    for (size_t v = 0; v < ray_values.size(); ++v) {
+      difference += std::abs(luminance_of(values[v]) - luminance_of(ray_values[v]));
+      total += luminance_of(ray_values[v]);
+    }
+    return difference / total;
+  };
+  const double with_near_field = difference_from_rays(by_hemicube);
+  const double alone = difference_from_rays(by_hemicube_alone);
+  EXPECT_LT(with_near_field, 0.02);
+  // The exact factors near the shooter remove most of reciprocity's error.
+  EXPECT_LT(with_near_field, 0.75 * alone) << with_near_field << " vs " << alone;
 }
 
 TEST(RadiositySolver, AdaptiveSubdivisionRefinesTheShadowAndLeavesNoCracks) {

@@ -52,7 +52,8 @@ std::vector<Vec3> clip_to_hemisphere(std::span<const Vec3> polygon, Vec3 point, 
 }
 
 float ray_cast_form_factor(const Accel* accel, Vec3 point, Vec3 normal,
-                           const SourceTriangle& source, int samples, float offset) {
+                           const SourceTriangle& source, int samples, float offset,
+                           float factor_per_sample) {
   const Vec3 twice = cross(source.b - source.a, source.c - source.a);
   const float twice_area = length(twice);
   if (!(twice_area > 0.0f) || !std::isfinite(twice_area) || !finite(point) || !finite(normal))
@@ -64,7 +65,10 @@ float ray_cast_form_factor(const Accel* accel, Vec3 point, Vec3 normal,
   const std::vector<Vec3> visible_part = clip_to_hemisphere(corners, point, normal);
   const float unoccluded = point_to_polygon_form_factor(point, normal, visible_part);
   if (accel == nullptr || !(unoccluded > 0.0f)) return unoccluded;
-  const int grid = std::max(1, static_cast<int>(std::ceil(std::sqrt(std::max(samples, 1)))));
+  int wanted = std::max(samples, 1);
+  if (factor_per_sample > 0.0f)
+    wanted = std::min(wanted, static_cast<int>(std::ceil(unoccluded / factor_per_sample)));
+  const int grid = std::max(1, static_cast<int>(std::ceil(std::sqrt(std::max(wanted, 1)))));
   const float piece = 0.5f * twice_area / static_cast<float>(grid * grid);
   const Vec3 origin = point + normal * offset;
   double visible = 0.0, total = 0.0;

@@ -44,8 +44,15 @@ struct SourceTriangle {
 // Shadow rays run from the receiver (lifted by `offset` along its normal)
 // to each sample (lifted along the source's normal), so the source itself
 // never occludes.
+// factor_per_sample > 0 casts fewer rays where the source is small in the
+// receiver's view: about one per factor_per_sample of the unoccluded factor,
+// at least one and at most `samples` — the adaptive source sampling of
+// Wallace et al. (§4), which subdivide a source only while its pieces'
+// factors are large. The visibility error then stays near
+// factor_per_sample per receiver while far, small sources cost one ray.
 float ray_cast_form_factor(const Accel* accel, Vec3 point, Vec3 normal,
-                           const SourceTriangle& source, int samples, float offset);
+                           const SourceTriangle& source, int samples, float offset,
+                           float factor_per_sample = 0.0f);
 
 // The part of a convex polygon on the front of the plane through `point`
 // with normal `normal` (Sutherland–Hodgman against one plane).

@@ -44,7 +44,11 @@ class FormFactors {
     near_ = mesh.scene_size * 1e-4f;
     far_ = mesh.scene_size * 2.0f;
     if (options.form_factors == FormFactorMethod::kHemicube) {
-      hemicube_ = std::make_unique<Hemicube>(options.hemicube_resolution);
+      // One hemicube per shot of a batch (each renders through its own
+      // single-threaded pipeline), so a batch's shots run in parallel.
+      const int count = std::max(1, std::min(options.shots_per_batch, pool_.thread_count()));
+      for (int k = 0; k < count; ++k)
+        hemicubes_.push_back(std::make_unique<Hemicube>(options.hemicube_resolution));
       for (uint32_t p = 0; p < mesh.patches.size(); ++p) {
         const SourceTriangle t = patch_triangle(mesh, mesh.patches[p]);
         add_item_triangle(patch_items_, t.a, t.b, t.c, p);
@@ -55,7 +59,7 @@ class FormFactors {
   // The leaves that receive shots (after a subdivision, set again).
   void set_receivers(std::vector<uint32_t> leaves) {
     leaves_ = std::move(leaves);
-    if (!hemicube_) return;
+    if (hemicubes_.empty()) return;
     leaf_items_ = {};
     for (uint32_t k = 0; k < leaves_.size(); ++k) {
       const auto& v = mesh_.elements[leaves_[k]].vertices;
@@ -65,38 +69,32 @@ class FormFactors {
   }
   const std::vector<uint32_t>& receivers() const { return leaves_; }
 
-  // receive[k]: F(leaf k → patch), so a shot of unshot radiance ΔL adds
-  // ρ_k ΔL receive[k] to leaf k.
-  void shoot(uint32_t patch, std::vector<float>& receive) {
-    const Patch& p = mesh_.patches[patch];
-    receive.assign(leaves_.size(), 0.0f);
-    if (hemicube_) {
-      hemicube_->add_form_factors(leaf_items_, p.centre + p.normal * offset_, p.normal, near_, far_,
-                                  receive);
-      // One-sided receivers: an element turned away from the shooter takes
-      // nothing, even where it won the z-buffer.
-      for (size_t k = 0; k < leaves_.size(); ++k) {
-        const Element& e = mesh_.elements[leaves_[k]];
-        const bool faces = dot(e.normal, p.centre - e.centre) > 0.0f;
-        receive[k] =
-            e.patch == patch || !faces || !(e.area > 0.0f) ? 0.0f : receive[k] * p.area / e.area;
-      }
+  // The form factors of a batch of shots: receive[b][k] = F(leaf k →
+  // shooters[b]), so a shot of unshot radiance ΔL adds ρ_k ΔL receive[b][k]
+  // to leaf k. Hemicube shots run in parallel, one hemicube each; a ray-cast
+  // shot runs its receivers in parallel. Either way the values do not
+  // depend on the thread count.
+  void shoot(std::span<const uint32_t> shooters, std::vector<std::vector<float>>& receive) {
+    receive.resize(shooters.size());
+    if (hemicubes_.empty()) {
+      for (size_t b = 0; b < shooters.size(); ++b) shoot_by_rays(shooters[b], receive[b]);
       return;
     }
-    const SourceTriangle source = patch_triangle(mesh_, p);
-    pool_.parallel_for(static_cast<int64_t>(leaves_.size()), [&](int64_t k) {
-      const Element& e = mesh_.elements[leaves_[static_cast<size_t>(k)]];
-      if (e.patch == patch) return;
-      receive[static_cast<size_t>(k)] =
-          ray_cast_form_factor(accel_, e.centre, e.normal, source, options_.ray_samples, offset_);
+    const auto cubes = static_cast<int64_t>(hemicubes_.size());
+    pool_.parallel_for(cubes, [&](int64_t cube) {
+      for (auto b = static_cast<size_t>(cube); b < shooters.size(); b += hemicubes_.size())
+        shoot_by_hemicube(*hemicubes_[static_cast<size_t>(cube)], shooters[b], receive[b]);
     });
   }
 
   // row[j] = F(dA at point → patch j), for every patch; own patch excluded.
-  void gather_row(Vec3 point, Vec3 normal, uint32_t own_patch, std::vector<float>& row) {
+  // `cube`: the hemicube to render with (hemicube method only).
+  void gather_row(Vec3 point, Vec3 normal, uint32_t own_patch, std::vector<float>& row,
+                  size_t cube = 0) {
     row.assign(mesh_.patches.size(), 0.0f);
-    if (hemicube_) {
-      hemicube_->add_form_factors(patch_items_, point + normal * offset_, normal, near_, far_, row);
+    if (!hemicubes_.empty()) {
+      hemicubes_[cube]->add_form_factors(patch_items_, point + normal * offset_, normal, near_,
+                                         far_, row);
       for (uint32_t j = 0; j < mesh_.patches.size(); ++j)
         if (dot(mesh_.patches[j].normal, point - mesh_.patches[j].centre) <= 0.0f) row[j] = 0.0f;
     } else {
@@ -104,7 +102,7 @@ class FormFactors {
         if (j != own_patch)
           row[j] =
               ray_cast_form_factor(accel_, point, normal, patch_triangle(mesh_, mesh_.patches[j]),
-                                   options_.ray_samples, offset_);
+                                   options_.ray_samples, offset_, options_.ray_factor_per_sample);
     }
     if (own_patch < row.size()) row[own_patch] = 0.0f;
   }
@@ -113,21 +111,12 @@ class FormFactors {
   void gather(std::span<const uint32_t> elements, const std::vector<Vec3>& patch_radiance,
               std::vector<Vec3>& out) {
     out.assign(elements.size(), Vec3{});
-    const auto one = [&](size_t k, std::vector<float>& row) {
+    for_each_row(elements.size(), [&](size_t k, std::vector<float>& row, size_t cube) {
       const Element& e = mesh_.elements[elements[k]];
-      gather_row(e.centre, e.normal, e.patch, row);
+      gather_row(e.centre, e.normal, e.patch, row, cube);
       Vec3 sum{};
       for (size_t j = 0; j < row.size(); ++j) sum += patch_radiance[j] * row[j];
       out[k] = sum;
-    };
-    if (hemicube_) {
-      std::vector<float> row;
-      for (size_t k = 0; k < elements.size(); ++k) one(k, row);
-      return;
-    }
-    pool_.parallel_for(static_cast<int64_t>(elements.size()), [&](int64_t k) {
-      std::vector<float> row;
-      one(static_cast<size_t>(k), row);
     });
   }
 
@@ -135,59 +124,136 @@ class FormFactors {
   void matrix(std::vector<float>& f) {
     const size_t n = mesh_.patches.size();
     f.assign(n * n, 0.0f);
-    const auto row_of = [&](size_t i, std::vector<float>& row) {
+    for_each_row(n, [&](size_t i, std::vector<float>& row, size_t cube) {
       const Patch& p = mesh_.patches[i];
-      gather_row(p.centre, p.normal, static_cast<uint32_t>(i), row);
+      gather_row(p.centre, p.normal, static_cast<uint32_t>(i), row, cube);
       std::copy(row.begin(), row.end(), f.begin() + static_cast<std::ptrdiff_t>(i * n));
-    };
-    if (hemicube_) {
-      std::vector<float> row;
-      for (size_t i = 0; i < n; ++i) row_of(i, row);
-      return;
-    }
-    pool_.parallel_for(static_cast<int64_t>(n), [&](int64_t i) {
-      std::vector<float> row;
-      row_of(static_cast<size_t>(i), row);
     });
   }
 
  private:
+  // body(i, scratch row, hemicube) for i in [0, count) in parallel: with
+  // hemicubes, hemicube c takes rows c, c + H, c + 2H, …; with rays, every
+  // row is its own item.
+  template <typename Body>
+  void for_each_row(size_t count, const Body& body) {
+    if (!hemicubes_.empty()) {
+      const size_t cubes = hemicubes_.size();
+      pool_.parallel_for(static_cast<int64_t>(cubes), [&](int64_t cube) {
+        std::vector<float> row;
+        for (auto i = static_cast<size_t>(cube); i < count; i += cubes)
+          body(i, row, static_cast<size_t>(cube));
+      });
+      return;
+    }
+    pool_.parallel_for(static_cast<int64_t>(count), [&](int64_t i) {
+      std::vector<float> row;
+      body(static_cast<size_t>(i), row, 0);
+    });
+  }
+
+  void shoot_by_hemicube(Hemicube& hemicube, uint32_t patch, std::vector<float>& receive) {
+    const Patch& p = mesh_.patches[patch];
+    receive.assign(leaves_.size(), 0.0f);
+    hemicube.add_form_factors(leaf_items_, p.centre + p.normal * offset_, p.normal, near_, far_,
+                              receive);
+    const SourceTriangle source = patch_triangle(mesh_, p);
+    const float near_field = options_.near_field_distance * std::sqrt(p.area);
+    for (size_t k = 0; k < leaves_.size(); ++k) {
+      const Element& e = mesh_.elements[leaves_[k]];
+      // One-sided receivers: an element turned away from the shooter takes
+      // nothing, even where it won the z-buffer.
+      const bool faces = dot(e.normal, p.centre - e.centre) > 0.0f;
+      if (e.patch == patch || !faces || !(e.area > 0.0f)) {
+        receive[k] = 0.0f;
+      } else if (length(e.centre - p.centre) < near_field) {
+        // Near the shooter the hemicube's assumption (a point source, far
+        // compared with its size) fails and reciprocity errs by percents:
+        // the exact factor with ray-cast visibility instead (Baum, Rushmeier
+        // & Winget, "Improving Radiosity Solutions Through the Use of
+        // Analytically Determined Form-Factors", SIGGRAPH 1989).
+        receive[k] = ray_cast_form_factor(accel_, e.centre, e.normal, source, options_.ray_samples,
+                                          offset_, options_.ray_factor_per_sample);
+      } else {
+        receive[k] *= p.area / e.area;
+      }
+    }
+  }
+
+  void shoot_by_rays(uint32_t patch, std::vector<float>& receive) {
+    const Patch& p = mesh_.patches[patch];
+    receive.assign(leaves_.size(), 0.0f);
+    const SourceTriangle source = patch_triangle(mesh_, p);
+    pool_.parallel_for(static_cast<int64_t>(leaves_.size()), [&](int64_t k) {
+      const Element& e = mesh_.elements[leaves_[static_cast<size_t>(k)]];
+      if (e.patch == patch) return;
+      receive[static_cast<size_t>(k)] =
+          ray_cast_form_factor(accel_, e.centre, e.normal, source, options_.ray_samples, offset_,
+                               options_.ray_factor_per_sample);
+    });
+  }
+
   const RadiosityMesh& mesh_;
   const Accel* accel_;
   const SolverOptions& options_;
   ThreadPool pool_;
-  std::unique_ptr<Hemicube> hemicube_;
+  std::vector<std::unique_ptr<Hemicube>> hemicubes_;
   ItemTriangles patch_items_, leaf_items_;
   std::vector<uint32_t> leaves_;
   float offset_ = 0.0f, near_ = 0.0f, far_ = 0.0f;
 };
 
-// One shot of progressive refinement: the patch with the most unshot power.
-void shoot_once(RadiosityMesh& mesh, FormFactors& factors, std::vector<float>& receive,
-                SolveStats& stats) {
-  uint32_t shooter = 0;
-  float best = -1.0f;
+// The `count` patches with the most unshot power, most first (ties: the
+// lower index), skipping those with none.
+std::vector<uint32_t> next_shooters(const RadiosityMesh& mesh, size_t count) {
+  std::vector<std::pair<float, uint32_t>> best;
   for (uint32_t p = 0; p < mesh.patches.size(); ++p) {
     const float power = sum_of(mesh.patches[p].unshot) * mesh.patches[p].area;
-    if (power > best) best = power, shooter = p;
+    if (!(power > 0.0f)) continue;
+    const auto before = [](const std::pair<float, uint32_t>& a,
+                           const std::pair<float, uint32_t>& b) {
+      return a.first > b.first || (a.first == b.first && a.second < b.second);
+    };
+    const std::pair<float, uint32_t> candidate{power, p};
+    if (best.size() == count && !before(candidate, best.back())) continue;
+    best.insert(std::upper_bound(best.begin(), best.end(), candidate, before), candidate);
+    if (best.size() > count) best.pop_back();
   }
+  std::vector<uint32_t> shooters;
+  for (const auto& [power, p] : best) shooters.push_back(p);
+  return shooters;
+}
+
+// One batch of progressive refinement: the patches with the most unshot
+// power shoot it at once (their form factors computed in parallel), each
+// with the unshot radiance it held when chosen; what they send each other
+// is shot by later batches. Returns the number of shots.
+int shoot_batch(RadiosityMesh& mesh, FormFactors& factors, size_t batch,
+                std::vector<std::vector<float>>& receive, SolveStats& stats) {
+  const std::vector<uint32_t> shooters = next_shooters(mesh, batch);
+  if (shooters.empty()) return 0;
   const auto start = Clock::now();
-  factors.shoot(shooter, receive);
+  factors.shoot(shooters, receive);
   stats.form_factor_seconds += seconds_since(start);
-  const Vec3 unshot = mesh.patches[shooter].unshot;
-  stats.shot_power += unshot * mesh.patches[shooter].area;
-  mesh.patches[shooter].unshot = {};
-  const std::vector<uint32_t>& leaves = factors.receivers();
-  for (size_t k = 0; k < leaves.size(); ++k) {
-    if (receive[k] <= 0.0f) continue;
-    Element& e = mesh.elements[leaves[k]];
-    Patch& p = mesh.patches[e.patch];
-    const Vec3 delta = p.reflectivity * unshot * receive[k];
-    e.radiosity += delta;
-    const float share = e.area / p.area;
-    p.radiosity += delta * share;
-    p.unshot += delta * share;
+  std::vector<Vec3> unshot;
+  for (uint32_t shooter : shooters) {
+    unshot.push_back(mesh.patches[shooter].unshot);
+    stats.shot_power += unshot.back() * mesh.patches[shooter].area;
+    mesh.patches[shooter].unshot = {};
   }
+  const std::vector<uint32_t>& leaves = factors.receivers();
+  for (size_t b = 0; b < shooters.size(); ++b)
+    for (size_t k = 0; k < leaves.size(); ++k) {
+      if (receive[b][k] <= 0.0f) continue;
+      Element& e = mesh.elements[leaves[k]];
+      Patch& p = mesh.patches[e.patch];
+      const Vec3 delta = p.reflectivity * unshot[b] * receive[b][k];
+      e.radiosity += delta;
+      const float share = e.area / p.area;
+      p.radiosity += delta * share;
+      p.unshot += delta * share;
+    }
+  return static_cast<int>(shooters.size());
 }
 
 void run_progressive(RadiosityMesh& mesh, FormFactors& factors, const SolverOptions& options,
@@ -195,13 +261,17 @@ void run_progressive(RadiosityMesh& mesh, FormFactors& factors, const SolverOpti
   const int limit = options.max_iterations > 0
                         ? options.max_iterations
                         : static_cast<int>(std::min<size_t>(mesh.patches.size() * 20, 1 << 30));
-  std::vector<float> receive;
+  std::vector<std::vector<float>> receive;
   stats.unshot_fraction = unshot_fraction(mesh);
   const auto start = Clock::now();
+  const int batch = std::max(1, options.shots_per_batch);
   while (stats.unshot_fraction > options.tolerance && stats.iterations < limit) {
     if (options.max_seconds > 0.0 && seconds_since(start) > options.max_seconds) break;
-    shoot_once(mesh, factors, receive, stats);
-    ++stats.iterations;
+    const int shots =
+        shoot_batch(mesh, factors, static_cast<size_t>(std::min(batch, limit - stats.iterations)),
+                    receive, stats);
+    if (shots == 0) break;
+    stats.iterations += shots;
     stats.unshot_fraction = unshot_fraction(mesh);
     if (options.progress) options.progress({stats.iterations, limit, stats.unshot_fraction});
   }

@@ -7,6 +7,10 @@
 //   form factors of one shot come from one hemicube at the shooter's centre
 //   (F(p → e), reciprocity gives F(e → p) = F(p → e) A_p / A_e) or from rays
 //   cast from each element to the shooter (F(dA_e → A_p), form_factor.hpp).
+//   Receivers near a hemicube's shooter take the ray-cast factor, as Baum
+//   et al. (1989) advise, since reciprocity from one hemicube at the
+//   centre fails there. Shots go in batches of the patches with the most
+//   unshot power, whose hemicubes render in parallel.
 //   Stops when the unshot power falls below `tolerance` × the emitted power.
 //   The ambient term of the paper (ambient_radiance) lets intermediate
 //   images show the light not yet shot.
@@ -48,14 +52,24 @@ struct SolverOptions {
   SolverMethod solver = SolverMethod::kProgressive;
   FormFactorMethod form_factors = FormFactorMethod::kHemicube;
   int hemicube_resolution = 128;
-  int ray_samples = 16;     // per source patch (a square grid)
+  int ray_samples = 16;  // per source patch (a square grid), at most
+  // Ray-cast factors: about one shadow ray per this much unoccluded form
+  // factor, up to ray_samples (form_factor.hpp); 0: always ray_samples.
+  float ray_factor_per_sample = 1e-3f;
   float tolerance = 0.01f;  // see above
   int max_iterations = 0;   // 0: 20 shots per patch (progressive) or 200 sweeps
   int refine_levels = 0;    // adaptive subdivision passes (0: none)
   float refine_threshold = 0.25f;
-  int thread_count = 0;      // ray-cast form factors (0: CANDELA_THREADS or all cores)
+  // Progressive refinement shoots this many patches at a time (the most
+  // unshot power first), their hemicubes in parallel. The solution depends
+  // on it, not on the thread count.
+  int shots_per_batch = 4;
+  // Hemicube shots: receivers nearer the shooter's centre than this many
+  // times the square root of its area take the exact ray-cast factor.
+  float near_field_distance = 2.0f;
+  int thread_count = 0;      // form factors (0: CANDELA_THREADS or all cores)
   double max_seconds = 0.0;  // > 0: stop shooting or sweeping after this long (benchmarks)
-  std::function<void(const SolveProgress&)> progress;  // after each shot or sweep
+  std::function<void(const SolveProgress&)> progress;  // after each batch of shots or sweep
 };
 
 struct SolveStats {
