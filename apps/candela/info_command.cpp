@@ -90,7 +90,7 @@ int run_info(const InfoOptions& options) {
       "objects\n",
       area_lights, emissive_objects);
   std::printf(
-      "  radiosity: %zu emissive objects emit, %zu point/spot/directional lights ignored; "
+      "  radiosity: %zu emissive objects emit, %zu point/spot/directional lights shoot first; "
       "one-sided patches (the front faces receive)\n",
       emissive_objects, scene.lights.size() - area_lights);
   return kExitSuccess;

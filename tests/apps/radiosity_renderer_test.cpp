@@ -46,20 +46,22 @@ Vec3 displayed_radiance(const rad::DisplayMesh& mesh, Vec3 p, Vec3 n) {
   return {-1, -1, -1};
 }
 
-TEST(RadiosityRenderer, CornellBoxMatchesThePathTracerOnTheWalls) {
-  Result<scene::LoadedScene> loaded =
-      scene::read_scene_file(std::string(CANDELA_EXAMPLE_SCENES) + "/cornell-box.json");
-  ASSERT_TRUE(loaded.ok()) << loaded.error();
-  const scene::Scene& box = loaded->scene;
+// The mean relative error of the radiosity solution of the Cornell box
+// `box` (its walls as the OBJ has them, any lights) against the path tracer
+// at ten points of the walls, floor and ceiling; each within 15 %.
+double mean_error_against_the_path_tracer(const scene::Scene& box, float patch_size,
+                                          float element_size, int refine_levels) {
   RadiosityOptions options;
-  options.mesh.patch_size = 110.0f;
-  options.mesh.element_size = 110.0f;
+  options.mesh.patch_size = patch_size;
+  options.mesh.element_size = element_size;
+  options.solver.refine_levels = refine_levels;
   options.solver.tolerance = 0.02f;
   options.solver.form_factors = rad::FormFactorMethod::kRayCast;
   options.solver.ray_samples = 4;
   RadiosityResult result;
   Result<rad::DisplayMesh> mesh = solve_radiosity(box, options, result);
-  ASSERT_TRUE(mesh.ok()) << mesh.error();
+  EXPECT_TRUE(mesh.ok()) << mesh.error();
+  if (!mesh.ok()) return 1.0;
   EXPECT_TRUE(result.stats.converged);
 
   // The path tracer in eye space, as the CLI sets it up.
@@ -98,7 +100,7 @@ TEST(RadiosityRenderer, CornellBoxMatchesThePathTracerOnTheWalls) {
   for (size_t k = 0; k < probes.size(); ++k) {
     const Probe& probe = probes[k];
     Vec3 radiosity = displayed_radiance(mesh.value(), probe.point, probe.normal);
-    ASSERT_GE(radiosity.x, 0.0f) << "probe " << k << " is on no surface";
+    EXPECT_GE(radiosity.x, 0.0f) << "probe " << k << " is on no surface";
     // The ray arrives at the point from 10 mm along its normal.
     const Vec3 from = transform_point(view, probe.point + probe.normal * 10.0f).xyz();
     const Vec3 to = transform_point(view, probe.point).xyz();
@@ -116,11 +118,46 @@ TEST(RadiosityRenderer, CornellBoxMatchesThePathTracerOnTheWalls) {
                               << " iterations, probe " << k << ": radiosity "
                               << luminance(radiosity) << " path traced " << luminance(reference);
   }
-  EXPECT_LE(error_sum / static_cast<double>(probes.size()), 0.05);
-  RecordProperty("mean_relative_error",
-                 std::to_string(error_sum / static_cast<double>(probes.size())));
-  RecordProperty("solve_seconds",
-                 std::to_string(result.stats.form_factor_seconds + result.stats.solve_seconds));
+  ::testing::Test::RecordProperty("solve_seconds", std::to_string(result.stats.form_factor_seconds +
+                                                                  result.stats.solve_seconds));
+  return error_sum / static_cast<double>(probes.size());
+}
+
+TEST(RadiosityRenderer, CornellBoxMatchesThePathTracerOnTheWalls) {
+  Result<scene::LoadedScene> loaded =
+      scene::read_scene_file(std::string(CANDELA_EXAMPLE_SCENES) + "/cornell-box.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error();
+  const double error = mean_error_against_the_path_tracer(loaded->scene, 110.0f, 110.0f, 0);
+  EXPECT_LE(error, 0.05);
+  RecordProperty("mean_relative_error", std::to_string(error));
+}
+
+TEST(RadiosityRenderer, CornellBoxLitByAPointLightMatchesThePathTracer) {
+  // The box with its area light (and the light's quad) replaced by a point
+  // light under the ceiling: the direct light comes from the delta-light
+  // shot, the rest from the solve; the path tracer takes the same light by
+  // next-event estimation. A point light's direct light is steep (1/d²,
+  // hard shadows): 165 mm patches of 55 mm elements, refined twice where
+  // steep, follow it (3.4 % here; 110 mm elements unrefined err by 58 % on
+  // the ceiling next to the light). The light is placed so that no probe
+  // is on the edge of a block's hard shadow.
+  Result<scene::LoadedScene> loaded =
+      scene::read_scene_file(std::string(CANDELA_EXAMPLE_SCENES) + "/cornell-box.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error();
+  scene::Scene box = loaded->scene;
+  std::erase_if(box.objects, [&box](const scene::Object& object) {
+    return box.materials[object.material].phong.emission.xyz() != Vec3{};
+  });
+  box.lights.clear();
+  scene::Light bulb;
+  bulb.type = scene::LightType::kPoint;
+  bulb.position = {278.0f, 500.0f, 150.0f};
+  bulb.diffuse = Vec3{1.0f, 0.9f, 0.7f} * 40000.0f;
+  bulb.attenuation = {0.0f, 0.0f, 1.0f};
+  box.lights.push_back(bulb);
+  const double error = mean_error_against_the_path_tracer(box, 165.0f, 55.0f, 2);
+  EXPECT_LE(error, 0.05);
+  RecordProperty("mean_relative_error", std::to_string(error));
 }
 
 TEST(RadiosityRenderer, TheImageIsTheDisplayMeshFromTheCamera) {

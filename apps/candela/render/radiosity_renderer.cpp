@@ -8,6 +8,7 @@
 #include "core/progress.hpp"
 #include "core/thread_pool.hpp"
 #include "core/transform.hpp"
+#include "gi/radiosity/delta_lights.hpp"
 #include "gi/radiosity/form_factor.hpp"
 #include "gi/radiosity/hemicube.hpp"
 #include "gi/radiosity/solution_io.hpp"
@@ -15,6 +16,7 @@
 #include "gi/raytrace/random.hpp"
 #include "pipeline/pipeline.hpp"
 #include "render/raster_renderer.hpp"
+#include "render/scene_lights.hpp"
 #include "scene/tessellate.hpp"
 
 namespace candela::render {
@@ -22,6 +24,16 @@ namespace {
 
 namespace rad = gi::radiosity;
 using Clock = std::chrono::steady_clock;
+
+// The scene's point, spot and directional lights as glLight holds them, in
+// world space (the radiosity mesh's space).
+std::vector<shade::Light> delta_lights(const scene::Scene& scene) {
+  std::vector<shade::Light> lights;
+  for (const scene::Light& light : scene.lights)
+    if (light.type != scene::LightType::kArea)
+      lights.push_back(eye_space_light(light, Mat4::identity()));
+  return lights;
+}
 
 // The same triangles as the ray tracer's BVH, world space, for ray-cast
 // visibility.
@@ -88,11 +100,12 @@ Vec3 triangle_normal(const rad::DisplayMesh& mesh, uint32_t triangle) {
                          mesh.positions[t[2]] - mesh.positions[t[0]]));
 }
 
-// One pixel's final gather: E + ρ × the mean displayed radiance seen by
-// `grid`² stratified cosine-distributed rays from the visible point.
+// One pixel's final gather: E + ρ × (the direct light of the emitters and
+// of the point, spot and directional lights + the mean displayed radiance
+// seen by `grid`² stratified cosine-distributed rays from the visible point).
 Vec3 gather_pixel(const rad::DisplayMesh& mesh, const gi::Accel& accel, const gi::Ray& ray,
-                  const std::vector<uint32_t>& emitters, int grid, float offset, gi::Random& random,
-                  Vec3 background) {
+                  const std::vector<uint32_t>& emitters, std::span<const shade::Light> lights,
+                  int grid, float offset, gi::Random& random, Vec3 background) {
   gi::Hit hit;
   if (!accel.intersect(ray, hit)) return background;
   const Vec3 n = triangle_normal(mesh, hit.primitive);
@@ -117,7 +130,7 @@ Vec3 gather_pixel(const rad::DisplayMesh& mesh, const gi::Accel& accel, const gi
           mesh.triangle_emission[seen.primitive] == Vec3{})
         sum += radiance_at(mesh, seen);
     }
-  Vec3 direct{};
+  Vec3 direct = rad::delta_lights_radiance(lights, &accel, point, n, offset);
   for (uint32_t e : emitters) {
     const geom::Triangle& t = mesh.triangles[e];
     direct += mesh.triangle_emission[e] *
@@ -154,6 +167,7 @@ ImageRgbaF final_gather(const rad::DisplayMesh& mesh, const scene::Scene& scene,
   std::vector<uint32_t> emitters;
   for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
     if (mesh.triangle_emission[t] != Vec3{}) emitters.push_back(t);
+  const std::vector<shade::Light> lights = delta_lights(scene);
   ThreadPool pool(thread_count > 0 ? thread_count : default_thread_count());
   pool.parallel_for(size.y, [&](int64_t row) {
     const int y = size.y - 1 - static_cast<int>(row);  // window row; image row 0 is the top
@@ -164,8 +178,9 @@ ImageRgbaF final_gather(const rad::DisplayMesh& mesh, const scene::Scene& scene,
           gi::primary_ray(camera, {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f});
       const gi::Ray world{transform_point(eye_to_world, eye.origin).xyz(),
                           transform_vector(eye_to_world, eye.direction), 0.0f, gi::kInfinity};
-      image.at(x, static_cast<int>(row)) = {
-          gather_pixel(mesh, accel, world, emitters, grid, offset, random, scene.background), 1.0f};
+      image.at(x, static_cast<int>(row)) = {gather_pixel(mesh, accel, world, emitters, lights, grid,
+                                                         offset, random, scene.background),
+                                            1.0f};
     }
   });
   return image;
@@ -217,13 +232,6 @@ Result<rad::DisplayMesh> solve_radiosity(const scene::Scene& scene, const Radios
   std::vector<rad::InputTriangle> triangles;
   std::vector<rad::SurfaceMaterial> materials;
   radiosity_input(scene, triangles, materials);
-  size_t delta_lights = 0;
-  for (const scene::Light& light : scene.lights)
-    delta_lights += light.type != scene::LightType::kArea;
-  if (delta_lights > 0)
-    result.warnings.push_back(std::to_string(delta_lights) +
-                              " point, spot or directional lights have no area: radiosity "
-                              "lights with emissive surfaces (area lights) only");
   rad::RadiosityMesh mesh = rad::build_mesh(triangles, materials, options.mesh);
   if (options.mesh.patch_size > 0.0f && mesh.patch_size > options.mesh.patch_size * 1.001f)
     result.warnings.push_back("patch and element sizes raised to " +
@@ -242,6 +250,7 @@ Result<rad::DisplayMesh> solve_radiosity(const scene::Scene& scene, const Radios
   const gi::Accel accel = accel_of(triangles);
   rad::SolverOptions solver = options.solver;
   if (solver.thread_count <= 0) solver.thread_count = options.thread_count;
+  solver.delta_lights = delta_lights(scene);
   SolveBar bar(options.progress, solver.tolerance);
   const auto user_progress = solver.progress;
   solver.progress = [&bar, &user_progress](const rad::SolveProgress& p) {

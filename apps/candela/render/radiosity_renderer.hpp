@@ -11,8 +11,9 @@
 // Produces: linear radiance (HDR) as float RGBA, row 0 at the top, as the
 //   path tracer does; the solve's statistics; optionally the solution file.
 //
-// Point, spot and directional lights have no area, so they do not take part
-// (a warning says so); an area light is its emitting quad.
+// Point, spot and directional lights shoot first, straight to the elements
+// with shadow rays (gi/radiosity/delta_lights.hpp); an area light is its
+// emitting quad.
 #pragma once
 
 #include <string>

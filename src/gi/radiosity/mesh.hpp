@@ -62,6 +62,7 @@ struct Element {
   Vec3 centre{}, normal{};
   float area = 0.0f;
   Vec3 radiosity{};  // radiance (radiosity / π), total
+  Vec3 direct{};     // of which reflected straight from point, spot and directional lights
   int level = 0;     // quadtree depth below the patch's first elements
   std::array<uint32_t, 4> children{kNone, kNone, kNone, kNone};
   bool leaf() const { return children[0] == kNone; }
@@ -73,8 +74,9 @@ struct Patch {
   float area = 0.0f;
   uint32_t material = 0;
   Vec3 emission{}, reflectivity{};
-  Vec3 radiosity{};                // total radiance: emission + gathered / shot light
-  Vec3 unshot{};                   // progressive refinement: radiance received, not yet shot
+  Vec3 radiosity{};  // total radiance: emission + gathered / shot light
+  Vec3 unshot{};     // progressive refinement: radiance received, not yet shot
+  Vec3 direct{};     // reflected from point, spot and directional lights (its leaves' area mean)
   std::vector<uint32_t> elements;  // its top-level elements (quadtree roots)
 };
 

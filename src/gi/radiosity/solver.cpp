@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/thread_pool.hpp"
+#include "gi/radiosity/delta_lights.hpp"
 #include "gi/radiosity/display_mesh.hpp"
 #include "gi/radiosity/form_factor.hpp"
 #include "gi/radiosity/hemicube.hpp"
@@ -68,6 +69,7 @@ class FormFactors {
     }
   }
   const std::vector<uint32_t>& receivers() const { return leaves_; }
+  ThreadPool& pool() { return pool_; }
 
   // The form factors of a batch of shots: receive[b][k] = F(leaf k →
   // shooters[b]), so a shot of unshot radiance ΔL adds ρ_k ΔL receive[b][k]
@@ -278,7 +280,41 @@ void run_progressive(RadiosityMesh& mesh, FormFactors& factors, const SolverOpti
   stats.converged = stats.unshot_fraction <= options.tolerance;
 }
 
-// Sets every leaf to E + ρ × what it gathers from the patches.
+// The point, spot and directional lights' first reflection at each leaf's
+// centre: added to the leaf's radiosity and, area-weighted, to its patch's
+// radiosity, unshot radiance and direct term (replacing what an earlier
+// call put there, so lighting the same leaves again changes nothing).
+std::vector<Vec3> direct_light(const RadiosityMesh& mesh, const Accel* accel,
+                               const SolverOptions& options, std::span<const uint32_t> leaves,
+                               ThreadPool& pool) {
+  std::vector<Vec3> direct(leaves.size());
+  if (options.delta_lights.empty()) return direct;
+  const float offset = mesh.scene_size * 1e-5f;
+  pool.parallel_for(static_cast<int64_t>(leaves.size()), [&](int64_t k) {
+    const Element& e = mesh.elements[leaves[static_cast<size_t>(k)]];
+    direct[static_cast<size_t>(k)] =
+        mesh.patches[e.patch].reflectivity *
+        delta_lights_radiance(options.delta_lights, accel, e.centre, e.normal, offset);
+  });
+  return direct;
+}
+
+void light_leaves(RadiosityMesh& mesh, const Accel* accel, const SolverOptions& options,
+                  std::span<const uint32_t> leaves, ThreadPool& pool) {
+  if (options.delta_lights.empty()) return;
+  const std::vector<Vec3> direct = direct_light(mesh, accel, options, leaves, pool);
+  for (size_t k = 0; k < leaves.size(); ++k) {
+    Element& e = mesh.elements[leaves[k]];
+    Patch& p = mesh.patches[e.patch];
+    const Vec3 change = direct[k] - e.direct;
+    e.direct = direct[k];
+    e.radiosity += change;
+    const Vec3 share = change * (e.area / p.area);
+    p.direct += share, p.radiosity += share, p.unshot += share;
+  }
+}
+
+// Sets every leaf to E + direct + ρ × what it gathers from the patches.
 void gather_leaves(RadiosityMesh& mesh, FormFactors& factors, std::span<const uint32_t> leaves,
                    SolveStats& stats) {
   std::vector<Vec3> patch_radiance;
@@ -290,7 +326,7 @@ void gather_leaves(RadiosityMesh& mesh, FormFactors& factors, std::span<const ui
   for (size_t k = 0; k < leaves.size(); ++k) {
     Element& e = mesh.elements[leaves[k]];
     const Patch& p = mesh.patches[e.patch];
-    e.radiosity = p.emission + p.reflectivity * gathered[k];
+    e.radiosity = p.emission + e.direct + p.reflectivity * gathered[k];
   }
 }
 
@@ -307,7 +343,8 @@ void run_gauss_seidel(RadiosityMesh& mesh, FormFactors& factors, const SolverOpt
   float change = 1.0f;
   const auto sweeps_start = Clock::now();
   double emitted = 0.0;
-  for (const Patch& p : mesh.patches) emitted += static_cast<double>(sum_of(p.emission) * p.area);
+  for (const Patch& p : mesh.patches)
+    emitted += static_cast<double>(sum_of(p.emission + p.direct) * p.area);
   while (stats.iterations < limit && change > options.tolerance) {
     if (options.max_seconds > 0.0 && seconds_since(sweeps_start) > options.max_seconds) break;
     // The sweep's change in power over the emitted power: the same measure
@@ -318,7 +355,7 @@ void run_gauss_seidel(RadiosityMesh& mesh, FormFactors& factors, const SolverOpt
       const float* row = f.data() + i * n;
       for (size_t j = 0; j < n; ++j) gathered += mesh.patches[j].radiosity * row[j];
       Patch& p = mesh.patches[i];
-      const Vec3 updated = p.emission + p.reflectivity * gathered;
+      const Vec3 updated = p.emission + p.direct + p.reflectivity * gathered;
       changed_power +=
           static_cast<double>(sum_of(max(updated - p.radiosity, p.radiosity - updated)) * p.area);
       p.radiosity = updated;
@@ -361,8 +398,8 @@ std::vector<uint32_t> steep_leaves(const RadiosityMesh& mesh, float threshold) {
   return steep;
 }
 
-void refine(RadiosityMesh& mesh, FormFactors& factors, const SolverOptions& options,
-            SolveStats& stats) {
+void refine(RadiosityMesh& mesh, FormFactors& factors, const Accel* accel,
+            const SolverOptions& options, ThreadPool& pool, SolveStats& stats) {
   for (int pass = 0; pass < options.refine_levels; ++pass) {
     const std::vector<uint32_t> steep = steep_leaves(mesh, options.refine_threshold);
     if (steep.empty()) break;
@@ -372,6 +409,10 @@ void refine(RadiosityMesh& mesh, FormFactors& factors, const SolverOptions& opti
       for (uint32_t child : mesh.elements[e].children) children.push_back(child);
     }
     stats.elements_refined += static_cast<int>(steep.size());
+    // The children's own direct light (their parents' stays in the patch,
+    // whose radiosity the children gather from, so it is not moved).
+    const std::vector<Vec3> direct = direct_light(mesh, accel, options, children, pool);
+    for (size_t k = 0; k < children.size(); ++k) mesh.elements[children[k]].direct = direct[k];
     gather_leaves(mesh, factors, children, stats);
   }
 }
@@ -382,7 +423,7 @@ float unshot_fraction(const RadiosityMesh& mesh) {
   double unshot = 0.0, emitted = 0.0;
   for (const Patch& p : mesh.patches) {
     unshot += static_cast<double>(sum_of(p.unshot) * p.area);
-    emitted += static_cast<double>(sum_of(p.emission) * p.area);
+    emitted += static_cast<double>(sum_of(p.emission + p.direct) * p.area);
   }
   return emitted > 0.0 ? static_cast<float>(unshot / emitted) : 0.0f;
 }
@@ -414,13 +455,16 @@ SolveStats solve(RadiosityMesh& mesh, const Accel* accel, const SolverOptions& o
   if (options.solver == SolverMethod::kGaussSeidel && mesh.patches.size() > kMaxGaussSeidelPatches)
     return stats;
   FormFactors factors(mesh, accel, options);
+  const auto lights_start = Clock::now();
+  light_leaves(mesh, accel, options, leaf_elements(mesh), factors.pool());
+  stats.form_factor_seconds += seconds_since(lights_start);
   if (options.solver == SolverMethod::kProgressive) {
     factors.set_receivers(leaf_elements(mesh));
     run_progressive(mesh, factors, options, stats);
   } else {
     run_gauss_seidel(mesh, factors, options, stats);
   }
-  refine(mesh, factors, options, stats);
+  refine(mesh, factors, accel, options, factors.pool(), stats);
   stats.solve_seconds = std::max(0.0, seconds_since(start) - stats.form_factor_seconds);
   return stats;
 }

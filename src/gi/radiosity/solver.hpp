@@ -33,9 +33,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "gi/radiosity/mesh.hpp"
 #include "gi/raytrace/accel.hpp"
+#include "shade/light.hpp"
 
 namespace candela::gi::radiosity {
 
@@ -69,6 +71,9 @@ struct SolverOptions {
   float near_field_distance = 2.0f;
   int thread_count = 0;      // form factors (0: CANDELA_THREADS or all cores)
   double max_seconds = 0.0;  // > 0: stop shooting or sweeping after this long (benchmarks)
+  // Point, spot and directional lights, world space (delta_lights.hpp):
+  // shot first, to every element, with shadow rays on the accel.
+  std::vector<shade::Light> delta_lights;
   std::function<void(const SolveProgress&)> progress;  // after each batch of shots or sweep
 };
 
@@ -94,7 +99,9 @@ SolveStats solve(RadiosityMesh& mesh, const Accel* accel, const SolverOptions& o
 // ambient to each element for display; zero once everything is shot.
 Vec3 ambient_radiance(const RadiosityMesh& mesh);
 
-// The unshot power over the emitted power (sum of channels); 0 without emitters.
+// The unshot power over the power put in: emitted, plus the first
+// reflection of point, spot and directional lights (sum of channels); 0
+// without either.
 float unshot_fraction(const RadiosityMesh& mesh);
 
 }  // namespace candela::gi::radiosity
