@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace candela {
@@ -53,8 +54,7 @@ void Progress::draw(int64_t done_now) {
   const double elapsed = elapsed_seconds();
   const std::string eta =
       fraction > 0.0
-          ? "ETA " + std::to_string(static_cast<int>(elapsed * (1.0 - fraction) / fraction + 0.5)) +
-                "s"
+          ? "ETA " + std::to_string(std::lround(elapsed * (1.0 - fraction) / fraction)) + "s"
           : "ETA ?";
   std::fprintf(stderr, "\r%s [%s] %3d%% %.1fs %s\033[K", label_.c_str(), bar.c_str(),
                static_cast<int>(fraction * 100.0), elapsed, eta.c_str());

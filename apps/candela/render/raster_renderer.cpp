@@ -161,8 +161,9 @@ std::vector<Vec2> jitter_offsets(int samples, uint32_t seed) {
   std::vector<Vec2> offsets;
   for (int k = 0; k < samples; ++k) {
     const int cell = cells[static_cast<size_t>(k)];
-    const float x = (static_cast<float>(cell % grid) + unit(random)) / static_cast<float>(grid);
-    const float y = (static_cast<float>(cell / grid) + unit(random)) / static_cast<float>(grid);
+    const int column = cell % grid, row = cell / grid;
+    const float x = (static_cast<float>(column) + unit(random)) / static_cast<float>(grid);
+    const float y = (static_cast<float>(row) + unit(random)) / static_cast<float>(grid);
     offsets.push_back({x - 0.5f, y - 0.5f});
   }
   return offsets;

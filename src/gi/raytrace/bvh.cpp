@@ -90,9 +90,9 @@ class Builder {
                             : Split{};
     const double leaf_cost = options_.intersection_cost * blocks(count);
     PrimitiveRange halves[2];
-    if (split.axis >= 0 && (split.cost < leaf_cost || count > kMaxLeafPrimitives())) {
+    if (split.axis >= 0 && (split.cost < leaf_cost || count > max_leaf_primitives())) {
       partition(range, split, halves);
-    } else if (count > kMaxLeafPrimitives() && depth < kMaxDepth) {
+    } else if (count > max_leaf_primitives() && depth < kMaxDepth) {
       // All centres coincide: halve by order.
       halves[0] = bounded_range(begin, begin + count / 2);
       halves[1] = bounded_range(begin + count / 2, end);
@@ -113,12 +113,13 @@ class Builder {
 
  private:
   // A leaf may exceed max_leaf_size when the SAH says so, up to this.
-  uint32_t kMaxLeafPrimitives() const { return static_cast<uint32_t>(options_.max_leaf_size) * 4; }
+  uint32_t max_leaf_primitives() const { return static_cast<uint32_t>(options_.max_leaf_size) * 4; }
 
   // The SIMD tests a leaf of `count` primitives takes.
   double blocks(uint32_t count) const {
     const uint32_t block = static_cast<uint32_t>(options_.cost_block);
-    return static_cast<double>((count + block - 1) / block);
+    const uint32_t tests = (count + block - 1) / block;
+    return static_cast<double>(tests);
   }
 
   static void set_box(BvhNode& node, const Aabb& box) {
@@ -182,12 +183,12 @@ class Builder {
       for (int bin = 0; bin < bins - 1; ++bin) {
         sweep.extend(boxes[static_cast<size_t>(bin)]);
         sweep_count += counts[static_cast<size_t>(bin)];
-        const uint32_t right = right_count[static_cast<size_t>(bin + 1)];
+        const uint32_t right = right_count[static_cast<size_t>(bin) + 1];
         if (sweep_count == 0 || right == 0) continue;
         const double cost = options_.traversal_cost +
                             options_.intersection_cost *
                                 (sweep.surface_area() * blocks(sweep_count) +
-                                 right_area[static_cast<size_t>(bin + 1)] * blocks(right)) /
+                                 right_area[static_cast<size_t>(bin) + 1] * blocks(right)) /
                                 parent_area;
         if (best.axis < 0 || cost < best.cost) best = {axis, bin, cost};
       }

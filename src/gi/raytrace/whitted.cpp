@@ -143,8 +143,9 @@ Vec2 stratified_pixel_sample(int index, int count, Random& random) {
   if (count <= 1) return {0.5f, 0.5f};
   const int grid = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
   const int cell = index % (grid * grid);
-  return {(static_cast<float>(cell % grid) + random.uniform()) / static_cast<float>(grid),
-          (static_cast<float>(cell / grid) + random.uniform()) / static_cast<float>(grid)};
+  const int column = cell % grid, row = cell / grid;
+  return {(static_cast<float>(column) + random.uniform()) / static_cast<float>(grid),
+          (static_cast<float>(row) + random.uniform()) / static_cast<float>(grid)};
 }
 
 RenderResult render_primary_samples(const RayScene& scene, int samples, int thread_count,
