@@ -7,10 +7,9 @@
 // lets ray-cast progressive radiosity take light sources with no area
 // (Wallace, Elmquist & Haines 1989).
 //
-// The convention is the path tracer's (gi/raytrace/path_tracer.hpp): a
-// light's intensity is π × its diffuse colour, with OpenGL's attenuation
-// and spot factor, so a white Lambert surface facing it reflects what
-// OpenGL's diffuse term gives.
+// The light's geometry, attenuation and spot factor are the path tracer's
+// (gi/raytrace/delta_light.hpp): intensity π × diffuse, so a white Lambert
+// surface facing a light reflects what OpenGL's diffuse term gives.
 //
 // Consumes: lights as glLight holds them, in world space (position w = 0:
 //   directional, coming from that direction), the scene's Accel (null: no

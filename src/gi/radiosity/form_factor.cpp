@@ -5,21 +5,19 @@
 #include <cmath>
 #include <vector>
 
+#include "gi/raytrace/ray.hpp"
+
 namespace candela::gi::radiosity {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool finite(Vec3 v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
 }  // namespace
 
 float point_to_polygon_form_factor(Vec3 point, Vec3 normal, std::span<const Vec3> polygon) {
-  if (polygon.size() < 3 || !finite(point) || !finite(normal)) return 0.0f;
+  if (polygon.size() < 3 || !is_finite(point) || !is_finite(normal)) return 0.0f;
   for (const Vec3& v : polygon)
-    if (!finite(v)) return 0.0f;
+    if (!is_finite(v)) return 0.0f;
   const Vec3d p(point), n(normalize(Vec3d(normal)));
   double sum = 0.0;
   for (size_t k = 0; k < polygon.size(); ++k) {
@@ -56,7 +54,7 @@ float ray_cast_form_factor(const Accel* accel, Vec3 point, Vec3 normal,
                            float factor_per_sample) {
   const Vec3 twice = cross(source.b - source.a, source.c - source.a);
   const float twice_area = length(twice);
-  if (!(twice_area > 0.0f) || !std::isfinite(twice_area) || !finite(point) || !finite(normal))
+  if (!(twice_area > 0.0f) || !std::isfinite(twice_area) || !is_finite(point) || !is_finite(normal))
     return 0.0f;
   const Vec3 source_normal = twice / twice_area;
   // Only the front emits: a receiver behind the source's plane sees nothing.

@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gi/raytrace/ray.hpp"
+
 namespace candela::gi::radiosity {
 namespace {
 
 // Normals within about 25° weld into one vertex (cos 25° ≈ 0.9).
 constexpr float kWeldCosine = 0.9f;
-
-bool finite(Vec3 v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
 
 struct TriangleGeometry {
   Vec3 centre, normal;
@@ -149,7 +147,8 @@ RadiosityMesh build_mesh(std::span<const InputTriangle> triangles,
   Vec3 low{1e30f, 1e30f, 1e30f}, high{-1e30f, -1e30f, -1e30f};
   std::vector<const InputTriangle*> usable;
   for (const InputTriangle& t : triangles) {
-    if (!finite(t.positions[0]) || !finite(t.positions[1]) || !finite(t.positions[2])) continue;
+    if (!is_finite(t.positions[0]) || !is_finite(t.positions[1]) || !is_finite(t.positions[2]))
+      continue;
     for (const Vec3& p : t.positions) low = min(low, p), high = max(high, p);
     usable.push_back(&t);
   }

@@ -6,6 +6,7 @@
 
 #include "core/transform.hpp"
 #include "gi/raytrace/camera.hpp"
+#include "gi/raytrace/delta_light.hpp"
 #include "gi/raytrace/optics.hpp"
 #include "gi/raytrace/tile_render.hpp"
 #include "shade/lighting.hpp"
@@ -118,35 +119,6 @@ bool shadow_ray_clear(const RayScene& scene, const SurfacePoint& surface, Vec3 t
   return !scene.occluded(shadow);
 }
 
-// A delta light's incident radiance × cos ("irradiance") at the surface,
-// with OpenGL's attenuation and spot factor, and its direction.
-Vec3 delta_light_irradiance(const WorldLight& light, const SurfacePoint& surface, Vec3 n, Vec3& wi,
-                            Vec3& target) {
-  const Vec4 p = light.gl.position;
-  float factor = 1.0f;
-  if (p.w == 0.0f) {
-    wi = normalize(p.xyz());
-    target = wi;
-  } else {
-    target = p.xyz() / p.w;
-    const Vec3 to_light = target - surface.position;
-    const float distance = length(to_light);
-    if (!(distance > 0.0f)) return {};
-    wi = to_light / distance;
-    const float k = light.gl.constant_attenuation + light.gl.linear_attenuation * distance +
-                    light.gl.quadratic_attenuation * distance * distance;
-    factor = 1.0f / std::max(k, 1e-30f);
-  }
-  if (light.gl.spot_cutoff < shade::kNoSpotCutoff) {
-    const float cos_angle = -dot(wi, normalize(light.gl.spot_direction));
-    if (!(cos_angle >= std::cos(radians(light.gl.spot_cutoff)))) return {};
-    if (light.gl.spot_exponent > 0.0f) factor *= std::pow(cos_angle, light.gl.spot_exponent);
-  }
-  const float cos_i = dot(n, wi);
-  if (!(cos_i > 0.0f)) return {};
-  return light.gl.diffuse.xyz() * (kPi * factor * cos_i);
-}
-
 // Next-event estimation: one sample on every light, area lights MIS-weighted
 // against BSDF sampling.
 Vec3 direct_light(const RayScene& scene, const SurfacePoint& surface, const Lobes& lobes, Vec3 n,
@@ -154,14 +126,13 @@ Vec3 direct_light(const RayScene& scene, const SurfacePoint& surface, const Lobe
   Vec3 sum{};
   for (const WorldLight& light : scene.world().lights) {
     if (light.kind != LightKind::kArea) {
-      Vec3 wi, target;
-      const Vec3 irradiance = delta_light_irradiance(light, surface, n, wi, target);
-      if (irradiance.x <= 0 && irradiance.y <= 0 && irradiance.z <= 0) continue;
+      DeltaLightSample seen;
+      if (!sample_delta_light(light.gl, surface.position, n, seen)) continue;
       Vec3 f;
       float pdf = 0.0f;
-      smooth_bsdf(lobes, n, wo, wi, f, pdf);
-      if (shadow_ray_clear(scene, surface, target, light.kind == LightKind::kDirectional, counters))
-        sum += f * irradiance;
+      smooth_bsdf(lobes, n, wo, seen.direction, f, pdf);
+      if (shadow_ray_clear(scene, surface, seen.target, seen.directional, counters))
+        sum += f * seen.irradiance;
       continue;
     }
     const Vec3 p = light.corner + light.edge_u * random.uniform() + light.edge_v * random.uniform();
