@@ -63,10 +63,19 @@ install: build
 	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
 format:
+	@scripts/install-deps.sh lint
 	@git ls-files '*.cpp' '*.hpp' '*.h' '*.c' | xargs clang-format -i
 
-tidy: configure
-	@git ls-files 'src/*.cpp' 'apps/*.cpp' | xargs clang-tidy -p $(BUILD_DIR) --quiet
+# clang-tidy over src/ and apps/, every finding an error. Its own compile
+# database without precompiled headers: clang cannot read GCC's .gch files.
+TIDY_DIR ?= build-tidy
+
+tidy: deps
+	@scripts/install-deps.sh lint
+	cmake -S . -B $(TIDY_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON $(CMAKE_FLAGS) > /dev/null
+	run-clang-tidy -p $(TIDY_DIR) -j $(JOBS) -quiet -warnings-as-errors='*' \
+	  '$(CURDIR)/(src|apps)/.*\.cpp$$'
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(TIDY_DIR)

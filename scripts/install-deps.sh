@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages Candela's build and tests need (DESIGN.md,
 # "Dependencies"). Idempotent: when every package is present it does nothing.
-# Usage: install-deps.sh [gallery] [bench]
+# Usage: install-deps.sh [gallery] [bench] [lint]
 set -euo pipefail
 
 packages=(
@@ -25,11 +25,14 @@ packages=(
 # `install-deps.sh bench` adds the benchmark-only references of
 # bench/raytrace_bench: Embree (the BVH compared against; the bench builds
 # without it, Candela only) and POV-Ray (the Cornell box comparison).
+# `install-deps.sh lint` adds clang-format and clang-tidy (`make format`,
+# `make tidy`).
 for argument in "$@"; do
   case "$argument" in
     gallery) packages+=(chromium) ;;
     bench) packages+=(libembree-dev povray) ;;
-    *) echo "install-deps: unknown argument $argument (expected gallery or bench)" >&2; exit 2 ;;
+    lint) packages+=(clang-format clang-tidy) ;;
+    *) echo "install-deps: unknown argument $argument (expected gallery, bench or lint)" >&2; exit 2 ;;
   esac
 done
 

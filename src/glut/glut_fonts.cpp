@@ -5,6 +5,7 @@
 // documentation promises, so programs that position and scale text the
 // usual way (glRasterPos then glutBitmapCharacter; glTranslate, glScale
 // then glutStrokeCharacter) draw what they did with freeglut.
+#include <cmath>
 #include <cstring>
 
 #include "glut/glut_font.hpp"
@@ -184,7 +185,7 @@ GLfloat glutStrokeWidthf(void* font_handle, int character) {
 }
 
 int glutStrokeWidth(void* font_handle, int character) {
-  return static_cast<int>(glutStrokeWidthf(font_handle, character) + 0.5f);
+  return static_cast<int>(std::lround(glutStrokeWidthf(font_handle, character)));
 }
 
 GLfloat glutStrokeLengthf(void* font_handle, const unsigned char* string) {
@@ -198,7 +199,7 @@ GLfloat glutStrokeLengthf(void* font_handle, const unsigned char* string) {
 }
 
 int glutStrokeLength(void* font_handle, const unsigned char* string) {
-  return static_cast<int>(glutStrokeLengthf(font_handle, string) + 0.5f);
+  return static_cast<int>(std::lround(glutStrokeLengthf(font_handle, string)));
 }
 
 GLfloat glutStrokeHeight(void* font_handle) {

@@ -130,6 +130,7 @@ std::vector<P3> icosahedral_directions() {
 std::vector<P3> dodecahedral_directions() {
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0, inverse = 1.0 / phi;
   std::vector<P3> d;
+  d.reserve(20);
   for (int i = 0; i < 8; ++i)
     d.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
   for (int i = 0; i < 4; ++i) {
@@ -166,9 +167,9 @@ Polyhedron rhombic_dodecahedron() {  // radius 1 at the 4-valent vertices
 
 // Four half-size copies at the corners of the tetrahedron, recursively.
 void draw_sponge(int levels, P3 offset, double scale, bool wire) {
-  static const Polyhedron tet = tetrahedron();
-  if (levels <= 0) return draw_polyhedron(tet, wire, scale, offset);
-  for (P3 corner : tet.vertices)
+  static const Polyhedron kTetrahedron = tetrahedron();
+  if (levels <= 0) return draw_polyhedron(kTetrahedron, wire, scale, offset);
+  for (P3 corner : kTetrahedron.vertices)
     draw_sponge(levels - 1, offset + (scale / 2) * corner, scale / 2, wire);
 }
 

@@ -8,8 +8,8 @@ namespace candela::pipeline {
 namespace {
 
 const raster::BayerMatrix& bayer4() {
-  static const raster::BayerMatrix matrix = raster::make_bayer_matrix(4);
-  return matrix;
+  static const raster::BayerMatrix kBayer4 = raster::make_bayer_matrix(4);
+  return kBayer4;
 }
 
 }  // namespace

@@ -165,7 +165,7 @@ void blend_span_unorm8(const Blend& blend, const ColorTarget& target, int y, int
   in.one = 255;
   for (int c = 0; c < 4; ++c) in.constant[c] = float_to_unorm(blend.color[c], 8);
   const auto multiply = [](uint32_t a, uint32_t b) { return multiply_unorm8(a, b); };
-  constexpr float k = 1.0f / 255.0f;
+  constexpr float kInverse255 = 1.0f / 255.0f;
   for_each_fragment(mask, [&](int i) {
     const auto p = static_cast<size_t>(i);
     const std::array<uint8_t, 4> d = read_unorm8(target, x0 + i, y);
@@ -176,10 +176,10 @@ void blend_span_unorm8(const Blend& blend, const ColorTarget& target, int y, int
     }
     uint32_t out[4];
     blend_pixel(blend, in, 255u, multiply, out);
-    colors.r[p] = static_cast<float>(out[0]) * k;
-    colors.g[p] = static_cast<float>(out[1]) * k;
-    colors.b[p] = static_cast<float>(out[2]) * k;
-    colors.a[p] = static_cast<float>(out[3]) * k;
+    colors.r[p] = static_cast<float>(out[0]) * kInverse255;
+    colors.g[p] = static_cast<float>(out[1]) * kInverse255;
+    colors.b[p] = static_cast<float>(out[2]) * kInverse255;
+    colors.a[p] = static_cast<float>(out[3]) * kInverse255;
   });
 }
 

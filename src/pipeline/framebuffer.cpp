@@ -148,7 +148,7 @@ void store_clear_value(unsigned char* p, ColorFormat format, Vec4 c) {
     case ColorFormat::kRgb16:
       for (int k = 0; k < pixel_size(format) / 2; ++k) {
         const float clamped = channel[k] > 0.0f ? std::min(channel[k], 1.0f) : 0.0f;  // NaN: 0
-        const auto value = static_cast<uint16_t>(clamped * 65535.0f + 0.5f);
+        const auto value = static_cast<uint16_t>(std::lround(clamped * 65535.0f));
         std::memcpy(p + 2 * k, &value, 2);
       }
       return;
@@ -191,9 +191,9 @@ void store_pixel(unsigned char* p, const SpanColors& c, int i, const std::array<
       std::memcpy(p, &merged, 2);
     }
   } else {
-    constexpr ByteLayout layout = byte_layout(kFormat);
+    constexpr ByteLayout kLayout = byte_layout(kFormat);
     const float channel[4] = {c.r[i], c.g[i], c.b[i], c.a[i]};
-    const int offset[4] = {layout.r, layout.g, layout.b, layout.a};
+    const int offset[4] = {kLayout.r, kLayout.g, kLayout.b, kLayout.a};
     for (int k = 0; k < 4; ++k)
       if (offset[k] >= 0 && (kAllChannels || mask[static_cast<size_t>(k)]))
         p[offset[k]] = static_cast<unsigned char>(float_to_unorm(channel[k], 8));
@@ -205,7 +205,7 @@ void store_pixel(unsigned char* p, const SpanColors& c, int i, const std::array<
 template <ColorFormat kFormat>
 void write_span_packed32(unsigned char* row, int count, uint64_t coverage,
                          const SpanColors& colors) {
-  constexpr ByteLayout layout = byte_layout(kFormat);
+  constexpr ByteLayout kLayout = byte_layout(kFormat);
   std::array<uint32_t, kMaxSpanPixels> packed;
   int i = 0;
 #if defined(__SSE2__)
@@ -221,19 +221,19 @@ void write_span_packed32(unsigned char* row, int count, uint64_t coverage,
   for (; i + 4 <= count; i += 4) {
     const auto k = static_cast<size_t>(i);
     const __m128i value =
-        _mm_or_si128(_mm_or_si128(_mm_slli_epi32(unorm8(&colors.r[k]), 8 * layout.r),
-                                  _mm_slli_epi32(unorm8(&colors.g[k]), 8 * layout.g)),
-                     _mm_or_si128(_mm_slli_epi32(unorm8(&colors.b[k]), 8 * layout.b),
-                                  _mm_slli_epi32(unorm8(&colors.a[k]), 8 * layout.a)));
+        _mm_or_si128(_mm_or_si128(_mm_slli_epi32(unorm8(&colors.r[k]), 8 * kLayout.r),
+                                  _mm_slli_epi32(unorm8(&colors.g[k]), 8 * kLayout.g)),
+                     _mm_or_si128(_mm_slli_epi32(unorm8(&colors.b[k]), 8 * kLayout.b),
+                                  _mm_slli_epi32(unorm8(&colors.a[k]), 8 * kLayout.a)));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(packed.data() + i), value);
   }
 #endif
   for (; i < count; ++i) {
     const auto k = static_cast<size_t>(i);
-    packed[k] = float_to_unorm(colors.r[k], 8) << (8 * layout.r) |
-                float_to_unorm(colors.g[k], 8) << (8 * layout.g) |
-                float_to_unorm(colors.b[k], 8) << (8 * layout.b) |
-                float_to_unorm(colors.a[k], 8) << (8 * layout.a);
+    packed[k] = float_to_unorm(colors.r[k], 8) << (8 * kLayout.r) |
+                float_to_unorm(colors.g[k], 8) << (8 * kLayout.g) |
+                float_to_unorm(colors.b[k], 8) << (8 * kLayout.b) |
+                float_to_unorm(colors.a[k], 8) << (8 * kLayout.a);
   }
   while (coverage != 0) {
     const int begin = std::countr_zero(coverage);
@@ -255,11 +255,11 @@ void write_span(const ColorTarget& target, int y, int x0, int count, uint64_t co
     write_span_packed32<kFormat>(row, count, coverage, colors);
     return;
   }
-  constexpr auto size = static_cast<size_t>(pixel_size(kFormat));
+  constexpr auto kSize = static_cast<size_t>(pixel_size(kFormat));
   while (coverage != 0) {
     const int i = std::countr_zero(coverage);
     coverage &= coverage - 1;
-    store_pixel<kFormat, kAllChannels>(row + static_cast<size_t>(i) * size, colors, i, mask);
+    store_pixel<kFormat, kAllChannels>(row + static_cast<size_t>(i) * kSize, colors, i, mask);
   }
 }
 
@@ -320,18 +320,18 @@ std::array<uint8_t, 4> read_unorm8(const ColorTarget& target, int x, int y) {
 
 Vec4 read_color(const ColorTarget& target, int x, int y) {
   const unsigned char* p = pixel_address(target, x, y);
-  constexpr float k = 1.0f / 255.0f;
+  constexpr float kInverse255 = 1.0f / 255.0f;
   switch (target.format) {
     case ColorFormat::kRgba8:
-      return {p[0] * k, p[1] * k, p[2] * k, p[3] * k};
+      return {p[0] * kInverse255, p[1] * kInverse255, p[2] * kInverse255, p[3] * kInverse255};
     case ColorFormat::kBgra8:
-      return {p[2] * k, p[1] * k, p[0] * k, p[3] * k};
+      return {p[2] * kInverse255, p[1] * kInverse255, p[0] * kInverse255, p[3] * kInverse255};
     case ColorFormat::kArgb8:
-      return {p[1] * k, p[2] * k, p[3] * k, p[0] * k};
+      return {p[1] * kInverse255, p[2] * kInverse255, p[3] * kInverse255, p[0] * kInverse255};
     case ColorFormat::kRgb8:
-      return {p[0] * k, p[1] * k, p[2] * k, 1.0f};
+      return {p[0] * kInverse255, p[1] * kInverse255, p[2] * kInverse255, 1.0f};
     case ColorFormat::kBgr8:
-      return {p[2] * k, p[1] * k, p[0] * k, 1.0f};
+      return {p[2] * kInverse255, p[1] * kInverse255, p[0] * kInverse255, 1.0f};
     case ColorFormat::kRgb565: {
       uint16_t v;
       std::memcpy(&v, p, 2);

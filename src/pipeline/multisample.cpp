@@ -42,7 +42,8 @@ float average_channel(const std::array<Vec4, kMaxSamples>& values, int samples, 
   long sum = 0;
   for (int s = 0; s < samples; ++s)
     sum += std::lrint(channel(values[static_cast<size_t>(s)], c) * maximum);
-  return static_cast<float>((sum + samples / 2) / samples) / maximum;
+  const auto rounded_mean = (sum + samples / 2) / samples;  // integer, as Mesa's resolve
+  return static_cast<float>(rounded_mean) / maximum;
 }
 
 void copy_rows(const ColorTarget& from, const ColorTarget& to, raster::PixelRect rect) {

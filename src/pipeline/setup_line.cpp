@@ -37,7 +37,7 @@ EndShift x_major_shift(float x1, float y1, float x2, float y2, float dx, float d
 
   bool draw_start;  // the start pixel's diamond is left by the line
   if (std::abs(x1_offset) + std::abs(y1_offset) < 0.5f)
-    draw_start = true;
+    draw_start = true;  // NOLINT(bugprone-branch-clone): the cases as the rule lists them
   else if (non_negative(x1_offset) == non_negative(-dx))
     draw_start = false;
   else if (non_negative(-y1_offset) != non_negative(dy))
@@ -48,7 +48,7 @@ EndShift x_major_shift(float x1, float y1, float x2, float y2, float dx, float d
   }
   bool draw_end;
   if (std::abs(x2_offset) + std::abs(y2_offset) < 0.5f)
-    draw_end = false;
+    draw_end = false;  // NOLINT(bugprone-branch-clone): the cases as the rule lists them
   else if (non_negative(x2_offset) != non_negative(-dx))
     draw_end = false;
   else if (non_negative(-y2_offset) == non_negative(dy))
@@ -88,7 +88,7 @@ EndShift y_major_shift(float x1, float y1, float x2, float y2, float dx, float d
 
   bool draw_start;
   if (std::abs(x1_offset) + std::abs(y1_offset) < 0.5f)
-    draw_start = true;
+    draw_start = true;  // NOLINT(bugprone-branch-clone): the cases as the rule lists them
   else if (non_negative(-y1_offset) == non_negative(dy))
     draw_start = false;
   else if (non_negative(x1_offset) != non_negative(-dx))
@@ -99,7 +99,7 @@ EndShift y_major_shift(float x1, float y1, float x2, float y2, float dx, float d
   }
   bool draw_end;
   if (std::abs(x2_offset) + std::abs(y2_offset) < 0.5f)
-    draw_end = false;
+    draw_end = false;  // NOLINT(bugprone-branch-clone): the cases as the rule lists them
   else if (non_negative(-y2_offset) != non_negative(dy))
     draw_end = false;
   else if (non_negative(x2_offset) == non_negative(-dx))

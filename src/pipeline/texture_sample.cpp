@@ -321,23 +321,23 @@ template <class F>
     const TextureLevel& level = levels[std::clamp(d, p.base, p.last)];
     return linear ? F::linear(p, level, s, t) : F::nearest(p, level, s, t);
   };
-  constexpr float k = 1.0f / 255.0f;
+  constexpr float kInverse255 = 1.0f / 255.0f;
   float lambda = lod + sampler.lod_bias;
   lambda = lambda > sampler.min_lod ? (lambda < sampler.max_lod ? lambda : sampler.max_lod)
                                     : sampler.min_lod;  // NaN → min_lod
   const TextureFilter min = sampler.min_filter;
   if (lambda <= p.mag_threshold)
-    return scale_lanes(filter(p.base, sampler.mag_filter == TextureFilter::kLinear), k);
+    return scale_lanes(filter(p.base, sampler.mag_filter == TextureFilter::kLinear), kInverse255);
   switch (min) {
     case TextureFilter::kNearest:
     case TextureFilter::kLinear:
-      return scale_lanes(filter(p.base, min == TextureFilter::kLinear), k);
+      return scale_lanes(filter(p.base, min == TextureFilter::kLinear), kInverse255);
     case TextureFilter::kNearestMipmapNearest:
     case TextureFilter::kLinearMipmapNearest: {
       // d = base + ⌈λ + ½⌉ − 1, with ⌈x⌉ = −⌊−x⌋.
       const int d =
           lambda <= 0.5f ? p.base : p.base - floor_to_int(-(std::min(lambda, 64.0f) + 0.5f)) - 1;
-      return scale_lanes(filter(d, min == TextureFilter::kLinearMipmapNearest), k);
+      return scale_lanes(filter(d, min == TextureFilter::kLinearMipmapNearest), kInverse255);
     }
     case TextureFilter::kNearestMipmapLinear:
     case TextureFilter::kLinearMipmapLinear:
@@ -347,11 +347,11 @@ template <class F>
   const float clamped = std::min(lambda, 64.0f);
   const int whole = floor_to_int(clamped);
   const int d1 = p.base + whole;
-  if (d1 >= p.last) return scale_lanes(filter(p.last, linear), k);
+  if (d1 >= p.last) return scale_lanes(filter(p.last, linear), kInverse255);
   const float fraction =
       static_cast<float>(floor_to_int((clamped - static_cast<float>(whole)) * 256.0f)) *
       (1.0f / 256.0f);
-  return scale_lanes(lerp_lanes(filter(d1, linear), filter(d1 + 1, linear), fraction), k);
+  return scale_lanes(lerp_lanes(filter(d1, linear), filter(d1 + 1, linear), fraction), kInverse255);
 }
 
 template <class F>

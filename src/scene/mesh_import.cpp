@@ -31,7 +31,7 @@ std::string_view next_token(std::string_view& line) {
 // One "v/vt/vn" corner of a face: each present index must be non-zero and
 // refer to an element defined before this line (negative: relative).
 std::string check_corner(std::string_view corner, const long long counts[3]) {
-  static const char* kNames[3] = {"vertex", "texture coordinate", "normal"};
+  static const char* const kNames[3] = {"vertex", "texture coordinate", "normal"};
   for (int part = 0; part < 3 && !corner.empty(); ++part) {
     const size_t slash = corner.find('/');
     std::string_view index_text = corner.substr(0, slash);

@@ -222,6 +222,7 @@ std::vector<uint32_t> next_shooters(const RadiosityMesh& mesh, size_t count) {
     if (best.size() > count) best.pop_back();
   }
   std::vector<uint32_t> shooters;
+  shooters.reserve(best.size());
   for (const auto& [power, p] : best) shooters.push_back(p);
   return shooters;
 }
