@@ -47,6 +47,8 @@ constexpr Capability client_array(GLenum name) {
           }};
 }
 
+// The accessors expand to member accesses, which cannot be parenthesised.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define CANDELA_FIELD(expr) \
   [](auto& s) -> auto& {    \
     return s.expr;          \
@@ -55,6 +57,7 @@ constexpr Capability client_array(GLenum name) {
   [](auto& s, [[maybe_unused]] size_t unit) -> auto& { \
     return s.expr;                                     \
   }
+// NOLINTEND(bugprone-macro-parentheses)
 
 template <int... bits>
 constexpr auto clip_planes(std::integer_sequence<int, bits...>) {

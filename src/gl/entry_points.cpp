@@ -6,10 +6,13 @@
 namespace candela::gl {
 namespace {
 
+// The macro stringises and takes the address of a name: no parentheses.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define CANDELA_ENTRY(function)                          \
   EntryPoint {                                           \
 #function, reinterpret_cast < OSMESAproc>(&function) \
   }
+// NOLINTEND(bugprone-macro-parentheses)
 
 // Grouped by the api_*.cpp file that defines them; add a line with every
 // new entry point (tests/gl/entry_points_test.cpp checks the list against

@@ -93,10 +93,10 @@ bool unproject_point(double in[4], const GLdouble model[16], const GLdouble proj
 
 extern "C" {
 
-GLAPI void GLAPIENTRY gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zNear,
-                                     GLdouble zFar) {
+GLAPI void GLAPIENTRY gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble z_near,
+                                     GLdouble z_far) {
   const double half_angle = fovy / 2.0 * kPi / 180.0;
-  const double depth = zFar - zNear;
+  const double depth = z_far - z_near;
   const double sine = std::sin(half_angle);
   // Degenerate frusta leave the matrix alone (GLU issues no GL call).
   if (depth == 0.0 || sine == 0.0 || aspect == 0.0) return;
@@ -104,18 +104,18 @@ GLAPI void GLAPIENTRY gluPerspective(GLdouble fovy, GLdouble aspect, GLdouble zN
   Matrix m = {};
   m[0] = cotangent / aspect;
   m[5] = cotangent;
-  m[10] = -(zFar + zNear) / depth;
+  m[10] = -(z_far + z_near) / depth;
   m[11] = -1.0;
-  m[14] = -2.0 * zNear * zFar / depth;
+  m[14] = -2.0 * z_near * z_far / depth;
   glMultMatrixd(m);
 }
 
-GLAPI void GLAPIENTRY gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ, GLdouble centerX,
-                                GLdouble centerY, GLdouble centerZ, GLdouble upX, GLdouble upY,
-                                GLdouble upZ) {
-  float forward[3] = {static_cast<float>(centerX - eyeX), static_cast<float>(centerY - eyeY),
-                      static_cast<float>(centerZ - eyeZ)};
-  float up[3] = {static_cast<float>(upX), static_cast<float>(upY), static_cast<float>(upZ)};
+GLAPI void GLAPIENTRY gluLookAt(GLdouble eye_x, GLdouble eye_y, GLdouble eye_z, GLdouble center_x,
+                                GLdouble center_y, GLdouble center_z, GLdouble up_x, GLdouble up_y,
+                                GLdouble up_z) {
+  float forward[3] = {static_cast<float>(center_x - eye_x), static_cast<float>(center_y - eye_y),
+                      static_cast<float>(center_z - eye_z)};
+  float up[3] = {static_cast<float>(up_x), static_cast<float>(up_y), static_cast<float>(up_z)};
   normalize(forward);
   float side[3];
   cross(forward, up, side);
@@ -125,63 +125,64 @@ GLAPI void GLAPIENTRY gluLookAt(GLdouble eyeX, GLdouble eyeY, GLdouble eyeZ, GLd
   GLfloat m[16] = {side[0], up[0], -forward[0], 0, side[1], up[1], -forward[1], 0,
                    side[2], up[2], -forward[2], 0, 0,       0,     0,           1};
   glMultMatrixf(m);
-  glTranslated(-eyeX, -eyeY, -eyeZ);
+  glTranslated(-eye_x, -eye_y, -eye_z);
 }
 
 GLAPI void GLAPIENTRY gluOrtho2D(GLdouble left, GLdouble right, GLdouble bottom, GLdouble top) {
   glOrtho(left, right, bottom, top, -1.0, 1.0);
 }
 
-GLAPI void GLAPIENTRY gluPickMatrix(GLdouble x, GLdouble y, GLdouble delX, GLdouble delY,
+GLAPI void GLAPIENTRY gluPickMatrix(GLdouble x, GLdouble y, GLdouble del_x, GLdouble del_y,
                                     GLint* viewport) {
-  if (delX <= 0.0 || delY <= 0.0 || viewport == nullptr) return;
+  if (del_x <= 0.0 || del_y <= 0.0 || viewport == nullptr) return;
   // Maps the pick region onto the whole of clip space.
-  glTranslatef(static_cast<GLfloat>((viewport[2] - 2.0 * (x - viewport[0])) / delX),
-               static_cast<GLfloat>((viewport[3] - 2.0 * (y - viewport[1])) / delY), 0.0f);
-  glScalef(static_cast<GLfloat>(viewport[2] / delX), static_cast<GLfloat>(viewport[3] / delY),
+  glTranslatef(static_cast<GLfloat>((viewport[2] - 2.0 * (x - viewport[0])) / del_x),
+               static_cast<GLfloat>((viewport[3] - 2.0 * (y - viewport[1])) / del_y), 0.0f);
+  glScalef(static_cast<GLfloat>(viewport[2] / del_x), static_cast<GLfloat>(viewport[3] / del_y),
            1.0f);
 }
 
-GLAPI GLint GLAPIENTRY gluProject(GLdouble objX, GLdouble objY, GLdouble objZ,
+GLAPI GLint GLAPIENTRY gluProject(GLdouble obj_x, GLdouble obj_y, GLdouble obj_z,
                                   const GLdouble* model, const GLdouble* proj, const GLint* view,
-                                  GLdouble* winX, GLdouble* winY, GLdouble* winZ) {
-  if (!model || !proj || !view || !winX || !winY || !winZ) return GL_FALSE;
-  const double object[4] = {objX, objY, objZ, 1.0};
+                                  GLdouble* win_x, GLdouble* win_y, GLdouble* win_z) {
+  if (!model || !proj || !view || !win_x || !win_y || !win_z) return GL_FALSE;
+  const double object[4] = {obj_x, obj_y, obj_z, 1.0};
   double eye[4], clip[4];
   multiply_vector(model, object, eye);
   multiply_vector(proj, eye, clip);
   if (clip[3] == 0.0) return GL_FALSE;
   for (int i = 0; i < 3; ++i) clip[i] = clip[i] / clip[3] * 0.5 + 0.5;  // to [0, 1]
-  *winX = clip[0] * view[2] + view[0];
-  *winY = clip[1] * view[3] + view[1];
-  *winZ = clip[2];
+  *win_x = clip[0] * view[2] + view[0];
+  *win_y = clip[1] * view[3] + view[1];
+  *win_z = clip[2];
   return GL_TRUE;
 }
 
-GLAPI GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ,
+GLAPI GLint GLAPIENTRY gluUnProject(GLdouble win_x, GLdouble win_y, GLdouble win_z,
                                     const GLdouble* model, const GLdouble* proj, const GLint* view,
-                                    GLdouble* objX, GLdouble* objY, GLdouble* objZ) {
-  if (!model || !proj || !view || !objX || !objY || !objZ) return GL_FALSE;
-  double in[4] = {winX, winY, winZ, 1.0}, out[4];
+                                    GLdouble* obj_x, GLdouble* obj_y, GLdouble* obj_z) {
+  if (!model || !proj || !view || !obj_x || !obj_y || !obj_z) return GL_FALSE;
+  double in[4] = {win_x, win_y, win_z, 1.0}, out[4];
   if (!unproject_point(in, model, proj, view, out)) return GL_FALSE;
-  *objX = out[0] / out[3];
-  *objY = out[1] / out[3];
-  *objZ = out[2] / out[3];
+  *obj_x = out[0] / out[3];
+  *obj_y = out[1] / out[3];
+  *obj_z = out[2] / out[3];
   return GL_TRUE;
 }
 
-GLAPI GLint GLAPIENTRY gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ, GLdouble clipW,
-                                     const GLdouble* model, const GLdouble* proj, const GLint* view,
-                                     GLdouble nearVal, GLdouble farVal, GLdouble* objX,
-                                     GLdouble* objY, GLdouble* objZ, GLdouble* objW) {
-  if (!model || !proj || !view || !objX || !objY || !objZ || !objW) return GL_FALSE;
-  // winZ is in the depth range [nearVal, farVal]; map it to [0, 1] first.
-  double in[4] = {winX, winY, (winZ - nearVal) / (farVal - nearVal), clipW}, out[4];
+GLAPI GLint GLAPIENTRY gluUnProject4(GLdouble win_x, GLdouble win_y, GLdouble win_z,
+                                     GLdouble clip_w, const GLdouble* model, const GLdouble* proj,
+                                     const GLint* view, GLdouble near_val, GLdouble far_val,
+                                     GLdouble* obj_x, GLdouble* obj_y, GLdouble* obj_z,
+                                     GLdouble* obj_w) {
+  if (!model || !proj || !view || !obj_x || !obj_y || !obj_z || !obj_w) return GL_FALSE;
+  // win_z is in the depth range [near_val, far_val]; map it to [0, 1] first.
+  double in[4] = {win_x, win_y, (win_z - near_val) / (far_val - near_val), clip_w}, out[4];
   if (!unproject_point(in, model, proj, view, out)) return GL_FALSE;
-  *objX = out[0];
-  *objY = out[1];
-  *objZ = out[2];
-  *objW = out[3];
+  *obj_x = out[0];
+  *obj_y = out[1];
+  *obj_z = out[2];
+  *obj_w = out[3];
   return GL_TRUE;
 }
 

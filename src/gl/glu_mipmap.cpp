@@ -205,32 +205,32 @@ using namespace candela::gl;
 
 extern "C" {
 
-GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn,
-                                     const void* dataIn, GLsizei wOut, GLsizei hOut, GLenum typeOut,
-                                     GLvoid* dataOut) {
-  return scale_image(format, wIn, hIn, typeIn, dataIn, wOut, hOut, typeOut, dataOut);
+GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei w_in, GLsizei h_in, GLenum type_in,
+                                     const void* data_in, GLsizei w_out, GLsizei h_out,
+                                     GLenum type_out, GLvoid* data_out) {
+  return scale_image(format, w_in, h_in, type_in, data_in, w_out, h_out, type_out, data_out);
 }
-GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
+GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internal_format, GLsizei width,
                                          GLenum format, GLenum type, const void* data) {
-  return build_mipmaps({true, target, internalFormat, width, 1, format, type}, data);
+  return build_mipmaps({true, target, internal_format, width, 1, format, type}, data);
 }
-GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
+GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internal_format, GLsizei width,
                                          GLsizei height, GLenum format, GLenum type,
                                          const void* data) {
-  return build_mipmaps({false, target, internalFormat, width, height, format, type}, data);
+  return build_mipmaps({false, target, internal_format, width, height, format, type}, data);
 }
-GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width,
+GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internal_format, GLsizei width,
                                               GLenum format, GLenum type, GLint level, GLint base,
                                               GLint max, const void* data) {
   return build_mipmaps(
-      {true, target, internalFormat, width, 1, format, type, level, base, max, false}, data);
+      {true, target, internal_format, width, 1, format, type, level, base, max, false}, data);
 }
-GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width,
+GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internal_format, GLsizei width,
                                               GLsizei height, GLenum format, GLenum type,
                                               GLint level, GLint base, GLint max,
                                               const void* data) {
   return build_mipmaps(
-      {false, target, internalFormat, width, height, format, type, level, base, max, false}, data);
+      {false, target, internal_format, width, height, format, type, level, base, max, false}, data);
 }
 
 }  // extern "C"

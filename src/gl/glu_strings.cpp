@@ -45,12 +45,12 @@ constexpr ErrorText kErrorTexts[] = {
 const char* nurbs_error_text(GLenum code) {
   constexpr int kCount = GLU_NURBS_ERROR37 - GLU_NURBS_ERROR1 + 1;
   static char texts[kCount][24];
-  static const bool filled = [] {
+  static const bool kFilled = [] {
     for (int i = 0; i < kCount; ++i)
       std::snprintf(texts[i], sizeof texts[i], "NURBS error %d", i + 1);
     return true;
   }();
-  (void)filled;
+  (void)kFilled;
   return texts[code - GLU_NURBS_ERROR1];
 }
 

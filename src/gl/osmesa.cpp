@@ -184,16 +184,16 @@ OSMesaContext OSMesaCreateContext(GLenum format, OSMesaContext) {
   return candela::gl::create_context(format, 24, 8, 0);
 }
 
-OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
-                                     GLint accumBits, OSMesaContext) {
-  return candela::gl::create_context(format, depthBits, stencilBits, accumBits);
+OSMesaContext OSMesaCreateContextExt(GLenum format, GLint depth_bits, GLint stencil_bits,
+                                     GLint accum_bits, OSMesaContext) {
+  return candela::gl::create_context(format, depth_bits, stencil_bits, accum_bits);
 }
 
-OSMesaContext OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
+OSMesaContext OSMesaCreateContextAttribs(const int* attrib_list, OSMesaContext) {
   GLenum format = OSMESA_RGBA;
   int depth_bits = 0, stencil_bits = 0, accum_bits = 0, major = 1, minor = 0;
   candela::gl::CandelaAttributes extra;
-  for (const int* a = attribList; a && a[0] != 0; a += 2) {
+  for (const int* a = attrib_list; a && a[0] != 0; a += 2) {
     int value = a[1];
     switch (a[0]) {
       case OSMESA_FORMAT:
@@ -316,10 +316,10 @@ void OSMesaGetIntegerv(GLint pname, GLint* value) {
   }
 }
 
-GLboolean OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height, GLint* bytesPerValue,
+GLboolean OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height, GLint* bytes_per_value,
                                void** buffer) {
   if (!c || c->framebuffer.depth.bits == 0 || c->framebuffer.depth.values.empty()) {
-    *width = *height = *bytesPerValue = 0;
+    *width = *height = *bytes_per_value = 0;
     *buffer = nullptr;
     return GL_FALSE;
   }
@@ -327,7 +327,7 @@ GLboolean OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* height, GLi
   candela::pipeline::DepthTarget& depth = c->framebuffer.depth;
   *width = depth.width;
   *height = depth.height;
-  *bytesPerValue = 4;  // Candela keeps every depth as a uint32_t of `bits` bits, row 0 bottom
+  *bytes_per_value = 4;  // Candela keeps every depth as a uint32_t of `bits` bits, row 0 bottom
   *buffer = depth.values.data();
   return GL_TRUE;
 }
@@ -347,8 +347,8 @@ GLboolean OSMesaGetColorBuffer(OSMesaContext c, GLint* width, GLint* height, GLi
   return GL_TRUE;
 }
 
-OSMESAproc OSMesaGetProcAddress(const char* funcName) {
-  return funcName ? candela::gl::find_entry_point(funcName) : nullptr;
+OSMESAproc OSMesaGetProcAddress(const char* func_name) {
+  return func_name ? candela::gl::find_entry_point(func_name) : nullptr;
 }
 
 // Colour clamping of float buffers: fragments are clamped to [0, 1] as in

@@ -138,7 +138,8 @@ uint32_t float_to_integer(float value, int m, bool packed) {
   const auto max = static_cast<float>((uint64_t{1} << m) - 1);
   const float scaled = value * max;
   const auto rounded =
-      packed ? static_cast<int64_t>(scaled + 0.5f) : static_cast<int64_t>(std::nearbyint(scaled));
+      packed ? static_cast<int64_t>(scaled + 0.5f)  // NOLINT(bugprone-incorrect-roundings): Mesa's
+             : static_cast<int64_t>(std::nearbyint(scaled));
   return static_cast<uint32_t>(static_cast<uint64_t>(rounded) & ((uint64_t{1} << m) - 1));
 }
 
