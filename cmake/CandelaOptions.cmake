@@ -24,8 +24,13 @@ if(CANDELA_SANITIZE)
   # Compiling the whole suite at -O2 -g under both sanitizers took most of
   # CI's time; -O1 -g1 compiles in about 60 % of it (measured on
   # pipeline.cpp and render_lighting_test.cpp: 10.9 → 6.9 s, 12.9 → 7.0 s).
+  # Test code (targets with the CANDELA_TEST_CODE property: the gtest
+  # binaries) at -O0: its time goes in the library it calls, which stays at
+  # -O1, and -O0 halves its compile time again (api_arrays_test.cpp 10.4 →
+  # 5.3 s, triangle_test.cpp 13.6 → 5.5 s under both sanitizers).
   target_compile_options(candela_sanitize INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g1)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    $<IF:$<BOOL:$<TARGET_PROPERTY:CANDELA_TEST_CODE>>,-O0,-O1> -g1)
   target_link_options(candela_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -19,6 +19,7 @@ function(candela_add_test_binary name folder)
   target_link_libraries(${name} PRIVATE candela GTest::gtest_main candela_build_flags)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   candela_precompile_test_headers(${name})
+  set_target_properties(${name} PROPERTIES CANDELA_TEST_CODE ON)  # cmake/CandelaOptions.cmake
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 

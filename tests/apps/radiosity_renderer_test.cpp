@@ -137,8 +137,8 @@ TEST(RadiosityRenderer, CornellBoxLitByAPointLightMatchesThePathTracer) {
   // light under the ceiling: the direct light comes from the delta-light
   // shot, the rest from the solve; the path tracer takes the same light by
   // next-event estimation. A point light's direct light is steep (1/d²,
-  // hard shadows): 165 mm patches of 55 mm elements, refined twice where
-  // steep, follow it (3.4 % here; 110 mm elements unrefined err by 58 % on
+  // hard shadows): 165 mm patches of 82.5 mm elements, refined twice where
+  // steep, follow it (3.2 % here; 110 mm elements unrefined err by 58 % on
   // the ceiling next to the light). The light is placed so that no probe
   // is on the edge of a block's hard shadow.
   Result<scene::LoadedScene> loaded =
@@ -155,7 +155,7 @@ TEST(RadiosityRenderer, CornellBoxLitByAPointLightMatchesThePathTracer) {
   bulb.diffuse = Vec3{1.0f, 0.9f, 0.7f} * 40000.0f;
   bulb.attenuation = {0.0f, 0.0f, 1.0f};
   box.lights.push_back(bulb);
-  const double error = mean_error_against_the_path_tracer(box, 165.0f, 55.0f, 2);
+  const double error = mean_error_against_the_path_tracer(box, 165.0f, 82.5f, 2);
   EXPECT_LE(error, 0.05);
   RecordProperty("mean_relative_error", std::to_string(error));
 }

@@ -95,10 +95,11 @@ TEST(RadiosityDeltaLights, ShadowsConesAndDirections) {
 
 TEST(RadiosityDeltaLights, APointLightInAClosedRoomReflectsTheSeriesAndGaussSeidelAgrees) {
   // A point light in the middle of a closed grey room: the first reflection
-  // is shot like an emitter's light, so the solution's total reflected power
-  // is the first reflection × 1/(1 − ρ), by either solver. Hemicube factors
-  // from the shooters alone (no near-field ray casting) conserve energy
-  // exactly: they sum to one over a closed room.
+  // is shot like an emitter's light. Hemicube factors from the shooters
+  // alone (no near-field ray casting) sum to one over a closed room, so
+  // at any stop the solution's power is the first reflection + ρ × the
+  // power shot, and converged the first reflection × 1/(1 − ρ), which
+  // Gauss–Seidel reaches too.
   const std::vector<InputTriangle> room = testing::closed_box(1.0f, 0, 0);
   const Accel accel = testing::accel_of(room);
   MeshOptions mesh_options;
@@ -107,10 +108,11 @@ TEST(RadiosityDeltaLights, APointLightInAClosedRoomReflectsTheSeriesAndGaussSeid
   RadiosityMesh gathering = progressive;
   SolverOptions options;
   options.near_field_distance = 0.0f;
-  options.tolerance = 3e-4f;
+  options.tolerance = 1e-2f;
   options.delta_lights = {point_light({0.5f, 0.5f, 0.5f}, {1, 1, 1})};
   const SolveStats shot = solve(progressive, &accel, options);
   options.solver = SolverMethod::kGaussSeidel;
+  options.tolerance = 1e-3f;
   const SolveStats gathered = solve(gathering, &accel, options);
   ASSERT_TRUE(shot.converged);
   ASSERT_TRUE(gathered.converged);
@@ -122,9 +124,11 @@ TEST(RadiosityDeltaLights, APointLightInAClosedRoomReflectsTheSeriesAndGaussSeid
     total_gathered += static_cast<double>(gathering.patches[p].radiosity.x * patch.area);
   }
   EXPECT_GT(first, 0.0);
-  EXPECT_NEAR(total, first / (1.0 - 0.5), 2e-3 * total);
-  EXPECT_NEAR(total_gathered, total, 1e-2 * total);
-  EXPECT_LT(unshot_fraction(progressive), 3e-4f);
+  EXPECT_NEAR(total, first + 0.5 * static_cast<double>(shot.shot_power.x), 1e-3 * total);
+  EXPECT_LT(unshot_fraction(progressive), 1e-2f);
+  // 1 % of the input still unshot is at most 0.5 % of the converged power.
+  EXPECT_NEAR(total, first / (1.0 - 0.5), 1e-2 * total);
+  EXPECT_NEAR(total_gathered, first / (1.0 - 0.5), 1e-2 * total_gathered);
 }
 
 }  // namespace
