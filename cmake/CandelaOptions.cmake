@@ -25,12 +25,15 @@ if(CANDELA_SANITIZE)
   # CI's time; -O1 -g1 compiles in about 60 % of it (measured on
   # pipeline.cpp and render_lighting_test.cpp: 10.9 → 6.9 s, 12.9 → 7.0 s).
   # Test code (targets with the CANDELA_TEST_CODE property: the gtest
-  # binaries) at -O0: its time goes in the library it calls, which stays at
-  # -O1, and -O0 halves its compile time again (api_arrays_test.cpp 10.4 →
-  # 5.3 s, triangle_test.cpp 13.6 → 5.5 s under both sanitizers).
+  # binaries) at -Og: its time goes in the library it calls, which stays at
+  # -O1, and -Og compiles it in about 60 % of -O1's time (api_arrays_test.cpp
+  # 10.4 → 7.0 s, triangle_test.cpp 13.6 → 7.0 s under both sanitizers; the
+  # test objects of a clean build 604 → 441 s of CPU) while the suite runs
+  # as fast (191 s against 197 s). -O0 compiles a little faster still but
+  # its copies of inline functions slow the suite to 221 s.
   target_compile_options(candela_sanitize INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    $<IF:$<BOOL:$<TARGET_PROPERTY:CANDELA_TEST_CODE>>,-O0,-O1> -g1)
+    $<IF:$<BOOL:$<TARGET_PROPERTY:CANDELA_TEST_CODE>>,-Og,-O1> -g1)
   target_link_options(candela_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -13,5 +13,5 @@ target_compile_definitions(apps_tests PRIVATE CANDELA_CLI_PATH="$<TARGET_FILE:ca
   CANDELA_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_dependencies(apps_tests candela_cli)
 candela_precompile_test_headers(apps_tests)
-set_target_properties(apps_tests PROPERTIES CANDELA_TEST_CODE ON)  # -O0 under the sanitizers
+set_target_properties(apps_tests PROPERTIES CANDELA_TEST_CODE ON)  # -Og under the sanitizers
 gtest_discover_tests(apps_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
