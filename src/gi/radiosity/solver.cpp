@@ -160,7 +160,9 @@ class FormFactors {
     hemicube.add_form_factors(leaf_items_, p.centre + p.normal * offset_, p.normal, near_, far_,
                               receive);
     const SourceTriangle source = patch_triangle(mesh_, p);
-    const float near_field = options_.near_field_distance * std::sqrt(p.area);
+    // Compared squared: no square root per receiver and shot.
+    const float near_field_squared =
+        options_.near_field_distance * options_.near_field_distance * p.area;
     for (size_t k = 0; k < leaves_.size(); ++k) {
       const Element& e = mesh_.elements[leaves_[k]];
       // One-sided receivers: an element turned away from the shooter takes
@@ -168,7 +170,7 @@ class FormFactors {
       const bool faces = dot(e.normal, p.centre - e.centre) > 0.0f;
       if (e.patch == patch || !faces || !(e.area > 0.0f)) {
         receive[k] = 0.0f;
-      } else if (length(e.centre - p.centre) < near_field) {
+      } else if (dot(e.centre - p.centre, e.centre - p.centre) < near_field_squared) {
         // Near the shooter the hemicube's assumption (a point source, far
         // compared with its size) fails and reciprocity errs by percents:
         // the exact factor with ray-cast visibility instead (Baum, Rushmeier
@@ -208,22 +210,19 @@ class FormFactors {
 // The `count` patches with the most unshot power, most first (ties: the
 // lower index), skipping those with none.
 std::vector<uint32_t> next_shooters(const RadiosityMesh& mesh, size_t count) {
-  std::vector<std::pair<float, uint32_t>> best;
+  std::vector<std::pair<float, uint32_t>> candidates;
   for (uint32_t p = 0; p < mesh.patches.size(); ++p) {
     const float power = sum_of(mesh.patches[p].unshot) * mesh.patches[p].area;
-    if (!(power > 0.0f)) continue;
-    const auto before = [](const std::pair<float, uint32_t>& a,
-                           const std::pair<float, uint32_t>& b) {
-      return a.first > b.first || (a.first == b.first && a.second < b.second);
-    };
-    const std::pair<float, uint32_t> candidate{power, p};
-    if (best.size() == count && !before(candidate, best.back())) continue;
-    best.insert(std::upper_bound(best.begin(), best.end(), candidate, before), candidate);
-    if (best.size() > count) best.pop_back();
+    if (power > 0.0f) candidates.emplace_back(power, p);
   }
+  const size_t chosen = std::min(count, candidates.size());
+  std::partial_sort(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(chosen),
+                    candidates.end(), [](const auto& a, const auto& b) {
+                      return a.first > b.first || (a.first == b.first && a.second < b.second);
+                    });
   std::vector<uint32_t> shooters;
-  shooters.reserve(best.size());
-  for (const auto& [power, p] : best) shooters.push_back(p);
+  shooters.reserve(chosen);
+  for (size_t k = 0; k < chosen; ++k) shooters.push_back(candidates[k].second);
   return shooters;
 }
 
