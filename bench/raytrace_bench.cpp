@@ -179,6 +179,7 @@ void trace_candela(const gi::Accel& accel, ThreadPool& pool, const std::vector<g
   });
 }
 
+#ifdef CANDELA_HAVE_EMBREE
 // Rays whose hit/no-hit or distance (beyond 1e-4 relative) differ.
 size_t disagreements(const std::vector<gi::Hit>& a, const std::vector<gi::Hit>& b) {
   size_t count = 0;
@@ -191,6 +192,7 @@ size_t disagreements(const std::vector<gi::Hit>& a, const std::vector<gi::Hit>& 
   }
   return count;
 }
+#endif
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());

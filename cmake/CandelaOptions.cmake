@@ -40,3 +40,17 @@ endif()
 # Everything Candela builds links this one target.
 add_library(candela_build_flags INTERFACE)
 target_link_libraries(candela_build_flags INTERFACE candela_warnings candela_sanitize)
+
+# Optional packages (DESIGN.md, "Build and install"): each is used where it
+# is found and skipped where it is not, and the build stays warning-free
+# both ways. CANDELA_HIDE_OPTIONAL_PACKAGES builds as a machine without any
+# of them would (.ci/run does once, so a warning or a missing #ifdef that
+# only shows without a package cannot land unseen). Add every new optional
+# find_package name here.
+set(CANDELA_OPTIONAL_PACKAGES embree MPI)
+option(CANDELA_HIDE_OPTIONAL_PACKAGES "Build as if no optional package were installed" OFF)
+if(CANDELA_HIDE_OPTIONAL_PACKAGES)
+  foreach(package ${CANDELA_OPTIONAL_PACKAGES})
+    set(CMAKE_DISABLE_FIND_PACKAGE_${package} ON)
+  endforeach()
+endif()
