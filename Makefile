@@ -8,7 +8,7 @@ CMAKE_FLAGS  ?=
 
 CANDELA := $(BUILD_DIR)/apps/candela/candela
 
-.PHONY: all deps configure build demo gallery test test-sanitize bench bench-compare install format tidy clean
+.PHONY: all deps configure build build-without-optional demo gallery test test-sanitize bench bench-compare install format tidy clean
 
 all: build
 
@@ -25,8 +25,10 @@ build: configure
 
 # The built-in default scene (the main job), and the raster algorithms at a
 # glance (clipped lines, Bresenham vs Wu, a star under both fill rules,
-# painter's algorithm against the z-buffer).
-demo: build
+# painter's algorithm against the z-buffer). Builds only the command and
+# the libraries it links, not the tests and benchmarks.
+demo: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target candela_cli
 	@mkdir -p out
 	$(CANDELA) render -o out/demo.png
 	$(CANDELA) explain overview -o out/demo-raster.png
@@ -46,6 +48,17 @@ gallery: configure
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+# Every target, configured as a machine without the optional packages sees
+# the build (cmake/CandelaOptions.cmake, CANDELA_HIDE_OPTIONAL_PACKAGES):
+# .ci/run builds it so that a warning or a missing #ifdef that only shows
+# without a package fails CI here rather than on a user's machine.
+MINIMAL_DIR ?= build-without-optional
+
+build-without-optional: deps
+	cmake -S . -B $(MINIMAL_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DCANDELA_HIDE_OPTIONAL_PACKAGES=ON $(CMAKE_FLAGS)
+	cmake --build $(MINIMAL_DIR) -j $(JOBS)
 
 $(SANITIZE_DIR)/build.ninja: | deps
 	cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -83,4 +96,4 @@ tidy: deps
 	  '$(CURDIR)/(src|apps)/.*\.cpp$$'
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(TIDY_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(TIDY_DIR) $(MINIMAL_DIR)
