@@ -73,12 +73,35 @@ add_subdirectory(conformance)
 # The installed package works for an outside program. Not in the sanitizer
 # build: the consumer is an ordinary, uninstrumented program.
 if(NOT CANDELA_SANITIZE)
-  add_test(NAME install.pkg_config_and_find_package
+  add_test(NAME install.relocated_prefix
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR})
+  # Mesa-built programs on Candela through the drop-in folder: three of the
+  # conformance suite's Mesa builds (plain -lOSMesa -lGLU binaries), a
+  # PyOpenGL program and a freeglut-linked GLUT program, against Mesa.
+  set(dropin_programs)
+  foreach(entry "light_all_types|128x128|all|filled" "glu_quadrics|160x120|smooth|filled"
+                "texture_filters|96x72|linear_mipmap_linear|filled")
+    string(REPLACE "|" ";" fields "${entry}")
+    list(GET fields 0 program)
+    list(POP_FRONT fields)
+    string(REPLACE ";" "|" rest "${fields}")
+    list(APPEND dropin_programs "$<TARGET_FILE:${program}_mesa>|${rest}")
+  endforeach()
+  add_test(NAME install.dropin_mesa_clients
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/check_dropin.sh ${PROJECT_BINARY_DIR}
+                   $<TARGET_FILE:compare_images> ${dropin_programs})
+  set_tests_properties(install.relocated_prefix install.dropin_mesa_clients PROPERTIES
+    TIMEOUT 300 LABELS install)
 endif()
 # tests/gl/entry_points_test.cpp compares the entry-point table with the
 # shared library's dynamic symbols.
 if(TARGET gl_tests)
   add_dependencies(gl_tests candela-gl)
   target_compile_definitions(gl_tests PRIVATE CANDELA_GL_LIBRARY="$<TARGET_FILE:candela-gl>")
+  # tests/gl/advertised_api_test.cpp reads the Khronos headers' function lists.
+  find_path(CANDELA_KHRONOS_GL_INCLUDE_DIR GL/glext.h REQUIRED)
+  target_compile_definitions(gl_tests PRIVATE
+    CANDELA_KHRONOS_GL_H="${CANDELA_KHRONOS_GL_INCLUDE_DIR}/GL/gl.h"
+    CANDELA_KHRONOS_GLEXT_H="${CANDELA_KHRONOS_GL_INCLUDE_DIR}/GL/glext.h")
+  target_link_libraries(gl_tests PRIVATE ${CMAKE_DL_LIBS})
 endif()
