@@ -18,6 +18,8 @@ packages=(
   libglu1-mesa-dev                        # GL/glu.h, the API of Candela's GLU; Mesa's libGLU is the tests' oracle
   libglut-dev                             # GL/glut.h (freeglut's API), which libcandela-glut implements
   libfreetype-dev xfonts-base xfonts-75dpi hershey-fonts-data  # GLUT's fonts, generated at build time
+  xvfb libgl1-mesa-dri                    # the real freeglut on an X server through Mesa: the GLUT oracle
+  python3-opengl python3-png              # PyOpenGL on the osmesa platform: a real client of the drop-in folder
 )
 
 # `install-deps.sh gallery` adds what `make gallery` alone needs: a
