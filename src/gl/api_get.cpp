@@ -7,22 +7,10 @@
 #include "gl/capabilities.hpp"
 #include "gl/dispatch.hpp"
 #include "gl/get_table.hpp"
-
-#ifndef CANDELA_VERSION_STRING
-#define CANDELA_VERSION_STRING "0"
-#endif
+#include "gl/gl_version.hpp"
 
 namespace candela::gl {
 namespace {
-
-// GL_EXTENSIONS (see glGetString below).
-constexpr const char* kExtensions =
-    "GL_ARB_multisample GL_ARB_multitexture GL_ARB_texture_border_clamp GL_ARB_texture_env_add "
-    "GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
-    "GL_ARB_texture_mirrored_repeat GL_EXT_framebuffer_sRGB GL_EXT_stencil_wrap "
-    "GL_EXT_texture_env_add "
-    "GL_EXT_texture_lod_bias GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
-    "GL_SGIS_texture_lod GL_WIN_phong_shading";
 
 // A normalized value (colour, depth) as an integer: Mesa's FLOAT_TO_INT,
 // (2^31 − 1)·v truncated; out-of-range values give INT_MIN as on x86.
@@ -149,14 +137,11 @@ const GLubyte* glGetString(GLenum name) {
         result = as_gl_string("Candela software rasterizer");
         break;
       case GL_VERSION:
-        result = as_gl_string("1.5 Candela " CANDELA_VERSION_STRING);
+        result = as_gl_string(advertised_version_string());
         break;
       case GL_EXTENSIONS:
-        // Only what is implemented (docs/extensions.md): Candela's own, and
-        // the extensions behind the GL 1.3–1.4 texturing it has, which old
-        // programs test for before they use it (all entry points included:
-        // the ARB names of multitexture are exported).
-        result = as_gl_string(kExtensions);
+        // Only what is complete (gl/gl_version.cpp, docs/extensions.md).
+        result = as_gl_string(advertised_extensions_string());
         break;
       default:
         record_error(c, GL_INVALID_ENUM);

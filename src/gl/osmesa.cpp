@@ -11,6 +11,7 @@
 
 #include "gl/dispatch.hpp"
 #include "gl/entry_points.hpp"
+#include "gl/gl_version.hpp"
 #include "gl/limits.hpp"
 
 // The handle OSMesa hands out is the context itself.
@@ -218,7 +219,7 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attrib_list, OSMesaContext) 
         extra.dither = value != 0;
         break;
       case OSMESA_PROFILE:
-        if (value != OSMESA_COMPAT_PROFILE) return nullptr;  // no core profile in GL 1.5
+        if (value != OSMESA_COMPAT_PROFILE) return nullptr;  // no core profile in GL 1.x
         break;
       case OSMESA_CONTEXT_MAJOR_VERSION:
         major = value;
@@ -230,7 +231,11 @@ OSMesaContext OSMesaCreateContextAttribs(const int* attrib_list, OSMesaContext) 
         return nullptr;  // Mesa: "Bad attribute in OSMesaCreateContextAttribs()"
     }
   }
-  if (major != 1 || minor < 0 || minor > 5) return nullptr;  // we give GL 1.5
+  // A context of a version above the one advertised is refused, as Mesa
+  // refuses a version it cannot give (gl/gl_version.hpp).
+  if (major != candela::gl::kAdvertisedMajorVersion || minor < 0 ||
+      minor > candela::gl::kAdvertisedMinorVersion)
+    return nullptr;
   return candela::gl::create_context(format, depth_bits, stencil_bits, accum_bits, extra);
 }
 

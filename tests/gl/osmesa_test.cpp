@@ -65,6 +65,9 @@ TEST(OsmesaCreate, RefusesWhatCandelaCannotGive) {
   EXPECT_EQ(OSMesaCreateContextAttribs(version0, nullptr), nullptr);
   const int version16[] = {OSMESA_CONTEXT_MAJOR_VERSION, 1, OSMESA_CONTEXT_MINOR_VERSION, 6, 0};
   EXPECT_EQ(OSMesaCreateContextAttribs(version16, nullptr), nullptr);
+  // Above the advertised version (GL_VERSION, gl/gl_version.hpp): refused.
+  const int version15[] = {OSMESA_CONTEXT_MAJOR_VERSION, 1, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+  EXPECT_EQ(OSMesaCreateContextAttribs(version15, nullptr), nullptr);
   const int unknown[] = {0x999, 1, 0};
   EXPECT_EQ(OSMesaCreateContextAttribs(unknown, nullptr), nullptr);
   const int negative_depth[] = {OSMESA_DEPTH_BITS, -1, 0};
@@ -85,7 +88,7 @@ TEST(OsmesaCreate, AttribsAcceptTheListOfTheHeader) {
                          OSMESA_CONTEXT_MAJOR_VERSION,
                          1,
                          OSMESA_CONTEXT_MINOR_VERSION,
-                         5,
+                         1,
                          0};
   OSMesaContext c = OSMesaCreateContextAttribs(attribs, nullptr);
   ASSERT_NE(c, nullptr);
