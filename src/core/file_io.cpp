@@ -10,15 +10,51 @@
 #include <filesystem>
 
 namespace candela {
+namespace {
 
-Status write_file_atomically(const std::string& path, std::span<const unsigned char> bytes) {
-  namespace fs = std::filesystem;
-  fs::path target(path);
-  fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+namespace fs = std::filesystem;
+
+fs::path directory_of(const fs::path& target) {
+  return target.has_parent_path() ? target.parent_path() : fs::path(".");
+}
+
+// The mkstemp pattern of the temporary file beside `target`: ".NAME.XXXXXX".
+std::string temporary_pattern(const fs::path& target) {
   // Built by append: GCC 12 warns falsely (-Wrestrict) on "." + string.
   std::string temporary_name(".");
   temporary_name.append(target.filename().string()).append(".XXXXXX");
-  std::string pattern = (directory / temporary_name).string();
+  return (directory_of(target) / temporary_name).string();
+}
+
+}  // namespace
+
+Status check_writable(const std::string& path) {
+  if (path.empty()) return Error{"an empty file name"};
+  const fs::path target(path);
+  std::error_code error;
+  const fs::file_status status = fs::status(target, error);
+  if (fs::is_directory(status)) return Error{path + " is a directory"};
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    return Error{path + " is not a regular file"};
+  if (!target.has_filename()) return Error{path + " names no file"};
+  const fs::path directory = directory_of(target);
+  const fs::file_status directory_status = fs::status(directory, error);
+  if (!fs::exists(directory_status))
+    return Error{path + ": the directory " + directory.string() + " does not exist"};
+  if (!fs::is_directory(directory_status))
+    return Error{path + ": " + directory.string() + " is not a directory"};
+  std::string pattern = temporary_pattern(target);
+  const int fd = mkstemp(pattern.data());
+  if (fd < 0)
+    return Error{path + ": cannot create a file in " + directory.string() + " (" +
+                 std::strerror(errno) + ")"};
+  ::close(fd);
+  ::unlink(pattern.c_str());
+  return {};
+}
+
+Status write_file_atomically(const std::string& path, std::span<const unsigned char> bytes) {
+  std::string pattern = temporary_pattern(fs::path(path));
   int fd = mkstemp(pattern.data());
   if (fd < 0) return Error{path + ": cannot create a temporary file: " + std::strerror(errno)};
 

@@ -12,4 +12,12 @@ namespace candela {
 
 Status write_file_atomically(const std::string& path, std::span<const unsigned char> bytes);
 
+// Whether write_file_atomically(path, …) can succeed, asked before the work
+// that makes the bytes: `path` is not a directory or another non-regular
+// file, its directory exists, and a temporary file can be created there
+// (created and removed again, so the answer is the file system's, with its
+// permissions, read-only mounts and pseudo file systems). The Error names
+// the path and the reason.
+Status check_writable(const std::string& path);
+
 }  // namespace candela
