@@ -9,13 +9,13 @@ add_library(candela_app STATIC ${CANDELA_APP_SOURCES})
 # file that includes it compiles the whole library again: 8-11 s in
 # Release and 15-30 s under the sanitizers, for each of about 15 files. The
 # files that declare options (they include CLI11 directly or through
-# commands.hpp, explain/registry.hpp, explain/clip_view.hpp) therefore
-# compile as one translation unit, a CMake unity group: CLI11 once per
-# build. The other sources compile one by one as usual.
+# commands.hpp, explain/registry.hpp, explain/clip_view.hpp, option_checks.hpp)
+# therefore compile as one translation unit, a CMake unity group: CLI11 once
+# per build. The other sources compile one by one as usual.
 set(cli_sources)
 foreach(source ${CANDELA_APP_SOURCES})
   file(READ ${source} text)
-  if(text MATCHES "#include (<CLI/CLI.hpp>|\"commands.hpp\"|\"explain/registry.hpp\"|\"explain/clip_view.hpp\")")
+  if(text MATCHES "#include (<CLI/CLI.hpp>|\"commands.hpp\"|\"explain/registry.hpp\"|\"explain/clip_view.hpp\"|\"option_checks.hpp\")")
     list(APPEND cli_sources ${source})
   endif()
 endforeach()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 
@@ -10,11 +11,14 @@
 namespace candela::cli {
 namespace {
 
-bool parse_side(std::string_view text, int& value) {
+// A side of WxH: decimal digits, perhaps with a sign (a negative side is
+// out of range, not malformed). Too large for long long reads as the largest.
+bool parse_side(std::string_view text, long long& value) {
   if (text.empty()) return false;
   auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return error == std::errc{} && end == text.data() + text.size() && value >= 1 &&
-         value <= kMaxImageSide;
+  if (end != text.data() + text.size()) return false;
+  if (error == std::errc::result_out_of_range) value = text.front() == '-' ? -1 : LLONG_MAX;
+  return error == std::errc{} || error == std::errc::result_out_of_range;
 }
 
 // Average of the source pixels under the destination pixel's footprint when
@@ -51,13 +55,21 @@ Vec4 sample(const ImageRgba8& image, float x0, float y0, float x1, float y1) {
 }  // namespace
 
 Result<Vec2i> parse_size(std::string_view text) {
-  size_t x = text.find('x');
-  Vec2i size;
-  if (x == std::string_view::npos || !parse_side(text.substr(0, x), size.x) ||
-      !parse_side(text.substr(x + 1), size.y))
-    return Error{"--size: expected WxH with each side in 1.." + std::to_string(kMaxImageSide) +
-                 " (e.g. 1280x720), got '" + std::string(text) + "'"};
-  return size;
+  // Built by append: GCC 12 warns falsely (-Wrestrict) on "'" + string.
+  std::string quoted("'");
+  quoted.append(text).append("'");
+  const size_t x = text.find('x');
+  long long width = 0, height = 0;
+  if (x == std::string_view::npos || !parse_side(text.substr(0, x), width) ||
+      !parse_side(text.substr(x + 1), height))
+    return Error{quoted + " is not a size WxH (e.g. 1280x720)"};
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+    return Error{quoted + " is out of range (expected each side from 1 to " +
+                 std::to_string(kMaxImageSide) + ")"};
+  if (width * height > kMaxImagePixels)
+    return Error{quoted + " is " + std::to_string(width * height) + " pixels (expected at most " +
+                 std::to_string(kMaxImagePixels) + ", e.g. 8192x8192)"};
+  return Vec2i{static_cast<int>(width), static_cast<int>(height)};
 }
 
 int write_result(const std::string& path, const ImageRgba8& image, std::string_view what,

@@ -9,6 +9,7 @@
 #include "core/image.hpp"
 #include "core/result.hpp"
 #include "core/vec.hpp"
+#include "scene/scene_reader.hpp"
 
 namespace candela::cli {
 
@@ -17,9 +18,14 @@ inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitInternalError = 1;
 inline constexpr int kExitUsage = 2;
 
-inline constexpr int kMaxImageSide = 16384;
+// The largest image a renderer makes, the scene file's limits
+// (scene/scene_reader.hpp): each side at most kMaxImageSide, at most
+// kMaxImagePixels in all (supersampling with --aa included).
+inline constexpr int kMaxImageSide = scene::kMaxImageSide;
+inline constexpr long long kMaxImagePixels = scene::kMaxImagePixels;
 
-// Parses "WxH" (e.g. "1280x720"), each side in [1, kMaxImageSide].
+// Parses "WxH" (e.g. "1280x720"), each side in [1, kMaxImageSide] and at most
+// kMaxImagePixels in all. The Error quotes the text and says the limit.
 Result<Vec2i> parse_size(std::string_view text);
 
 // Writes `image` to `path` as PNG (atomically: on failure nothing is left) and

@@ -11,8 +11,19 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 
 namespace candela::cli {
+namespace {
+
+// The subcommand the parse had reached when it failed (the innermost one).
+const CLI::App& failed_command(const CLI::App& app) {
+  const CLI::App* command = &app;
+  while (!command->get_subcommands().empty()) command = command->get_subcommands().back();
+  return *command;
+}
+
+}  // namespace
 
 int run_command_line(int argc, char** argv, const char* version) {
   CLI::App app{"Candela: a software renderer for the classic graphics pipeline", "candela"};
@@ -26,7 +37,7 @@ int run_command_line(int argc, char** argv, const char* version) {
   for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; }))
     command->set_version_flag("--version", version);
   try {
-    app.parse(argc, argv);
+    app.parse(arguments_for_parse(argc, argv));
   } catch (const CLI::CallForVersion&) {
     std::printf("candela %s\n", version);
     return kExitSuccess;
@@ -35,9 +46,12 @@ int run_command_line(int argc, char** argv, const char* version) {
   } catch (const CLI::CallForAllHelp& help) {
     return app.exit(help) == 0 ? kExitSuccess : kExitUsage;
   } catch (const CLI::ParseError& error) {
-    // help() of the main app delegates to the subcommand the user reached,
-    // so the usage shown fits the mistake.
-    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-')
+    // A mistake inside a subcommand: one line saying it, then that
+    // subcommand's usage line (its --help has the rest). Before any
+    // subcommand: the main help, which lists the commands.
+    const CLI::App& command = failed_command(app);
+    if (&command != &app) return usage_error(command, error.what());
+    if (argc > 1 && argv[1][0] != '-')
       std::fprintf(stderr, "candela: error: unknown command '%s'\n", argv[1]);
     else
       std::fprintf(stderr, "candela: error: %s\n", error.what());

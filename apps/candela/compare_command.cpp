@@ -15,6 +15,7 @@
 #include "cli_output.hpp"
 #include "commands.hpp"
 #include "core/png_io.hpp"
+#include "option_checks.hpp"
 
 namespace candela::cli {
 namespace {
@@ -110,8 +111,9 @@ RunCommand add_compare_command(CLI::App& app) {
   compare
       ->add_option("--max", options->max_difference,
                    "exit 1 when a channel differs by more than this (0-255)")
-      ->check(CLI::Range(0, 255));
-  compare->add_option("--heatmap", options->heatmap, "write a PNG heat map of the differences");
+      ->check(whole_number_in(0, 255));
+  compare->add_option("--heatmap", options->heatmap, "write a PNG heat map of the differences")
+      ->check(writable_output({".png"}));
   return [options] { return run_compare(*options); };
 }
 

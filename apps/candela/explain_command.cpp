@@ -7,7 +7,9 @@
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "core/file_io.hpp"
 #include "explain/registry.hpp"
+#include "option_checks.hpp"
 
 namespace candela::cli {
 namespace {
@@ -35,13 +37,13 @@ int run_explain(ExplainState& state) {
   for (PageCommand& page : state.pages) {
     if (page.command->count() == 0) continue;
     auto started = std::chrono::steady_clock::now();
+    // A given -o was checked as it was parsed; the default one is checked here.
+    if (page.command->count("--output") == 0)
+      if (Status writable = check_writable(page.output); !writable)
+        return usage_error(*page.command, "cannot write the default output: " + writable.error() +
+                                              " (choose another with -o)");
     Result<ImageRgba8> image = page.draw();
-    if (!image) {
-      std::fprintf(stderr, "candela explain %.*s: error: %s\n%s",
-                   static_cast<int>(page.page->name.size()), page.page->name.data(),
-                   image.error().c_str(), page.command->help().c_str());
-      return kExitUsage;
-    }
+    if (!image) return usage_error(*page.command, image.error());
     return write_result(page.output, image.value(), page.page->name, started);
   }
   if (state.list) {
@@ -79,7 +81,9 @@ RunCommand add_explain_command(CLI::App& app) {
   // Declared after the loop: CLI11 stores the option targets by address, so
   // the vector must not reallocate any more.
   for (PageCommand& entry : state->pages) {
-    entry.command->add_option("-o,--output", entry.output, "output PNG")->capture_default_str();
+    entry.command->add_option("-o,--output", entry.output, "output PNG")
+        ->check(writable_output({".png"}))
+        ->capture_default_str();
     entry.draw = entry.page->declare(*entry.command);
   }
   // Unknown names land in remaining() so that run_explain can say which one.

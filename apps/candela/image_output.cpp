@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <vector>
 
 #include "core/file_io.hpp"
@@ -55,14 +56,28 @@ std::vector<unsigned char> encode_pfm(const ImageRgbaF& image) {
 
 }  // namespace
 
+std::vector<std::string> output_extensions() {
+  std::vector<std::string> extensions;
+  for (const OutputFormat& format : kOutputFormats) extensions.emplace_back(format.extension);
+  return extensions;
+}
+
+std::string output_extension_list() {
+  std::string list;
+  for (size_t i = 0; i < std::size(kOutputFormats); ++i)
+    list.append(i == 0                               ? ""
+                : i + 1 == std::size(kOutputFormats) ? " or "
+                                                     : ", ")
+        .append(kOutputFormats[i].extension);
+  return list;
+}
+
 Result<ImageFormat> output_format(const std::string& path) {
   const std::string extension = lower_extension(path);
-  if (extension == ".png") return ImageFormat::kPng;
-  if (extension == ".ppm") return ImageFormat::kPpm;
-  if (extension == ".pfm") return ImageFormat::kPfm;
-  if (extension == ".exr") return ImageFormat::kExr;
-  return Error{path + ": unknown output format '" + extension +
-               "' (expected .png, .ppm, .pfm or .exr)"};
+  for (const OutputFormat& format : kOutputFormats)
+    if (extension == format.extension) return format.format;
+  return Error{path + ": unknown output format '" + extension + "' (expected " +
+               output_extension_list() + ")"};
 }
 
 ImageRgba8 encode_8bit(const ImageRgbaF& image, const raster::DisplayOptions& display) {

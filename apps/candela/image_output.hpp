@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/image.hpp"
 #include "core/result.hpp"
@@ -16,6 +17,21 @@
 namespace candela::cli {
 
 enum class ImageFormat { kPng, kPpm, kPfm, kExr };
+
+// The output formats by extension (lower case), one table for the writer,
+// the -o check and the help text.
+struct OutputFormat {
+  const char* extension;
+  ImageFormat format;
+};
+inline constexpr OutputFormat kOutputFormats[] = {{".png", ImageFormat::kPng},
+                                                  {".ppm", ImageFormat::kPpm},
+                                                  {".pfm", ImageFormat::kPfm},
+                                                  {".exr", ImageFormat::kExr}};
+
+// The extensions of kOutputFormats, and as text: ".png, .ppm, .pfm or .exr".
+std::vector<std::string> output_extensions();
+std::string output_extension_list();
 
 // The format an output path asks for, or an Error naming the path and the
 // extensions there are.

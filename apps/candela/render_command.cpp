@@ -8,18 +8,22 @@
 // renderer (render/raster_renderer.hpp), the ray tracers or the radiosity
 // renderer (render/radiosity_renderer.hpp); with no scene, the built-in
 // default scene (demo/default_scene.hpp). Everything the user gave is checked before rendering, so
-// bad input costs no render time and leaves no file (exit 2).
+// bad input costs no render time and leaves no file (exit 2): each value where it is parsed
+// (option_checks.hpp: numbers finite and within limits, --size, an output that can be written),
+// the options that depend on each other and the scene once parsing is done.
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 
 #include "cli_output.hpp"
 #include "commands.hpp"
+#include "core/file_io.hpp"
 #include "demo/default_scene.hpp"
 #include "image_output.hpp"
+#include "option_checks.hpp"
 #include "render/radiosity_renderer.hpp"
 #include "render/raster_renderer.hpp"
 #include "render/raytrace_renderer.hpp"
@@ -87,11 +91,6 @@ Result<raster::DisplayOptions> display_options(const RenderOptions& options) {
                                                      : raster::ToneCurve::kClip;
   display.tone.exposure = options.exposure;
   return display;
-}
-
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "candela: error: %s\n", message.c_str());
-  return kExitUsage;
 }
 
 int write_and_summarize(const std::string& path, const ImageRgbaF& image,
@@ -186,23 +185,38 @@ int run_radiosity(const RenderOptions& options, const scene::Scene& scene, Vec2i
                              what, started);
 }
 
-int run_render(const RenderOptions& options) {
+// --aa N renders N x N times the pixels: refused when that is beyond the
+// largest image (cli_output.hpp), naming --aa and where the size came from.
+Status check_supersampled_size(const RenderOptions& options, Vec2i size) {
+  const long long width = static_cast<long long>(size.x) * options.aa;
+  const long long height = static_cast<long long>(size.y) * options.aa;
+  if (width <= kMaxImageSide && height <= kMaxImageSide && width * height <= kMaxImagePixels)
+    return {};
+  const std::string size_text = std::to_string(size.x) + "x" + std::to_string(size.y);
+  return Error{"--aa " + std::to_string(options.aa) + ": " + size_text +
+               (options.size.empty() ? " (the scene's camera size)" : " (--size)") + " at " +
+               std::to_string(options.aa) + "x" + std::to_string(options.aa) +
+               " samples per pixel is " + std::to_string(width) + "x" + std::to_string(height) +
+               ", more than the largest image (each side at most " + std::to_string(kMaxImageSide) +
+               ", " + std::to_string(kMaxImagePixels) + " pixels in all)"};
+}
+
+int run_render(const RenderOptions& options, const CLI::App& command) {
   const auto started = std::chrono::steady_clock::now();
   if (options.renderer == "raster" && options.samples > 256)
-    return usage_error("--samples " + std::to_string(options.samples) +
-                       ": the rasterizer takes 1 to 256 jittered samples");
-  if (Result<ImageFormat> format = output_format(options.output); !format)
-    return usage_error(format.error());
-  const std::filesystem::path directory = std::filesystem::path(options.output).parent_path();
-  if (!directory.empty() && !std::filesystem::is_directory(directory))
-    return usage_error(options.output + ": the directory " + directory.string() +
-                       " does not exist");
+    return usage_error(command, "--samples " + std::to_string(options.samples) +
+                                    ": the raster renderer takes 1 to 256 jittered samples");
+  // A given -o was checked as it was parsed; the default one is checked here.
+  if (command.count("--output") == 0)
+    if (Status writable = check_writable(options.output); !writable)
+      return usage_error(command, "cannot write the default output: " + writable.error() +
+                                      " (choose another with -o)");
   const Result<raster::DisplayOptions> display = display_options(options);
-  if (!display) return usage_error(display.error());
+  if (!display) return usage_error(command, display.error());
   Vec2i size{0, 0};
   if (!options.size.empty()) {
     Result<Vec2i> parsed = parse_size(options.size);
-    if (!parsed) return usage_error(parsed.error());
+    if (!parsed) return usage_error(command, "--size: " + parsed.error());
     size = parsed.value();
   }
   std::optional<scene::Scene> scene = options.scene.empty()
@@ -213,14 +227,10 @@ int run_render(const RenderOptions& options) {
       {"flat", render::Shading::kFlat},
       {"gouraud", render::Shading::kGouraud},
       {"phong", render::Shading::kPhong}};
-  const Vec2i final_size = size.x > 0 ? size : scene->camera.size;
-  if (static_cast<long long>(final_size.x) * options.aa > scene::kMaxImageSide ||
-      static_cast<long long>(final_size.y) * options.aa > scene::kMaxImageSide ||
-      static_cast<long long>(final_size.x) * final_size.y * options.aa * options.aa >
-          scene::kMaxImagePixels)
-    return usage_error("--aa " + std::to_string(options.aa) + ": " + std::to_string(final_size.x) +
-                       "x" + std::to_string(final_size.y) +
-                       " supersampled is beyond the largest image the renderer makes");
+  if (Status supersampled =
+          check_supersampled_size(options, size.x > 0 ? size : scene->camera.size);
+      !supersampled)
+    return usage_error(command, supersampled.error());
   if (options.renderer == "raytrace" || options.renderer == "pathtrace")
     return run_ray_traced(options, *scene, size, display.value(), started);
   if (options.renderer == "radiosity")
@@ -255,7 +265,8 @@ RunCommand add_render_command(CLI::App& app) {
   CLI::App* render =
       app.add_subcommand("render", "render a scene file (none given: the built-in default scene)");
   render->add_option("SCENE", options->scene, "scene file (JSON, docs/scene-format.md)");
-  render->add_option("-o,--output", options->output, "output image: .png, .ppm or .pfm")
+  render->add_option("-o,--output", options->output, "output image: " + output_extension_list())
+      ->check(writable_output(output_extensions()))
       ->capture_default_str();
   render
       ->add_option("--renderer", options->renderer,
@@ -265,29 +276,32 @@ RunCommand add_render_command(CLI::App& app) {
   render->add_option("--shading", options->shading, "flat, gouraud or phong (per fragment)")
       ->check(CLI::IsMember({"flat", "gouraud", "phong"}))
       ->capture_default_str();
-  render->add_option("--size", options->size, "image size WxH (default: the scene's camera size)");
+  render->add_option("--size", options->size, "image size WxH (default: the scene's camera size)")
+      ->check(image_size());
   render
       ->add_option("--threads", options->threads,
                    "worker threads (default: CANDELA_THREADS or all cores)")
-      ->check(CLI::Range(1, 256));
+      ->check(whole_number_in(1, 256));
   render->add_option("--aa", options->aa, "antialiasing: N x N samples per pixel (box filter)")
-      ->check(CLI::Range(1, 8));
+      ->check(whole_number_in(1, 8));
   render
       ->add_option("--samples", options->samples,
                    "samples per pixel: N jittered (stratified) sub-pixel positions, averaged "
                    "(pathtrace: paths per pixel, default 16)")
-      ->check(CLI::Range(1, 65536))
+      ->check(whole_number_in(1, 65536))
       ->capture_default_str()
       ->each([options](const std::string&) { options->samples_given = true; });
   render
       ->add_option("--max-depth", options->max_depth,
                    "raytrace/pathtrace: the recursion or path length limit (default 6 / 32)")
-      ->check(CLI::Range(1, 64));
+      ->check(whole_number_in(1, 64));
   render->add_option("--seed", options->seed, "the random stream of the samples' positions")
+      ->check(whole_number_in(0, UINT32_MAX))
       ->capture_default_str();
   render
       ->add_option("--gamma", options->gamma,
                    "8-bit outputs: srgb (the sRGB curve) or G (encode with 1/G; 1: as rendered)")
+      ->check(number_in(0.1, 10.0, "srgb"))
       ->capture_default_str();
   render
       ->add_option("--display", options->display,
@@ -309,21 +323,21 @@ RunCommand add_render_command(CLI::App& app) {
   render
       ->add_option("--exposure", options->exposure,
                    "8-bit outputs: scale the radiance by 2^EV before --tonemap")
-      ->check(CLI::Range(-20.0f, 20.0f))
+      ->check(number_in(-20.0, 20.0))
       ->capture_default_str();
   render
       ->add_option("--patch-size", options->patch_size,
                    "radiosity: longest patch edge in scene units (default: scene diagonal / 8)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number(1e18));
   render
       ->add_option("--element-size", options->element_size,
                    "radiosity: longest element edge (default: patch size / 2)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number(1e18));
   render
       ->add_option("--tolerance", options->tolerance,
                    "radiosity: stop when unshot power / emitted power (progressive) or the "
                    "change of a sweep (gauss-seidel) is below this")
-      ->check(CLI::Range(1e-7f, 1.0f))
+      ->check(number_in(1e-7, 1.0))
       ->capture_default_str();
   render
       ->add_option("--form-factors", options->form_factors,
@@ -355,23 +369,25 @@ RunCommand add_render_command(CLI::App& app) {
   };
   for (const IntegerOption& option : kRadiosityIntegers)
     render->add_option(option.name, (*options).*option.member, option.help)
-        ->check(CLI::Range(option.low, option.high))
+        ->check(whole_number_in(option.low, option.high))
         ->capture_default_str();
   render
       ->add_option("--refine-threshold", options->refine_threshold,
                    "radiosity: relative difference between an element and its vertices that "
                    "splits it")
-      ->check(CLI::Range(0.001f, 10.0f))
+      ->check(number_in(0.001, 10.0))
       ->capture_default_str();
-  render->add_option("--radiosity-save", options->radiosity_save,
-                     "radiosity: write the solution (JSON, docs/radiosity.md) to this file");
+  render
+      ->add_option("--radiosity-save", options->radiosity_save,
+                   "radiosity: write the solution (JSON, docs/radiosity.md) to this file")
+      ->check(writable_output({}));
   render
       ->add_option("--radiosity-load", options->radiosity_load,
                    "radiosity: display this saved solution instead of solving")
       ->check(CLI::ExistingFile);
   render->add_flag("--strict", options->strict,
                    "unknown keys in the scene are errors, not warnings");
-  return [options] { return run_render(*options); };
+  return [options, render] { return run_render(*options, *render); };
 }
 
 }  // namespace candela::cli

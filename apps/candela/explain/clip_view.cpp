@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "explain/layout.hpp"
+#include "option_checks.hpp"
 
 namespace candela::explain {
 namespace {
@@ -17,14 +18,17 @@ bool reasonable(float v) {
 }  // namespace
 
 void declare_clip_args(CLI::App& command, ClipArgs& args) {
-  CLI::Option* x0_option =
-      command.add_option("X0", args.x0, "segment start x")->capture_default_str();
-  CLI::Option* y0_option =
-      command.add_option("Y0", args.y0, "segment start y")->capture_default_str();
+  const CLI::Validator coordinate = cli::number_in(-kMaxCoordinate, kMaxCoordinate);
+  CLI::Option* x0_option = command.add_option("X0", args.x0, "segment start x")
+                               ->check(coordinate)
+                               ->capture_default_str();
+  CLI::Option* y0_option = command.add_option("Y0", args.y0, "segment start y")
+                               ->check(coordinate)
+                               ->capture_default_str();
   CLI::Option* x1_option =
-      command.add_option("X1", args.x1, "segment end x")->capture_default_str();
+      command.add_option("X1", args.x1, "segment end x")->check(coordinate)->capture_default_str();
   CLI::Option* y1_option =
-      command.add_option("Y1", args.y1, "segment end y")->capture_default_str();
+      command.add_option("Y1", args.y1, "segment end y")->check(coordinate)->capture_default_str();
   // The endpoints come all four or not at all (then the defaults draw).
   for (CLI::Option* option : {x0_option, y0_option, x1_option, y1_option})
     for (CLI::Option* other : {x0_option, y0_option, x1_option, y1_option})
@@ -32,6 +36,7 @@ void declare_clip_args(CLI::App& command, ClipArgs& args) {
   command.add_option("--window", args.window, "clip window XMIN,YMIN,XMAX,YMAX")
       ->expected(4)
       ->delimiter(',')
+      ->check(coordinate)
       ->capture_default_str();
 }
 

@@ -10,6 +10,7 @@
 #include "explain/canvas.hpp"
 #include "explain/layout.hpp"
 #include "explain/registry.hpp"
+#include "option_checks.hpp"
 #include "raster/bresenham.hpp"
 
 namespace candela::explain {
@@ -134,12 +135,17 @@ Result<ImageRgba8> draw_bresenham(const BresenhamArgs& args) {
 
 DrawPage declare_bresenham(CLI::App& command) {
   auto args = std::make_shared<BresenhamArgs>();
+  // Far enough for any line the diagram shows (kMaxSpan), near enough that
+  // the span x1 - x0 never overflows an int.
+  const CLI::Validator pixel = cli::whole_number_in(-1000000, 1000000);
   CLI::Option* x0_option =
-      command.add_option("X0", args->x0, "start pixel x")->capture_default_str();
+      command.add_option("X0", args->x0, "start pixel x")->check(pixel)->capture_default_str();
   CLI::Option* y0_option =
-      command.add_option("Y0", args->y0, "start pixel y")->capture_default_str();
-  CLI::Option* x1_option = command.add_option("X1", args->x1, "end pixel x")->capture_default_str();
-  CLI::Option* y1_option = command.add_option("Y1", args->y1, "end pixel y")->capture_default_str();
+      command.add_option("Y0", args->y0, "start pixel y")->check(pixel)->capture_default_str();
+  CLI::Option* x1_option =
+      command.add_option("X1", args->x1, "end pixel x")->check(pixel)->capture_default_str();
+  CLI::Option* y1_option =
+      command.add_option("Y1", args->y1, "end pixel y")->check(pixel)->capture_default_str();
   // The endpoints come all four or not at all (then the defaults draw).
   for (CLI::Option* option : {x0_option, y0_option, x1_option, y1_option})
     for (CLI::Option* other : {x0_option, y0_option, x1_option, y1_option})

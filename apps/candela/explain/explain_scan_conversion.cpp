@@ -12,6 +12,7 @@
 #include "explain/canvas.hpp"
 #include "explain/layout.hpp"
 #include "explain/registry.hpp"
+#include "option_checks.hpp"
 #include "raster/polygon_fill.hpp"
 
 namespace candela::explain {
@@ -56,8 +57,11 @@ void draw_fill(Canvas& canvas, const GridView& grid, std::span<const Vec2> polyg
           colors::kRed);
   for (size_t i = 0; i < polygon.size(); ++i) {
     Vec2 at = grid.to_canvas(polygon[i]);
-    draw_label(canvas, static_cast<int>(at.x) + 5, static_cast<int>(at.y) - 12,
-               "v" + std::to_string(i), colors::kInk, colors::kWhite);
+    // Built by append: GCC 12 warns falsely (-Wrestrict) on "v" + string.
+    std::string label("v");
+    label.append(std::to_string(i));
+    draw_label(canvas, static_cast<int>(at.x) + 5, static_cast<int>(at.y) - 12, label, colors::kInk,
+               colors::kWhite);
   }
 }
 
@@ -169,6 +173,7 @@ DrawPage declare_scan_conversion(CLI::App& command) {
   auto args = std::make_shared<ScanArgs>();
   command.add_option("--polygon", args->polygon, "polygon vertices X,Y,X,Y,... (at least 3)")
       ->delimiter(',')
+      ->check(cli::number_in(-1e4, 1e4))
       ->capture_default_str();
   return [args] { return draw_scan_conversion(*args); };
 }

@@ -12,6 +12,7 @@
 #include "explain/clip_view.hpp"
 #include "explain/layout.hpp"
 #include "explain/registry.hpp"
+#include "option_checks.hpp"
 #include "raster/clip_polygon.hpp"
 
 namespace candela::explain {
@@ -159,10 +160,12 @@ DrawPage declare_sutherland_hodgman(CLI::App& command) {
   auto args = std::make_shared<HodgmanArgs>();
   command.add_option("--polygon", args->polygon, "polygon vertices X,Y,X,Y,... (at least 3)")
       ->delimiter(',')
+      ->check(cli::number_in(-1e6, 1e6))
       ->capture_default_str();
   command.add_option("--window", args->window, "clip window XMIN,YMIN,XMAX,YMAX")
       ->expected(4)
       ->delimiter(',')
+      ->check(cli::number_in(-1e6, 1e6))
       ->capture_default_str();
   return [args] { return draw_sutherland_hodgman(*args); };
 }
