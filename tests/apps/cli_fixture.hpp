@@ -57,8 +57,8 @@ class CliFixture : public ::testing::Test {
     return path(name).string();
   }
 
-  // Runs candela with `args`.
-  CliRun run(const std::vector<std::string>& args) const {
+  // Runs candela with `args` (in `working_directory` when one is given).
+  CliRun run(const std::vector<std::string>& args, const fs::path& working_directory = {}) const {
     std::vector<std::string> strings = {CANDELA_CLI_PATH};
     strings.insert(strings.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -69,6 +69,8 @@ class CliFixture : public ::testing::Test {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (!working_directory.empty())
+      posix_spawn_file_actions_addchdir_np(&actions, working_directory.c_str());
     pid_t pid = 0;
     CliRun result;
     if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) == 0) {
