@@ -15,3 +15,18 @@ add_dependencies(apps_tests candela_cli)
 candela_precompile_test_headers(apps_tests)
 set_target_properties(apps_tests PROPERTIES CANDELA_TEST_CODE ON)  # -Og under the sanitizers
 gtest_discover_tests(apps_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# README.md's command examples, run against this build (readme_examples.sh):
+# the README cannot drift from the program. The GLUT example installs the
+# build into a scratch prefix and builds with pkg-config, so it needs every
+# installed target built; not in the sanitizer build, where a plain cc
+# program cannot load the instrumented libraries.
+if(CANDELA_SANITIZE)
+  set(readme_glut off)
+else()
+  set(readme_glut on)
+endif()
+add_test(NAME apps.readme_examples
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_examples.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR} ${readme_glut})
+set_tests_properties(apps.readme_examples PROPERTIES TIMEOUT 300)
