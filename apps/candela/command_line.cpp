@@ -6,6 +6,7 @@
 #include "command_line.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -21,6 +22,20 @@ const CLI::App& failed_command(const CLI::App& app) {
   const CLI::App* command = &app;
   while (!command->get_subcommands().empty()) command = command->get_subcommands().back();
   return *command;
+}
+
+// CLI11 names an option by its long name ("--output: /tmp is a directory");
+// for an option with a short name too, both, so the message names what the
+// user typed: "-o/--output: /tmp is a directory".
+std::string with_every_name(const CLI::App& command, std::string message) {
+  for (const CLI::Option* option : command.get_options()) {
+    const std::string name = option->get_name();
+    if (name.empty() || !message.starts_with(name + ":")) continue;
+    std::string names = option->get_name(false, true);
+    std::replace(names.begin(), names.end(), ',', '/');
+    return names + message.substr(name.size());
+  }
+  return message;
 }
 
 }  // namespace
@@ -50,7 +65,7 @@ int run_command_line(int argc, char** argv, const char* version) {
     // subcommand's usage line (its --help has the rest). Before any
     // subcommand: the main help, which lists the commands.
     const CLI::App& command = failed_command(app);
-    if (&command != &app) return usage_error(command, error.what());
+    if (&command != &app) return usage_error(command, with_every_name(command, error.what()));
     if (argc > 1 && argv[1][0] != '-')
       std::fprintf(stderr, "candela: error: unknown command '%s'\n", argv[1]);
     else

@@ -160,6 +160,14 @@ TEST_F(CliOptionChecksTest, NumbersOutOfRangeOrNotWholeNameTheLimit) {
       "explain bresenham", {"X1", "'2147483647'", "-1000000 to 1000000"}, "bresenham");
 }
 
+TEST_F(CliOptionChecksTest, ExplainArgumentsThatDoNotFitTheDiagramGiveOneLineAndTheUsage) {
+  for (const char* page : {"cohen-sutherland", "liang-barsky", "sutherland-hodgman"})
+    expect_refused(run({"explain", page, "--window", "5,5,1,1", "-o", path("x.png").string()}),
+                   std::string("explain ") + page, {"--window 5,5,1,1", "XMIN < XMAX"}, page);
+  expect_refused(run({"explain", "bresenham", "0", "0", "100", "0", "-o", path("x.png").string()}),
+                 "explain bresenham", {"up to 40 pixels", "101 x 1"}, "bresenham span");
+}
+
 TEST_F(CliOptionChecksTest, SizesBeyondTheLimitsAreRefusedNamingSize) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"16385x10", "each side from 1 to 16384"},
@@ -194,7 +202,7 @@ TEST_F(CliOptionChecksTest, UnwritableOutputsAreRefusedBeforeAnyWork) {
     std::string command, option;
   };
   std::vector<Case> cases = {
-      {{"render", "-o"}, "render", "--output"},
+      {{"render", "-o"}, "render", "-o/--output"},
       {{"render", "--renderer", "radiosity", "-o", path("r.png").string(), "--radiosity-save"},
        "render",
        "--radiosity-save"},
@@ -204,7 +212,7 @@ TEST_F(CliOptionChecksTest, UnwritableOutputsAreRefusedBeforeAnyWork) {
   };
   for (const char* page : {"bresenham", "cohen-sutherland", "font", "liang-barsky", "overview",
                            "scan-conversion", "sutherland-hodgman", "zbuffer-vs-painter"})
-    cases.push_back({{"explain", page, "-o"}, std::string("explain ") + page, "--output"});
+    cases.push_back({{"explain", page, "-o"}, std::string("explain ") + page, "-o/--output"});
   for (const Case& c : cases) {
     const std::vector<std::pair<std::string, std::string>> targets = {
         {directory_.string(), "is a directory"},

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "explain/layout.hpp"
 #include "option_checks.hpp"
@@ -47,8 +49,12 @@ Result<ClipInput> validate_clip_args(const ClipArgs& args) {
   for (float v : args.window)
     if (!reasonable(v)) return Error{"--window values must be finite numbers within +-1e6"};
   raster::ClipWindow window{args.window[0], args.window[1], args.window[2], args.window[3]};
-  if (!(window.xmin < window.xmax && window.ymin < window.ymax))
-    return Error{"--window needs XMIN < XMAX and YMIN < YMAX"};
+  if (!(window.xmin < window.xmax && window.ymin < window.ymax)) {
+    char given[128];
+    std::snprintf(given, sizeof given, "%g,%g,%g,%g", window.xmin, window.ymin, window.xmax,
+                  window.ymax);
+    return Error{std::string("--window ") + given + ": needs XMIN < XMAX and YMIN < YMAX"};
+  }
   return ClipInput{{{args.x0, args.y0}, {args.x1, args.y1}}, window};
 }
 
