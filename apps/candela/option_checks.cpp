@@ -98,7 +98,7 @@ std::string command_name(const CLI::App& command) {
   return name;
 }
 
-CLI::Validator number_in(double low, double high, std::string word) {
+CLI::Validator number_in(double low, double high, const std::string& word) {
   const std::string range = number_text(low) + " to " + number_text(high);
   const std::string expected = word.empty() ? range : word + " or " + range;
   return CLI::Validator(

@@ -22,7 +22,7 @@ namespace candela::cli {
 
 // A finite number in [low, high] ("nan", "inf" and "1e999" are refused), or
 // `word` when one is given (--gamma: "srgb" or a number).
-CLI::Validator number_in(double low, double high, std::string word = {});
+CLI::Validator number_in(double low, double high, const std::string& word = {});
 // A finite number greater than 0 and at most `high`.
 CLI::Validator positive_number(double high);
 // A whole number (decimal digits, optional sign) in [low, high].
