@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "gl/dispatch.hpp"
+#include "gl/render_mode.hpp"
 #include "pipeline/accum_buffer.hpp"
 
 namespace candela::gl {
@@ -56,6 +57,7 @@ void accum(Context& c, GLenum op, float value) {
   pipeline::AccumOp accum_op{};
   if (!to_accum_op(op, accum_op)) return record_error(c, GL_INVALID_ENUM);
   if (c.config.accum_bits == 0) return record_error(c, GL_INVALID_OPERATION);
+  if (c.render_mode.mode != GL_RENDER) return;  // nothing is drawn (§5.2, §5.3), as Mesa
   const raster::PixelRect rect = accum_rect(c);
   if (rect.empty()) return;
   // GL_RETURN to GL_NONE writes no colour (spec §4.2.1): a mask of nothing.

@@ -17,6 +17,7 @@
 #include "gl/dispatch.hpp"
 #include "gl/draw_state_builder.hpp"
 #include "gl/pixel_transfer.hpp"
+#include "gl/render_mode.hpp"
 
 namespace candela::gl {
 namespace {
@@ -125,7 +126,9 @@ void bitmap(Context& c, GLsizei width, GLsizei height, float xorig, float yorig,
   CurrentState& current = c.state.current;
   if (!current.raster_position_valid) return;  // ignored, the position stays (§3.7)
   if (bits.too_large) return record_error(c, GL_OUT_OF_MEMORY);
-  if (!bits.bits.empty()) draw_bitmap_fragments(c, bits, xorig, yorig);
+  // Selection and feedback draw nothing; the position still moves (§5.2, §5.3).
+  if (!capture_pixel_command(c, GL_BITMAP_TOKEN) && !bits.bits.empty())
+    draw_bitmap_fragments(c, bits, xorig, yorig);
   current.raster_position.x += xmove;
   current.raster_position.y += ymove;
 }

@@ -31,6 +31,7 @@
 #include "gl/dispatch.hpp"
 #include "gl/draw_state_builder.hpp"
 #include "gl/pixel_transfer.hpp"
+#include "gl/render_mode.hpp"
 
 namespace candela::gl {
 namespace {
@@ -254,7 +255,8 @@ void draw_pixels(Context& c, const std::shared_ptr<const DrawCommand>& owner) {
     return record_error(c, GL_INVALID_OPERATION);
   if (command.too_large) return record_error(c, GL_OUT_OF_MEMORY);
   const CurrentState& current = c.state.current;
-  if (!current.raster_position_valid || command.image.width == 0) return;
+  if (!current.raster_position_valid) return;
+  if (capture_pixel_command(c, GL_DRAW_PIXEL_TOKEN) || command.image.width == 0) return;
   draw_pixel_rectangle(c, command.image, owner, round_position(current.raster_position.x),
                        round_position(current.raster_position.y));
 }
@@ -291,7 +293,7 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   if (type == GL_COLOR && c.state.pixel.read_buffer == GL_NONE)
     return record_error(c, GL_INVALID_OPERATION);
   const CurrentState& current = c.state.current;
-  if (!current.raster_position_valid) return;
+  if (!current.raster_position_valid || capture_pixel_command(c, GL_COPY_PIXEL_TOKEN)) return;
   const raster::PixelRect bounds = c.framebuffer.bounds();
   const auto x0 = static_cast<int>(std::clamp<int64_t>(x, 0, bounds.x_end));
   const auto y0 = static_cast<int>(std::clamp<int64_t>(y, 0, bounds.y_end));

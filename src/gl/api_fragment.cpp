@@ -5,6 +5,7 @@
 
 #include "gl/api_accum.hpp"
 #include "gl/dispatch.hpp"
+#include "gl/render_mode.hpp"
 #include "pipeline/fragment_display.hpp"
 
 namespace candela::gl {
@@ -54,6 +55,7 @@ constexpr GLbitfield kClearBits =
 void clear(Context& c, GLbitfield mask) {
   if (reject_inside_begin_end(c)) return;
   if (mask & ~kClearBits) return record_error(c, GL_INVALID_VALUE);
+  if (c.render_mode.mode != GL_RENDER) return;  // nothing is drawn (§5.2, §5.3), as Mesa
   if (mask & GL_ACCUM_BUFFER_BIT) clear_accum(c);
   pipeline::ClearRequest request;
   request.color = (mask & GL_COLOR_BUFFER_BIT) && c.state.color_buffer.draw_buffer != GL_NONE;

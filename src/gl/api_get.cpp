@@ -128,8 +128,11 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
         pointer = a.edge_flag.pointer;
         break;
       case GL_FEEDBACK_BUFFER_POINTER:
+        pointer = c.render_mode.feedback.buffer;
+        break;
       case GL_SELECTION_BUFFER_POINTER:
-        break;  // no feedback or selection buffers yet
+        pointer = c.render_mode.selection.buffer;
+        break;
       default:
         return record_error(c, GL_INVALID_ENUM);
     }

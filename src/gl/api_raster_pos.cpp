@@ -17,6 +17,7 @@
 #include "gl/component_conversion.hpp"
 #include "gl/dispatch.hpp"
 #include "gl/draw_state_builder.hpp"
+#include "gl/render_mode.hpp"
 #include "pipeline/clip.hpp"
 #include "pipeline/setup.hpp"
 #include "pipeline/vertex_stage.hpp"
@@ -58,6 +59,7 @@ void raster_pos(Context& c, Vec4 object) {
   const Vec3 eye{vertex.eye.x, vertex.eye.y, vertex.eye.z};
   current.raster_distance =
       c.state.fog.coordinate_source == GL_FOG_COORD ? current.fog_coord : std::sqrt(dot(eye, eye));
+  raster_position_hit(c);
 }
 
 void window_pos(Context& c, float x, float y, float z) {

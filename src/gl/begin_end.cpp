@@ -2,6 +2,7 @@
 
 #include "gl/dispatch.hpp"
 #include "gl/draw_state_builder.hpp"
+#include "gl/render_mode.hpp"
 
 namespace candela::gl {
 
@@ -40,6 +41,9 @@ void draw_vertices(Context& context, pipeline::Primitive primitive,
   if (context.draw_observer) context.draw_observer(primitive, vertices);
   pipeline::DrawState state = make_draw_state(context);
   state.lighting.vertex_materials = materials;
+  // Selection and feedback draw nothing (§5.2, §5.3): chosen once per draw.
+  if (context.render_mode.mode != GL_RENDER)
+    return capture_draw(context, state, primitive, vertices);
   context.pipeline.draw(state, primitive, vertices, context.framebuffer);
 }
 

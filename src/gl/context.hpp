@@ -12,6 +12,7 @@
 #include "gl/client_state.hpp"
 #include "gl/display_list.hpp"
 #include "gl/gl_headers.hpp"
+#include "gl/render_mode.hpp"
 #include "gl/server_state.hpp"
 #include "pipeline/accum_buffer.hpp"
 #include "pipeline/framebuffer.hpp"
@@ -97,6 +98,8 @@ struct Context {
   std::vector<ClientAttribStackEntry> client_attrib_stack;
 
   BeginEndState begin_end;
+  // glRenderMode with its selection and feedback state (gl/render_mode.hpp).
+  RenderModeState render_mode;
   // glDrawArrays / glDrawElements executed at once gather here, so a draw
   // allocates nothing once the buffer has grown to its size.
   GatheredVertices array_scratch;

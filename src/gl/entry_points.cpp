@@ -109,6 +109,15 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glWindowPos3d),
     CANDELA_ENTRY(glWindowPos3dv),
     CANDELA_ENTRY(glBitmap),
+    // api_select_feedback.cpp
+    CANDELA_ENTRY(glRenderMode),
+    CANDELA_ENTRY(glSelectBuffer),
+    CANDELA_ENTRY(glFeedbackBuffer),
+    CANDELA_ENTRY(glInitNames),
+    CANDELA_ENTRY(glPushName),
+    CANDELA_ENTRY(glPopName),
+    CANDELA_ENTRY(glLoadName),
+    CANDELA_ENTRY(glPassThrough),
     // api_accum.cpp
     CANDELA_ENTRY(glAccum),
     // api_draw_pixels.cpp

@@ -306,8 +306,12 @@ constexpr std::array kGetTable {
                   v[0] = static_cast<double>(c.attrib_stack.size())),
       CANDELA_GET(GL_CLIENT_ATTRIB_STACK_DEPTH, K::kInteger, 1,
                   v[0] = static_cast<double>(c.client_attrib_stack.size())),
-      CANDELA_CONSTANT(GL_NAME_STACK_DEPTH, K::kInteger, 0),
-      CANDELA_CONSTANT(GL_RENDER_MODE, K::kInteger, GL_RENDER),
+      // Selection and feedback (table 6.31, gl/render_mode.hpp).
+      CANDELA_GET(GL_NAME_STACK_DEPTH, K::kInteger, 1, v[0] = c.render_mode.selection.depth),
+      CANDELA_GET(GL_RENDER_MODE, K::kInteger, 1, v[0] = c.render_mode.mode),
+      CANDELA_GET(GL_SELECTION_BUFFER_SIZE, K::kInteger, 1, v[0] = c.render_mode.selection.size),
+      CANDELA_GET(GL_FEEDBACK_BUFFER_SIZE, K::kInteger, 1, v[0] = c.render_mode.feedback.size),
+      CANDELA_GET(GL_FEEDBACK_BUFFER_TYPE, K::kInteger, 1, v[0] = c.render_mode.feedback.type),
       CANDELA_GET(GL_ACTIVE_TEXTURE, K::kInteger, 1, v[0] = c.active_texture),
 
       // Texture bindings of the active unit (table 6.19).
