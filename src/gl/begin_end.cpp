@@ -38,12 +38,12 @@ void end_primitive(Context& context) {
 void draw_vertices(Context& context, pipeline::Primitive primitive,
                    std::span<const pipeline::VertexInput> vertices,
                    std::span<const pipeline::VertexMaterial> materials) {
-  if (context.draw_observer) context.draw_observer(primitive, vertices);
   pipeline::DrawState state = make_draw_state(context);
   state.lighting.vertex_materials = materials;
   // Selection and feedback draw nothing (§5.2, §5.3): chosen once per draw.
   if (context.render_mode.mode != GL_RENDER)
     return capture_draw(context, state, primitive, vertices);
+  if (context.draw_observer) context.draw_observer(primitive, vertices);
   context.pipeline.draw(state, primitive, vertices, context.framebuffer);
 }
 
