@@ -73,6 +73,7 @@ void window_pos(Context& c, float x, float y, float z) {
   current.raster_texcoords = current.texcoords;
   current.raster_distance =
       c.state.fog.coordinate_source == GL_FOG_COORD ? current.fog_coord : 0.0f;
+  raster_position_hit(c);  // as glRasterPos's (Mesa too; the spec names glRasterPos only)
 }
 
 template <class T>

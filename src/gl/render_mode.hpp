@@ -44,7 +44,8 @@ void capture_draw(Context& context, const pipeline::DrawState& state, pipeline::
 // appendix: only primitives and raster positions hit).
 bool capture_pixel_command(Context& context, GLenum token);
 
-// glRasterPos with a valid result in selection mode is a hit at its z (§5.2).
+// glRasterPos with a valid result (and glWindowPos, as in Mesa) in selection
+// mode is a hit at its z (§5.2).
 void raster_position_hit(Context& context);
 
 }  // namespace candela::gl

@@ -18,10 +18,10 @@
  * outlines only and never where a line's stipple restarts (§3.4.2: at
  * glBegin and before each GL_LINES segment). With texturing off Mesa feeds
  * back the current texture coordinates instead of each vertex's, so the
- * untextured scene keeps one current coordinate. Edge flags: Mesa 22.3's
- * feedback of a primitive with glEdgeFlag(GL_FALSE) drops the rest of the
- * primitive and later feeds back stale vertices of earlier draws, so no
- * edge flag is cleared here. A text program. */
+ * untextured scene keeps one current coordinate. Edge flags: after a
+ * glEdgeFlag(GL_FALSE) in feedback mode Mesa 22.3 loses the rest of that
+ * draw and the next, and a later feedback pass returns stale vertices of
+ * earlier draws, so no edge flag is cleared here. A text program. */
 // conformance-class: text
 // conformance-case: 64x48
 #include <math.h>

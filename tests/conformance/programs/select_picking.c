@@ -4,7 +4,7 @@
  * depths (the hit's depth range); nested names with hits under each
  * prefix; hits under perspective and a user clip plane (after clipping);
  * back faces culled, polygon mode LINE, points and lines; a valid raster
- * position hits and glBitmap / glDrawPixels / glCopyPixels do not; name
+ * position (glRasterPos, glWindowPos) hits and glBitmap / glDrawPixels / glCopyPixels do not; name
  * commands compiled into a display list; a buffer too small (-1, the
  * values that fit); and that nothing reaches the framebuffer. Prints every
  * hit record: names, min and max z (as the 2^32 − 1 scaled integers), the
@@ -17,6 +17,7 @@
  * overflow, the spec ignores the command (the same test). A text program. */
 // conformance-class: text
 // conformance-case: 96x96
+#define GL_GLEXT_PROTOTYPES 1 /* glWindowPos (GL 1.4) */
 #include <GL/glu.h>
 
 #include "harness.h"
@@ -171,6 +172,8 @@ static void pick_primitives(void) {
   glRasterPos3f(0.0f, 0.0f, 0.5f);
   glLoadName(11); /* an invalid one does not */
   glRasterPos3f(4.0f, 0.0f, 0.5f);
+  glLoadName(14); /* glWindowPos hits at its z too */
+  glWindowPos3f(3.0f, 4.0f, 0.25f);
   glLoadName(12); /* pixel commands never hit */
   glRasterPos3f(0.0f, 0.0f, 0.0f);
   glPopName();
