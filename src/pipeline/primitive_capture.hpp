@@ -26,7 +26,8 @@
 //   back-facing polygons under two-sided lighting), interpolated in clip
 //   space where clipping made a vertex; flat shading does not replace them
 //   (Mesa feeds back each vertex's own colour). Texture coordinates are
-//   unit 0's as the vertex stage computed them.
+//   unit 0's as the vertex stage computed them. Window z is the vertex's:
+//   polygon offset acts on fragments (§3.5.5) and is not applied.
 #pragma once
 
 #include <span>

@@ -163,6 +163,24 @@ TEST_F(SelectFeedbackTest, EdgeFlagsChooseOutlineEdges) {
   EXPECT_EQ(feedback[5], 36.0f);
 }
 
+// Polygon offset (§3.5.5) moves the depth of fragments; feedback returns
+// vertices, so their window z stays (Mesa's draw module adds the offset).
+TEST_F(SelectFeedbackTest, PolygonOffsetLeavesFeedbackDepth) {
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(4.0f, 100.0f);
+  glFeedbackBuffer(256, GL_3D, feedback.data());
+  glRenderMode(GL_FEEDBACK);
+  glBegin(GL_TRIANGLES);
+  glVertex3f(-0.5f, -0.5f, 0.0f);
+  glVertex3f(0.5f, -0.5f, 0.5f);
+  glVertex3f(0.0f, 0.5f, 0.0f);
+  glEnd();
+  ASSERT_EQ(glRenderMode(GL_RENDER), 2 + 3 * 3);
+  EXPECT_EQ(feedback[4], 0.5f);
+  EXPECT_EQ(feedback[7], 0.75f);
+  EXPECT_EQ(feedback[10], 0.5f);
+}
+
 // Nothing is drawn in selection or feedback mode, glClear included.
 TEST_F(SelectFeedbackTest, NoDrawsReachThePipeline) {
   glSelectBuffer(64, selection.data());
