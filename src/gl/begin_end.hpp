@@ -43,6 +43,20 @@ inline void emit_vertex(Context& context, const Vec4& position) {
                                                      begin_end.material, current.fog_coord});
 }
 
+// The vertex glVertex(position) would emit, for a caller that replaces some
+// of its attributes before emit_vertex_input (the evaluators, §5.1: their
+// values are used instead of the current ones, which stay as they are).
+inline pipeline::VertexInput current_vertex(const Context& context, const Vec4& position) {
+  const CurrentState& current = context.state.current;
+  return pipeline::VertexInput{position,           current.color,
+                               current.normal,     current.texcoords,
+                               current.edge_flag,  context.begin_end.material,
+                               current.fog_coord};
+}
+inline void emit_vertex_input(Context& context, const pipeline::VertexInput& vertex) {
+  if (context.begin_end.active) context.begin_end.vertices.push_back(vertex);
+}
+
 // glMaterial between glBegin and glEnd changes the material of the vertices
 // that follow only (§2.14.2). Called around the change of the context's
 // material: `before` snapshots the material the earlier vertices use (once

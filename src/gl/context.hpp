@@ -11,6 +11,7 @@
 
 #include "gl/client_state.hpp"
 #include "gl/display_list.hpp"
+#include "gl/evaluator_state.hpp"
 #include "gl/gl_headers.hpp"
 #include "gl/server_state.hpp"
 #include "pipeline/accum_buffer.hpp"
@@ -93,6 +94,7 @@ struct Context {
        {{Mat4::identity()}, kMaxTextureStackDepth}}};
   GLenum active_texture = GL_TEXTURE0;
   TextureObjects textures;  // gl/texture_state.hpp, gl/texture_objects.hpp
+  EvaluatorMaps evaluator_maps;  // glMap1 / glMap2 (gl/evaluator_state.hpp)
   std::vector<AttribStackEntry> attrib_stack;
   std::vector<ClientAttribStackEntry> client_attrib_stack;
 

@@ -239,6 +239,17 @@ constexpr std::array kGetTable {
                   v[0] = c.state.hints.texture_compression),
       CANDELA_GET(GL_PHONG_HINT_WIN, K::kInteger, 1, v[0] = c.state.hints.phong),
 
+      // Evaluator grids (table 6.27; the maps are read with glGetMap).
+      CANDELA_GET(GL_MAP1_GRID_DOMAIN, K::kFloat, 2, v[0] = c.state.eval.map1_grid_u1;
+                  v[1] = c.state.eval.map1_grid_u2),
+      CANDELA_GET(GL_MAP1_GRID_SEGMENTS, K::kInteger, 1, v[0] = c.state.eval.map1_grid_segments),
+      CANDELA_GET(GL_MAP2_GRID_DOMAIN, K::kFloat, 4, const EvalState& e = c.state.eval;
+                  v[0] = e.map2_grid_u1; v[1] = e.map2_grid_u2; v[2] = e.map2_grid_v1;
+                  v[3] = e.map2_grid_v2),
+      CANDELA_GET(GL_MAP2_GRID_SEGMENTS, K::kInteger, 2,
+                  v[0] = c.state.eval.map2_grid_u_segments;
+                  v[1] = c.state.eval.map2_grid_v_segments),
+
       // Implementation limits (tables 6.31–6.34).
       CANDELA_CONSTANT(GL_MAX_LIGHTS, K::kInteger, kMaxLights),
       CANDELA_CONSTANT(GL_MAX_CLIP_PLANES, K::kInteger, pipeline::kMaxClipPlanes),

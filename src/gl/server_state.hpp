@@ -153,11 +153,17 @@ struct TextureState {
   std::array<TextureUnitState, pipeline::kMaxTextureUnits> unit_state{};
 };
 
-// GL_EVAL_BIT enables (evaluators: the map issue).
+// GL_EVAL_BIT (spec §5.1, table 6.27): the map enables, GL_AUTO_NORMAL and
+// the glMapGrid grids. The maps themselves are in no attribute group
+// (gl/evaluator_state.hpp).
 struct EvalState {
   bool auto_normal = false;
   uint32_t map1_enabled = 0;  // bit i: GL_MAP1_COLOR_4 + i
   uint32_t map2_enabled = 0;  // bit i: GL_MAP2_COLOR_4 + i
+  int map1_grid_segments = 1;  // GL_MAP1_GRID_SEGMENTS
+  float map1_grid_u1 = 0, map1_grid_u2 = 1;  // GL_MAP1_GRID_DOMAIN
+  int map2_grid_u_segments = 1, map2_grid_v_segments = 1;  // GL_MAP2_GRID_SEGMENTS
+  float map2_grid_u1 = 0, map2_grid_u2 = 1, map2_grid_v1 = 0, map2_grid_v2 = 1;
 };
 
 // GL_MULTISAMPLE_BIT (§3.2.1, §4.1.3): applied when the context has
