@@ -29,10 +29,9 @@ void map1(GLenum target, T u1, T u2, GLint stride, GLint order, const T* points)
 template <class T>
 void map2(GLenum target, T u1, T u2, GLint ustride, GLint uorder, T v1, T v2, GLint vstride,
           GLint vorder, const T* points) {
-  gl::submit([definition = gl::read_map2(target, u1, u2, ustride, uorder, v1, v2, vstride,
-                                         vorder, points)](gl::Context& c) {
-    gl::define_map2(c, definition);
-  });
+  gl::submit(
+      [definition = gl::read_map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder,
+                                  points)](gl::Context& c) { gl::define_map2(c, definition); });
 }
 
 void eval_coord1(float u) {
@@ -76,8 +75,8 @@ GLAPI void GLAPIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustri
                               const GLfloat* points) {
   map2<GLfloat>(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
 }
-GLAPI void GLAPIENTRY glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride,
-                              GLint uorder, GLdouble v1, GLdouble v2, GLint vstride, GLint vorder,
+GLAPI void GLAPIENTRY glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder,
+                              GLdouble v1, GLdouble v2, GLint vstride, GLint vorder,
                               const GLdouble* points) {
   map2<GLdouble>(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
 }

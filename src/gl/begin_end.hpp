@@ -48,9 +48,8 @@ inline void emit_vertex(Context& context, const Vec4& position) {
 // values are used instead of the current ones, which stay as they are).
 inline pipeline::VertexInput current_vertex(const Context& context, const Vec4& position) {
   const CurrentState& current = context.state.current;
-  return pipeline::VertexInput{position,           current.color,
-                               current.normal,     current.texcoords,
-                               current.edge_flag,  context.begin_end.material,
+  return pipeline::VertexInput{position,          current.color,     current.normal,
+                               current.texcoords, current.edge_flag, context.begin_end.material,
                                current.fog_coord};
 }
 inline void emit_vertex_input(Context& context, const pipeline::VertexInput& vertex) {

@@ -93,7 +93,7 @@ struct Context {
        {{Mat4::identity()}, kMaxTextureStackDepth},
        {{Mat4::identity()}, kMaxTextureStackDepth}}};
   GLenum active_texture = GL_TEXTURE0;
-  TextureObjects textures;  // gl/texture_state.hpp, gl/texture_objects.hpp
+  TextureObjects textures;       // gl/texture_state.hpp, gl/texture_objects.hpp
   EvaluatorMaps evaluator_maps;  // glMap1 / glMap2 (gl/evaluator_state.hpp)
   std::vector<AttribStackEntry> attrib_stack;
   std::vector<ClientAttribStackEntry> client_attrib_stack;

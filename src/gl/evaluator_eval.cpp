@@ -46,9 +46,8 @@ void evaluate_bezier_curve(std::span<const float> points, int order, int compone
 // p(u, v) = Σ_i B_i(u) C_i(v) with the v-curves C_i(v) = Σ_j B_j(v) R_ij:
 // ∂p/∂u is the u-curve's derivative over the C_i, ∂p/∂v the u-curve over
 // the C_i'.
-void evaluate_bezier_surface(std::span<const float> points, int uorder, int vorder,
-                             int components, float u, float v, float* point, float* du,
-                             float* dv) {
+void evaluate_bezier_surface(std::span<const float> points, int uorder, int vorder, int components,
+                             float u, float v, float* point, float* du, float* dv) {
   const size_t k = static_cast<size_t>(components);
   const bool derivatives = du != nullptr && dv != nullptr;
   Scratch curves{}, curve_derivatives{};

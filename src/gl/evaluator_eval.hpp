@@ -28,8 +28,8 @@ void evaluate_bezier_curve(std::span<const float> points, int order, int compone
 
 // The surface of uorder × vorder points at (u, v): writes `point` and, if
 // both are not null, ∂p/∂u and ∂p/∂v.
-void evaluate_bezier_surface(std::span<const float> points, int uorder, int vorder,
-                             int components, float u, float v, float* point,
-                             float* du = nullptr, float* dv = nullptr);
+void evaluate_bezier_surface(std::span<const float> points, int uorder, int vorder, int components,
+                             float u, float v, float* point, float* du = nullptr,
+                             float* dv = nullptr);
 
 }  // namespace candela::gl

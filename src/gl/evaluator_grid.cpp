@@ -40,7 +40,8 @@ bool reject_huge_mesh(Context& context, int64_t vertices) {
 void mesh2_fill(Context& context, GLint i1, GLint i2, GLint j1, GLint j2) {
   const EvalState& e = context.state.eval;
   for (int64_t j = j1; j < j2; ++j) {
-    const float v = grid_v2(e, static_cast<GLint>(j)), v_next = grid_v2(e, static_cast<GLint>(j + 1));
+    const float v = grid_v2(e, static_cast<GLint>(j)),
+                v_next = grid_v2(e, static_cast<GLint>(j + 1));
     begin_primitive(context, GL_QUAD_STRIP);
     for (int64_t i = i1; i <= i2; ++i) {
       const float u = grid_u2(e, static_cast<GLint>(i));

@@ -25,8 +25,8 @@ void append_point(std::vector<float>& out, const T* point, int k) {
 
 template <class T>
 Map1Definition read_map1(GLenum target, T u1, T u2, GLint stride, GLint order, const T* points) {
-  Map1Definition d{target, static_cast<float>(u1), static_cast<float>(u2), stride, order,
-                   points != nullptr, {}};
+  Map1Definition d{
+      target, static_cast<float>(u1), static_cast<float>(u2), stride, order, points != nullptr, {}};
   const int k = components_of(map1_target(target));
   if (k == 0 || !points || !valid_order(order) || stride < k) return d;
   d.points.reserve(static_cast<size_t>(order * k));
@@ -38,9 +38,17 @@ Map1Definition read_map1(GLenum target, T u1, T u2, GLint stride, GLint order, c
 template <class T>
 Map2Definition read_map2(GLenum target, T u1, T u2, GLint ustride, GLint uorder, T v1, T v2,
                          GLint vstride, GLint vorder, const T* points) {
-  Map2Definition d{target,  static_cast<float>(u1), static_cast<float>(u2),
-                   static_cast<float>(v1), static_cast<float>(v2), ustride, uorder, vstride,
-                   vorder,  points != nullptr,      {}};
+  Map2Definition d{target,
+                   static_cast<float>(u1),
+                   static_cast<float>(u2),
+                   static_cast<float>(v1),
+                   static_cast<float>(v2),
+                   ustride,
+                   uorder,
+                   vstride,
+                   vorder,
+                   points != nullptr,
+                   {}};
   const int k = components_of(map2_target(target));
   if (k == 0 || !points || !valid_order(uorder) || !valid_order(vorder) || ustride < k ||
       vstride < k)

@@ -110,8 +110,7 @@ void eval_coord2(Context& context, float u, float v) {
   auto evaluate = [&](MapTarget target, float* out) {
     const Map2& map = maps.surface(target);
     const auto [s, t] = parameters(map);
-    evaluate_bezier_surface(map.points, map.uorder, map.vorder, map_components(target), s, t,
-                            out);
+    evaluate_bezier_surface(map.points, map.uorder, map.vorder, map_components(target), s, t, out);
   };
   pipeline::VertexInput vertex = evaluated_attributes(context, enabled, evaluate);
   const Map2& map = maps.surface(*vertex_target);

@@ -246,8 +246,7 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_MAP2_GRID_DOMAIN, K::kFloat, 4, const EvalState& e = c.state.eval;
                   v[0] = e.map2_grid_u1; v[1] = e.map2_grid_u2; v[2] = e.map2_grid_v1;
                   v[3] = e.map2_grid_v2),
-      CANDELA_GET(GL_MAP2_GRID_SEGMENTS, K::kInteger, 2,
-                  v[0] = c.state.eval.map2_grid_u_segments;
+      CANDELA_GET(GL_MAP2_GRID_SEGMENTS, K::kInteger, 2, v[0] = c.state.eval.map2_grid_u_segments;
                   v[1] = c.state.eval.map2_grid_v_segments),
 
       // Implementation limits (tables 6.31–6.34).

@@ -158,10 +158,10 @@ struct TextureState {
 // (gl/evaluator_state.hpp).
 struct EvalState {
   bool auto_normal = false;
-  uint32_t map1_enabled = 0;  // bit i: GL_MAP1_COLOR_4 + i
-  uint32_t map2_enabled = 0;  // bit i: GL_MAP2_COLOR_4 + i
-  int map1_grid_segments = 1;  // GL_MAP1_GRID_SEGMENTS
-  float map1_grid_u1 = 0, map1_grid_u2 = 1;  // GL_MAP1_GRID_DOMAIN
+  uint32_t map1_enabled = 0;                               // bit i: GL_MAP1_COLOR_4 + i
+  uint32_t map2_enabled = 0;                               // bit i: GL_MAP2_COLOR_4 + i
+  int map1_grid_segments = 1;                              // GL_MAP1_GRID_SEGMENTS
+  float map1_grid_u1 = 0, map1_grid_u2 = 1;                // GL_MAP1_GRID_DOMAIN
   int map2_grid_u_segments = 1, map2_grid_v_segments = 1;  // GL_MAP2_GRID_SEGMENTS
   float map2_grid_u1 = 0, map2_grid_u2 = 1, map2_grid_v1 = 0, map2_grid_v2 = 1;
 };
