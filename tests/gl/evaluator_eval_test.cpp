@@ -14,7 +14,7 @@ namespace {
 
 double binomial(int n, int k) {
   double result = 1;
-  for (int i = 1; i <= k; ++i) result = result * (n - k + i) / i;
+  for (double i = 1; i <= k; ++i) result = result * (n - k + i) / i;
   return result;
 }
 
@@ -59,7 +59,8 @@ TEST(EvaluatorEval, CurveMatchesTheBernsteinSumForEveryOrderAndWidth) {
             slope += bernstein_derivative(order - 1, i, t) * r;
           }
           // Outside [0, 1] the polynomial grows like 1.3^n: scale the bound.
-          const double scale = std::pow(std::max(1.0, std::abs(t) + std::abs(1 - t)), order);
+          const double scale =
+              std::pow(std::max(1.0, std::abs(double{t}) + std::abs(1.0 - t)), order);
           EXPECT_NEAR(point[c], sum, tolerance(order) * scale)
               << "order " << order << " k " << k << " t " << t;
           EXPECT_NEAR(derivative[c], slope, tolerance(order) * order * scale)
