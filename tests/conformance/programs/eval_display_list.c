@@ -3,7 +3,8 @@
  * nothing ("copy"); glMapGrid2 and glEvalMesh2 compiled and run under other
  * grids and transforms, the mesh using the grid current at execution
  * ("mesh"); glEvalCoord1 and glEvalPoint1 compiled between glBegin and
- * glEnd, and glMap1 under GL_COMPILE_AND_EXECUTE ("coord"). */
+ * glEnd (a wide line strip), and glMap1 under GL_COMPILE_AND_EXECUTE
+ * ("coord"). */
 // conformance-class: filled
 // conformance-case: 96x96 copy
 // conformance-case: 128x128 copy
@@ -73,13 +74,14 @@ static void coord(GLuint list) {
   glEnable(GL_MAP1_COLOR_4);
   glMapGrid1f(24, 0, 1);
   glNewList(list + 1, GL_COMPILE);
-  glBegin(GL_TRIANGLE_STRIP);
-  for (int i = 0; i <= 24; ++i) {
+  glBegin(GL_LINE_STRIP);
+  for (int i = 0; i < 24; ++i) {
     glEvalPoint1(i);
-    glEvalCoord1f((float)i / 24 + 0.02f);
+    glEvalCoord1f(((float)i + 0.5f) / 24);
   }
   glEnd();
   glEndList();
+  glLineWidth(4);
   glCallList(list + 1);
   glTranslatef(0, -0.25f, 0);
   glCallList(list + 1);
