@@ -21,6 +21,7 @@ void begin_primitive(Context& context, GLenum mode) {
   begin_end.materials.clear();
   begin_end.material = 0;
   begin_end.vertices_at_material = 0;
+  begin_end.evaluator_mesh = false;
 }
 
 void end_primitive(Context& context) {
@@ -32,6 +33,7 @@ void end_primitive(Context& context) {
   begin_end.vertices.clear();
   begin_end.materials.clear();
   begin_end.material = 0;
+  begin_end.evaluator_mesh = false;
 }
 
 void draw_vertices(Context& context, pipeline::Primitive primitive,
@@ -40,6 +42,7 @@ void draw_vertices(Context& context, pipeline::Primitive primitive,
   if (context.draw_observer) context.draw_observer(primitive, vertices);
   pipeline::DrawState state = make_draw_state(context);
   state.lighting.vertex_materials = materials;
+  state.evaluator_mesh = context.begin_end.evaluator_mesh;  // false after glEnd
   context.pipeline.draw(state, primitive, vertices, context.framebuffer);
 }
 

@@ -42,6 +42,9 @@ struct BeginEndState {
   std::vector<pipeline::VertexMaterial> materials;
   uint16_t material = 0;            // the index the next vertex gets
   size_t vertices_at_material = 0;  // vertices.size() when `material` was set
+  // The primitive is a glEvalMesh2(GL_FILL) row (gl/evaluator_grid.hpp):
+  // pipeline::DrawState::evaluator_mesh.
+  bool evaluator_mesh = false;
 };
 
 // A bound object's parameters as glPushAttrib(GL_TEXTURE_BIT) saw them.

@@ -43,6 +43,7 @@ void mesh2_fill(Context& context, GLint i1, GLint i2, GLint j1, GLint j2) {
     const float v = grid_v2(e, static_cast<GLint>(j)),
                 v_next = grid_v2(e, static_cast<GLint>(j + 1));
     begin_primitive(context, GL_QUAD_STRIP);
+    context.begin_end.evaluator_mesh = true;
     for (int64_t i = i1; i <= i2; ++i) {
       const float u = grid_u2(e, static_cast<GLint>(i));
       eval_coord2(context, u, v);

@@ -13,7 +13,9 @@
 //
 // Mesa draws GL_FILL rows as triangle strips; the spec's QUAD_STRIP differs
 // from them in the flat-shading provoking vertex and the polygon-mode
-// outline, and Candela follows the spec.
+// outline, and Candela follows the spec. How a quad is split is the
+// implementation's choice: these quads are split on the triangle strip's
+// diagonal, as Mesa's (pipeline::DrawState::evaluator_mesh).
 //
 // Consumes: EvalState's grids; Produces: primitives through
 // gl/begin_end.hpp and gl/evaluator_vertex.hpp. Meshes of more than

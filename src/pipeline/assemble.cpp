@@ -88,6 +88,9 @@ void assemble_triangles(Primitive primitive, std::span<const ClipSpaceVertex> v,
           // restarts once per quad.
           out.push_back({{d, a, c}, c, 0b101});
           out.push_back({{a, b, c}, c, 0b011, false});
+        } else if (quad_split == QuadSplit::kStripDiagonal) {
+          out.push_back({{a, b, d}, c, 0b101});
+          out.push_back({{b, c, d}, c, 0b011, false});
         } else {
           out.push_back({{a, b, c}, c, 0b011});
           out.push_back({{a, c, d}, c, 0b110});

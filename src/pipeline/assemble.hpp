@@ -16,7 +16,8 @@
 //   quads      (4i, 4i+1, 4i+2) and (4i, 4i+2, 4i+3): diagonal 4i–4i+2, or
 //              (4i, 4i+1, 4i+3) and (4i+1, 4i+2, 4i+3): diagonal 4i+1–4i+3
 //              (QuadSplit below says when llvmpipe uses which)
-//   quad strip a=2i, b=2i+1, c=2i+3, d=2i+2 as (a, b, c), (a, c, d)
+//   quad strip a=2i, b=2i+1, c=2i+3, d=2i+2 as (a, b, c), (a, c, d), or
+//              (a, b, d), (b, c, d) (QuadSplit::kStripDiagonal)
 //   polygon    the fan (0, i+1, i+2)
 // Interior diagonals are never boundary edges; edge flags (glEdgeFlag) mark
 // the others for independent triangles, quads and polygons; strips and fans
@@ -72,7 +73,11 @@ bool is_line_primitive(Primitive primitive);      // lines, strips, loops
 // paths; for quad strips kDiagonal13 selects the draw pipeline's vertex order
 // (quad (2i+2, 2i, 2i+1, 2i+3)), which decides the order of outline edges,
 // and so which edge wins where the edges of an edge-on quad overlap.
-enum class QuadSplit { kDiagonal02, kDiagonal13 };
+// kStripDiagonal (quad strips only) splits along 2i+1–2i+2 instead, the
+// diagonal a triangle strip over the same vertices has: Mesa draws the rows
+// of glEvalMesh2(GL_FILL) as triangle strips, Candela as the spec's quad
+// strips (provoking vertex and outline as a quad strip's), split the same.
+enum class QuadSplit { kDiagonal02, kDiagonal13, kStripDiagonal };
 
 // Appends the triangles of `primitive` over vertices [0, vertices.size()).
 void assemble_triangles(Primitive primitive, std::span<const ClipSpaceVertex> vertices,

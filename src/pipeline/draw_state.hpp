@@ -224,6 +224,9 @@ struct DrawState {
   LineStipple line_stipple;
   PolygonStipple polygon_stipple;
   bool from_display_list = false;  // the draw replays a display list (assemble.hpp QuadSplit)
+  // A glEvalMesh2(GL_FILL) row: its quad strip is filled split along the
+  // triangle-strip diagonal (assemble.hpp QuadSplit::kStripDiagonal).
+  bool evaluator_mesh = false;
 
   // Texturing (§3.8): the units in order, each applied to the previous
   // one's result (§3.8.15); coordinate generation and the texture matrix

@@ -557,6 +557,8 @@ void Pipeline::Impl::draw_triangles(const DrawContext& draw, Primitive primitive
   triangles.clear();
   QuadSplit split = QuadSplit::kDiagonal02;
   if (primitive == Primitive::kQuads) split = quad_split_for(draw, vertices);
+  if (primitive == Primitive::kQuadStrip && draw.state.evaluator_mesh)
+    split = QuadSplit::kStripDiagonal;
   // Outlined quad strips: llvmpipe's draw pipeline order (assemble.hpp).
   if (primitive == Primitive::kQuadStrip && draw.outlines) split = QuadSplit::kDiagonal13;
   assemble_triangles(primitive, vertices, triangles, split);

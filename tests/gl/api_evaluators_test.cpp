@@ -140,6 +140,9 @@ TEST_F(EvaluatorTest, FillMeshIsTheSpecsQuadStripsWithExactEndPoints) {
   glEnable(GL_MAP2_VERTEX_3);
   glMapGrid2f(3, 0, 0.7f, 2, 0, 1);
   glEvalMesh2(GL_FILL, 1, 3, 0, 2);
+  // Split like Mesa's triangle strips while drawn (pipeline::DrawState::
+  // evaluator_mesh), and an ordinary glBegin(GL_QUAD_STRIP) afterwards.
+  EXPECT_FALSE(context.begin_end.evaluator_mesh);
   ASSERT_EQ(draws.size(), 2u);  // rows j = 0, 1
   for (int row = 0; row < 2; ++row) {
     EXPECT_EQ(draws[static_cast<size_t>(row)].primitive, pipeline::Primitive::kQuadStrip);

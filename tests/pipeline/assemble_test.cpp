@@ -132,6 +132,26 @@ TEST(AssembleTest, QuadStripInDrawPipelineOrder) {
   EXPECT_FALSE(t[1].restart_stipple);
 }
 
+// kStripDiagonal: the quad (0, 1, 3, 2) split along 1–2, the diagonal of
+// a triangle strip over the same vertices, (0, 1, 2) + (1, 3, 2): the
+// winding, the provoking vertex (3) and the four outline edges stay the
+// quad strip's; both triangles cover the same quad as the default split.
+TEST(AssembleTest, QuadStripAlongTheTriangleStripDiagonal) {
+  std::vector<AssembledTriangle> t;
+  assemble_triangles(Primitive::kQuadStrip, vertices(6, {}), t, QuadSplit::kStripDiagonal);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0].vertices, (Indices{0, 1, 2}));
+  EXPECT_EQ(t[1].vertices, (Indices{1, 3, 2}));
+  EXPECT_EQ(t[2].vertices, (Indices{2, 3, 4}));
+  EXPECT_EQ(t[3].vertices, (Indices{3, 5, 4}));
+  EXPECT_EQ(t[0].boundary_edges, 0b101);  // 0 → 1 and 2 → 0
+  EXPECT_EQ(t[1].boundary_edges, 0b011);  // 1 → 3 and 3 → 2
+  for (const AssembledTriangle& triangle : t)
+    EXPECT_EQ(triangle.provoking, triangle.vertices[0] < 2 ? 3u : 5u);
+  EXPECT_TRUE(t[0].restart_stipple);
+  EXPECT_FALSE(t[1].restart_stipple);
+}
+
 TEST(AssembleTest, PolygonIsAFanProvokedByTheFirstVertex) {
   const auto t = triangles(Primitive::kPolygon, 5);
   ASSERT_EQ(t.size(), 3u);

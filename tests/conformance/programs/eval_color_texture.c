@@ -3,8 +3,9 @@
  * MAP2_TEXTURE_COORD_2 over a curved patch (the Red Book's texturesurf,
  * "texture2"); MAP2_TEXTURE_COORD_1 and _3 enabled together with _2, where
  * only the map of most coordinates, _3, is evaluated ("texture_precedence",
- * r selects a texture row through the texture matrix); MAP1_COLOR_4 and MAP1_TEXTURE_COORD_1
- * along thick curves ("curve1"); and an evaluated colour feeding
+ * r selects a texture row through the texture matrix); MAP1_COLOR_4 and
+ * MAP1_TEXTURE_COORD_1 along thick curves ("curve1"); and an evaluated
+ * colour feeding
  * GL_COLOR_MATERIAL under lighting ("color_material"). */
 // conformance-class: filled
 // conformance-case: 96x96 color2
@@ -18,8 +19,7 @@
 static const GLfloat kSquare[2][2][3] = {{{-0.9f, -0.9f, 0}, {-0.9f, 0.9f, 0}},
                                          {{0.9f, -0.9f, 0}, {0.9f, 0.9f, 0}}};
 
-/* A 4 × 4 texture of smooth colours, filtered linearly: nearest sampling of
- * a checker would compare texel edges, not evaluated coordinates. */
+/* A 4 × 4 texture of smooth colours, filtered linearly (the curves). */
 static void smooth_texture_2d(void) {
   static GLubyte texels[4][4][4];
   for (int y = 0; y < 4; ++y)
@@ -34,6 +34,25 @@ static void smooth_texture_2d(void) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  glEnable(GL_TEXTURE_2D);
+}
+
+/* An 8 × 8 checker, sampled nearest: its edges show the texture
+ * coordinates sharply. */
+static void checker_texture_2d(void) {
+  static GLubyte texels[8][8][4];
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const int on = (x + y) & 1;
+      texels[y][x][0] = on ? 250 : 30;
+      texels[y][x][1] = on ? 200 : 60;
+      texels[y][x][2] = on ? 40 : 160;
+      texels[y][x][3] = 255;
+    }
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   glEnable(GL_TEXTURE_2D);
 }
@@ -57,8 +76,8 @@ static void texture2(void) {
       points[i][j][1] = -0.9f + 0.6f * (float)j;
       points[i][j][2] = ((i == 1 || i == 2) && (j == 1 || j == 2)) ? 0.8f : -0.2f;
     }
-  const GLfloat texcoords[2][2][2] = {{{0, 0}, {0, 1}}, {{1, 0}, {1, 1}}};
-  smooth_texture_2d();
+  const GLfloat texcoords[2][2][2] = {{{0, 0}, {0, 2}}, {{2, 0}, {2, 2}}};
+  checker_texture_2d();
   glMap2f(GL_MAP2_VERTEX_3, 0, 1, 12, 4, 0, 1, 3, 4, &points[0][0][0]);
   glMap2f(GL_MAP2_TEXTURE_COORD_2, 0, 1, 4, 2, 0, 1, 2, 2, &texcoords[0][0][0]);
   glEnable(GL_MAP2_VERTEX_3);
@@ -140,8 +159,8 @@ static void color_material(void) {
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glEnable(GL_COLOR_MATERIAL);
   glNormal3f(0, 0, 1);
-  glMapGrid2f(40, 0, 1, 40, 0, 1);
-  glEvalMesh2(GL_FILL, 0, 40, 0, 40);
+  glMapGrid2f(8, 0, 1, 8, 0, 1);
+  glEvalMesh2(GL_FILL, 0, 8, 0, 8);
 }
 
 int main(int argc, char** argv) {

@@ -96,10 +96,18 @@ int main(int argc, char** argv) {
       const GLdouble u = i / 20.0;
       const GLfloat uf = (GLfloat)u;
       switch (i % 4) {
-        case 0: glEvalCoord1f(uf); break;
-        case 1: glEvalCoord1d(u); break;
-        case 2: glEvalCoord1fv(&uf); break;
-        default: glEvalPoint1(i); break;
+        case 0:
+          glEvalCoord1f(uf);
+          break;
+        case 1:
+          glEvalCoord1d(u);
+          break;
+        case 2:
+          glEvalCoord1fv(&uf);
+          break;
+        default:
+          glEvalPoint1(i);
+          break;
       }
     }
     glEnd();

@@ -38,13 +38,13 @@ static void mesh(GLuint list) {
   glEnable(GL_MAP2_VERTEX_3);
   glEnable(GL_MAP2_COLOR_4);
   glNewList(list, GL_COMPILE);
-  glEvalMesh2(GL_FILL, 0, 24, 0, 24); /* over the grid current when called */
+  glEvalMesh2(GL_FILL, 0, 8, 0, 8); /* over the grid current when called */
   glEndList();
   glNewList(list + 1, GL_COMPILE);
-  glMapGrid2f(24, 0, 1, 24, 0, 1);
+  glMapGrid2f(8, 0, 1, 8, 0, 1);
   glCallList(list);
   glEndList();
-  glMapGrid2f(48, 0, 1, 48, 0, 1); /* the lower left quarter of the patch */
+  glMapGrid2f(16, 0, 1, 16, 0, 1); /* the lower left quarter of the patch */
   glPushMatrix();
   glTranslatef(-0.45f, 0.45f, 0);
   glScalef(0.5f, 0.5f, 1);
@@ -63,8 +63,8 @@ static void mesh(GLuint list) {
 }
 
 static void coord(GLuint list) {
-  const GLfloat curve[4][3] = {{-0.9f, -0.8f, 0}, {-0.3f, 1.0f, 0}, {0.3f, -1.0f, 0},
-                               {0.9f, 0.8f, 0}};
+  const GLfloat curve[4][3] = {
+      {-0.9f, -0.8f, 0}, {-0.3f, 1.0f, 0}, {0.3f, -1.0f, 0}, {0.9f, 0.8f, 0}};
   const GLfloat colors[2][4] = {{1, 0.3f, 0.3f, 1}, {0.3f, 0.6f, 1, 1}};
   glNewList(list, GL_COMPILE_AND_EXECUTE);
   glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, &curve[0][0]);

@@ -42,10 +42,10 @@ static void print_grid(const char* when) {
   glGetFloatv(GL_MAP2_GRID_DOMAIN, domain2);
   glGetDoublev(GL_MAP2_GRID_DOMAIN, domain2d);
   glGetBooleanv(GL_MAP2_GRID_DOMAIN, b);
-  fprintf(out, "grid %s: 1: %d [%g %g]  2: %d %d [%g %g %g %g] d [%g %g %g %g] b %d%d%d%d\n",
-          when, segments[0], domain1[0], domain1[1], segments2[0], segments2[1], domain2[0],
-          domain2[1], domain2[2], domain2[3], domain2d[0], domain2d[1], domain2d[2],
-          domain2d[3], b[0], b[1], b[2], b[3]);
+  fprintf(out, "grid %s: 1: %d [%g %g]  2: %d %d [%g %g %g %g] d [%g %g %g %g] b %d%d%d%d\n", when,
+          segments[0], domain1[0], domain1[1], segments2[0], segments2[1], domain2[0], domain2[1],
+          domain2[2], domain2[3], domain2d[0], domain2d[1], domain2d[2], domain2d[3], b[0], b[1],
+          b[2], b[3]);
   report("  after grid");
 }
 

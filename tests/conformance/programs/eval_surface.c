@@ -11,10 +11,9 @@
  * QUAD_STRIP rows and Mesa's triangle strips have other provoking
  * vertices), and glVertex after glEvalCoord (Mesa's later vertices take the
  * evaluated normal, though "use of evaluators has no effect on the current
- * normal"); Candela's gl tests check the spec there. The quads' diagonal is
- * the implementation's choice (Candela splits a quad strip's quads on the
- * other diagonal than Mesa's triangle strips): grids are fine enough that
- * it stays within the class's tolerance. */
+ * normal"); Candela's gl tests check the spec there. The quads are split
+ * on the diagonal of Mesa's triangle strips (the split is free), so even
+ * coarse grids under specular light compare closely. */
 // conformance-class: filled
 // conformance-case: 96x96 bicubic
 // conformance-case: 160x128 bicubic
@@ -31,9 +30,10 @@ static const GLfloat kBicubic[4][4][3] = {
     {{-1.5f, 0.5f, 3.0f}, {-0.5f, 0.5f, 0.0f}, {0.5f, 0.5f, 2.5f}, {1.5f, 0.5f, 3.0f}},
     {{-1.5f, 1.5f, -1.5f}, {-0.5f, 1.5f, -1.5f}, {0.5f, 1.5f, 0.0f}, {1.5f, 1.5f, -1.0f}}};
 
-/* Two-sided lighting shows which way a patch's polygons face: the grid's
- * quads run (u, v), (u, v + dv), (u + du, v + dv), clockwise for a patch
- * whose normal ∂p/∂u × ∂p/∂v faces the viewer. */
+/* The grid's quads run (u, v), (u, v + dv), (u + du, v + dv): clockwise
+ * seen from the side ∂p/∂u × ∂p/∂v points to, so a patch's front faces are
+ * on its other side. Two-sided lighting ("rational") shows it: the inside
+ * of the cylinder is seen, front-facing and lit with the negated normal. */
 static void light_scene(int two_sided) {
   const GLfloat ambient[] = {0.2f, 0.2f, 0.2f, 1};
   const GLfloat position[] = {0.3f, 0.5f, 1, 0};
@@ -63,10 +63,10 @@ static void bicubic(void) {
   glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, &kBicubic[0][0][0]);
   glEnable(GL_MAP2_VERTEX_3);
   glEnable(GL_AUTO_NORMAL);
-  glMapGrid2f(32, 0, 1, 32, 0, 1);
+  glMapGrid2f(20, 0, 1, 20, 0, 1);
   glRotatef(-60, 1, 0, 0);
   glRotatef(25, 0, 0, 1);
-  glEvalMesh2(GL_FILL, 0, 32, 0, 32);
+  glEvalMesh2(GL_FILL, 0, 20, 0, 20);
 }
 
 /* A patch of uorder × vorder points over [-0.8, 0.8]², with heights from a
@@ -102,15 +102,14 @@ static void orders(void) {
  * extruded linearly along y (weights 1, 1/√2, 1). */
 static void rational(void) {
   const GLfloat w = 0.70710678f;
-  const GLfloat points[3][2][4] = {{{1, -1, 0, 1}, {1, 1, 0, 1}},
-                                   {{w, -w, w, w}, {w, w, w, w}},
-                                   {{0, -1, 1, 1}, {0, 1, 1, 1}}};
+  const GLfloat points[3][2][4] = {
+      {{1, -1, 0, 1}, {1, 1, 0, 1}}, {{w, -w, w, w}, {w, w, w, w}}, {{0, -1, 1, 1}, {0, 1, 1, 1}}};
   glMap2f(GL_MAP2_VERTEX_4, 0, 1, 8, 3, 0, 1, 4, 2, &points[0][0][0]);
   glEnable(GL_MAP2_VERTEX_4);
   glEnable(GL_AUTO_NORMAL);
   glMapGrid2f(12, 0, 1, 4, 0, 1);
   glRotatef(30, 1, 0, 0);
-  glRotatef(-45, 0, 1, 0);
+  glRotatef(135, 0, 1, 0);
   glEvalMesh2(GL_FILL, 0, 12, 0, 4);
 }
 
@@ -125,21 +124,21 @@ static void normal_map(void) {
   glEnable(GL_MAP2_VERTEX_3);
   glEnable(GL_MAP2_NORMAL);
   glEnable(GL_NORMALIZE);
-  glMapGrid2f(64, 0, 1, 64, 0, 1);
-  glEvalMesh2(GL_FILL, 0, 64, 0, 64);
+  glMapGrid2f(12, 0, 1, 12, 0, 1);
+  glEvalMesh2(GL_FILL, 0, 12, 0, 12);
 }
 
 static void partial(void) {
   /* The map's domain is [2, 4] × [1, -1] (v reversed); the grid covers
-   * [1.5, 4.5] × [1.5, -1.5] in 60 × 60 steps of 0.05, of which [12, 48] ×
-   * [10, 50] is drawn: u in [2.1, 3.9], v in [1, -1], extrapolated nowhere. */
+   * [1.5, 4.5] × [1.5, -1.5] in 30 × 30 steps of 0.1, of which [6, 24] ×
+   * [5, 25] is drawn: u in [2.1, 3.9], v in [1, -1], extrapolated nowhere. */
   glMap2f(GL_MAP2_VERTEX_3, 2, 4, 3, 4, 1, -1, 12, 4, &kBicubic[0][0][0]);
   glEnable(GL_MAP2_VERTEX_3);
   glEnable(GL_AUTO_NORMAL);
-  glMapGrid2f(60, 1.5f, 4.5f, 60, 1.5f, -1.5f);
+  glMapGrid2f(30, 1.5f, 4.5f, 30, 1.5f, -1.5f);
   glRotatef(-60, 1, 0, 0);
   glRotatef(30, 0, 0, 1);
-  glEvalMesh2(GL_FILL, 12, 48, 10, 50);
+  glEvalMesh2(GL_FILL, 6, 24, 5, 25);
 }
 
 static void coord(void) {
@@ -163,7 +162,7 @@ int main(int argc, char** argv) {
   harness_begin(&h);
   glClearColor(0.05f, 0.05f, 0.1f, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  light_scene(harness_variant(&h, "orders") || harness_variant(&h, "rational"));
+  light_scene(harness_variant(&h, "rational"));
   if (harness_variant(&h, "bicubic")) {
     camera(&h, 3.2f);
     bicubic();
