@@ -1,6 +1,7 @@
 #include "gl/evaluator_grid.hpp"
 
 #include <algorithm>
+#include <new>
 
 #include "gl/begin_end.hpp"
 #include "gl/dispatch.hpp"
@@ -35,6 +36,23 @@ bool reject_huge_mesh(Context& context, int64_t vertices) {
   if (vertices <= kMaxMeshVertices) return false;
   record_error(context, GL_OUT_OF_MEMORY);
   return true;
+}
+
+// Runs `draw` (the mesh's glBegin … glEnd); if memory runs out, drops the
+// open primitive and records GL_OUT_OF_MEMORY (exceptions must not cross
+// the C API).
+template <class Draw>
+void draw_mesh(Context& context, Draw&& draw) {
+  try {
+    draw();
+  } catch (const std::bad_alloc&) {
+    BeginEndState& begin_end = context.begin_end;
+    begin_end.active = false;
+    begin_end.evaluator_mesh = false;
+    begin_end.vertices = {};
+    begin_end.materials = {};
+    record_error(context, GL_OUT_OF_MEMORY);
+  }
 }
 
 void mesh2_fill(Context& context, GLint i1, GLint i2, GLint j1, GLint j2) {
@@ -113,10 +131,12 @@ void eval_mesh1(Context& context, GLenum mode, GLint i1, GLint i2) {
   if (reject_inside_begin_end(context)) return;
   if (mode != GL_POINT && mode != GL_LINE) return record_error(context, GL_INVALID_ENUM);
   if (reject_huge_mesh(context, span_length(i1, i2))) return;
-  begin_primitive(context, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
-  for (int64_t i = i1; i <= i2; ++i)
-    eval_coord1(context, grid_u1(context.state.eval, static_cast<GLint>(i)));
-  end_primitive(context);
+  draw_mesh(context, [&] {
+    begin_primitive(context, mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
+    for (int64_t i = i1; i <= i2; ++i)
+      eval_coord1(context, grid_u1(context.state.eval, static_cast<GLint>(i)));
+    end_primitive(context);
+  });
 }
 
 void eval_mesh2(Context& context, GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
@@ -126,14 +146,16 @@ void eval_mesh2(Context& context, GLenum mode, GLint i1, GLint i2, GLint j1, GLi
   const int64_t columns = span_length(i1, i2), rows = span_length(j1, j2);
   if (reject_huge_mesh(context, std::max(columns, rows))) return;  // the product fits then
   if (reject_huge_mesh(context, (mode == GL_POINT ? 1 : 2) * columns * rows)) return;
-  switch (mode) {
-    case GL_FILL:
-      return mesh2_fill(context, i1, i2, j1, j2);
-    case GL_LINE:
-      return mesh2_lines(context, i1, i2, j1, j2);
-    default:
-      return mesh2_points(context, i1, i2, j1, j2);
-  }
+  draw_mesh(context, [&] {
+    switch (mode) {
+      case GL_FILL:
+        return mesh2_fill(context, i1, i2, j1, j2);
+      case GL_LINE:
+        return mesh2_lines(context, i1, i2, j1, j2);
+      default:
+        return mesh2_points(context, i1, i2, j1, j2);
+    }
+  });
 }
 
 }  // namespace candela::gl

@@ -20,7 +20,8 @@
 // Consumes: EvalState's grids; Produces: primitives through
 // gl/begin_end.hpp and gl/evaluator_vertex.hpp. Meshes of more than
 // kMaxMeshVertices vertices record GL_OUT_OF_MEMORY and draw nothing (a
-// mesh over [0, 2^31) would otherwise exhaust memory).
+// mesh over [0, 2^31) would otherwise exhaust memory and time), as does a
+// mesh whose vertices cannot be allocated.
 #pragma once
 
 #include <cstdint>
@@ -30,7 +31,7 @@
 
 namespace candela::gl {
 
-inline constexpr int64_t kMaxMeshVertices = int64_t{1} << 24;
+inline constexpr int64_t kMaxMeshVertices = int64_t{1} << 22;
 
 // GL_INVALID_VALUE for n < 1 (un, vn < 1); GL_INVALID_OPERATION inside
 // glBegin/glEnd.

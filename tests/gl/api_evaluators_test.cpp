@@ -180,7 +180,7 @@ TEST_F(EvaluatorTest, HugeMeshesAreOutOfMemoryNotAHang) {
   EXPECT_EQ(take_error(), GL_OUT_OF_MEMORY);
   glEvalMesh2(GL_FILL, 0, std::numeric_limits<GLint>::max(), 0, std::numeric_limits<GLint>::max());
   EXPECT_EQ(take_error(), GL_OUT_OF_MEMORY);
-  glEvalMesh2(GL_POINT, 0, 1 << 13, 0, 1 << 13);  // 2^26 points
+  glEvalMesh2(GL_POINT, 0, 1 << 11, 0, 1 << 11);  // (2^11 + 1)^2 > 2^22 points
   EXPECT_EQ(take_error(), GL_OUT_OF_MEMORY);
   EXPECT_TRUE(draws.empty());
 }
