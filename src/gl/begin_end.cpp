@@ -22,6 +22,7 @@ void begin_primitive(Context& context, GLenum mode) {
   begin_end.materials.clear();
   begin_end.material = 0;
   begin_end.vertices_at_material = 0;
+  begin_end.evaluator_mesh = false;
 }
 
 void end_primitive(Context& context) {
@@ -33,6 +34,7 @@ void end_primitive(Context& context) {
   begin_end.vertices.clear();
   begin_end.materials.clear();
   begin_end.material = 0;
+  begin_end.evaluator_mesh = false;
 }
 
 void draw_vertices(Context& context, pipeline::Primitive primitive,
@@ -40,6 +42,7 @@ void draw_vertices(Context& context, pipeline::Primitive primitive,
                    std::span<const pipeline::VertexMaterial> materials) {
   pipeline::DrawState state = make_draw_state(context);
   state.lighting.vertex_materials = materials;
+  state.evaluator_mesh = context.begin_end.evaluator_mesh;  // false after glEnd
   // Selection and feedback draw nothing (§5.2, §5.3): chosen once per draw.
   if (context.render_mode.mode != GL_RENDER)
     return capture_draw(context, state, primitive, vertices);
