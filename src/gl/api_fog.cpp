@@ -1,4 +1,6 @@
-// Fog (spec 1.5 §3.10): glFog* and the fog coordinate glFogCoord* (GL 1.4).
+// Fog (spec 1.5 §3.10): glFog* and the fog coordinate glFogCoord* (GL 1.4),
+// with its array glFogCoordPointer (§2.8: GL_FLOAT or GL_DOUBLE, client
+// state, gl/vertex_array_state.cpp) and its EXT_fog_coord name.
 // Errors as Mesa gives them: a bad name or mode GL_INVALID_ENUM, a negative
 // density GL_INVALID_VALUE; the colour is clamped to [0, 1] when set. The
 // fog itself is pipeline/fragment_ops.hpp fog_span.
@@ -6,6 +8,7 @@
 
 #include "gl/component_conversion.hpp"
 #include "gl/dispatch.hpp"
+#include "gl/vertex_array_state.hpp"
 
 namespace candela::gl {
 namespace {
@@ -112,6 +115,14 @@ void glFogCoordd(GLdouble coord) {
 }
 void glFogCoorddv(const GLdouble* coord) {
   if (coord) glFogCoordf(static_cast<GLfloat>(coord[0]));
+}
+
+void glFogCoordPointer(GLenum type, GLsizei stride, const void* pointer) {
+  with_context(
+      [=](Context& c) { set_array_pointer(c, ArrayKind::kFogCoord, 1, type, stride, pointer); });
+}
+void glFogCoordPointerEXT(GLenum type, GLsizei stride, const void* pointer) {
+  glFogCoordPointer(type, stride, pointer);
 }
 
 }  // extern "C"

@@ -115,6 +115,12 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
       case GL_EDGE_FLAG_ARRAY_POINTER:
         pointer = a.edge_flag.pointer;
         break;
+      case GL_SECONDARY_COLOR_ARRAY_POINTER:
+        pointer = a.secondary_color.pointer;
+        break;
+      case GL_FOG_COORD_ARRAY_POINTER:
+        pointer = a.fog_coord.pointer;
+        break;
       case GL_FEEDBACK_BUFFER_POINTER:
       case GL_SELECTION_BUFFER_POINTER:
         break;  // no feedback or selection buffers yet

@@ -38,9 +38,9 @@ inline void emit_vertex(Context& context, const Vec4& position) {
   BeginEndState& begin_end = context.begin_end;
   if (!begin_end.active) return;
   const CurrentState& current = context.state.current;
-  begin_end.vertices.push_back(pipeline::VertexInput{position, current.color, current.normal,
-                                                     current.texcoords, current.edge_flag,
-                                                     begin_end.material, current.fog_coord});
+  begin_end.vertices.push_back(pipeline::VertexInput{
+      position, current.color, current.normal, current.texcoords, current.edge_flag,
+      begin_end.material, current.fog_coord, current.secondary_color.xyz()});
 }
 
 // glMaterial between glBegin and glEnd changes the material of the vertices

@@ -123,6 +123,8 @@ constexpr std::array kFlags{
     client_array<CANDELA_ARRAY(color)>(GL_COLOR_ARRAY),
     client_array<CANDELA_ARRAY(edge_flag)>(GL_EDGE_FLAG_ARRAY),
     client_array<CANDELA_ARRAY(texcoord[unit])>(GL_TEXTURE_COORD_ARRAY),
+    client_array<CANDELA_ARRAY(secondary_color)>(GL_SECONDARY_COLOR_ARRAY),
+    client_array<CANDELA_ARRAY(fog_coord)>(GL_FOG_COORD_ARRAY),
 };
 
 #undef CANDELA_FIELD

@@ -26,6 +26,8 @@ struct VertexArrayState {
   ArrayPointer color;
   std::array<ArrayPointer, pipeline::kMaxTextureUnits> texcoord;
   ArrayPointer edge_flag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
+  ArrayPointer secondary_color{false, 3, GL_FLOAT, 0, nullptr};  // GL 1.4 glSecondaryColorPointer
+  ArrayPointer fog_coord{false, 1, GL_FLOAT, 0, nullptr};        // GL 1.4 glFogCoordPointer
   GLenum client_active_texture = GL_TEXTURE0;
 };
 

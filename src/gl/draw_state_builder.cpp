@@ -177,6 +177,8 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.polygon_offset = s.polygon.offset;
   d.from_display_list = context.lists.call_depth > 0;
   d.point_size = s.point.size;
+  d.point = {s.point.distance_attenuation, s.point.size_min, s.point.size_max,
+             s.point.fade_threshold};
   d.line_width = s.line.width;
   d.point_smooth = s.point.smooth;
   d.line_smooth = s.line.smooth;
@@ -203,6 +205,7 @@ pipeline::DrawState make_draw_state(const Context& context) {
            s.fog.end,
            s.fog.color,
            s.fog.coordinate_source == GL_FOG_COORD};
+  d.color_sum = s.fog.color_sum;
   set_fragment_operations(s, d);
   d.color_mask = s.color_buffer.mask;
   // glDrawBuffer(GL_NONE): fragments reach no colour buffer (spec §4.2.1).

@@ -39,6 +39,8 @@ struct CurrentState {
       {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
   bool edge_flag = true;
   float fog_coord = 0;  // glFogCoord (GL 1.4)
+  // glSecondaryColor (GL 1.4 §2.7): R G B as given, A always 1 (table 6.5).
+  Vec4 secondary_color{0, 0, 0, 1};
   // Raster position (spec §2.13), for glRasterPos / glBitmap / glDrawPixels:
   // window x, y, z and clip w; the colour and texture coordinates its
   // fragments get; the eye distance fog uses.
@@ -95,6 +97,12 @@ struct LineState {
 struct PointState {
   float size = 1.0f;
   bool smooth = false;
+  // glPointParameter (GL 1.4 §3.3, table 6.12), stored as given. The
+  // initial maximum is the largest supported size (Mesa's too: 255).
+  float size_min = 0.0f;
+  float size_max = 255.0f;
+  float fade_threshold = 1.0f;
+  Vec3 distance_attenuation{1, 0, 0};
 };
 
 // GL_LIGHTING_BIT: shade model, the lighting enables, lights, light model,

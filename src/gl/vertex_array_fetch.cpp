@@ -65,7 +65,7 @@ struct BoundArray {
 
 struct BoundArrays {
   uint32_t mask = 0;
-  BoundArray vertex, color, normal, edge_flag;
+  BoundArray vertex, color, normal, edge_flag, secondary_color, fog_coord;
   std::array<BoundArray, pipeline::kMaxTextureUnits> texcoords;
 };
 
@@ -85,6 +85,9 @@ BoundArrays bind_arrays(const VertexArrayState& arrays) {
   if (bind(arrays.color, true, bound.color)) bound.mask |= kFromColorArray;
   if (bind(arrays.normal, true, bound.normal)) bound.mask |= kFromNormalArray;
   if (bind(arrays.edge_flag, false, bound.edge_flag)) bound.mask |= kFromEdgeFlagArray;
+  if (bind(arrays.secondary_color, true, bound.secondary_color))
+    bound.mask |= kFromSecondaryColorArray;
+  if (bind(arrays.fog_coord, false, bound.fog_coord)) bound.mask |= kFromFogCoordArray;
   for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
     if (bind(arrays.texcoord[unit], false, bound.texcoords[unit]))
       bound.mask |= kFromTexcoordArray0 << unit;
@@ -98,14 +101,19 @@ void read_element(const BoundArrays& bound, size_t index, pipeline::VertexInput&
   if (mask & kFromNormalArray) vertex.normal = bound.normal.fetch(index, {}).xyz();
   if (mask & kFromEdgeFlagArray)
     vertex.edge_flag = bound.edge_flag.base[index * bound.edge_flag.stride] != std::byte{0};
+  if (mask & kFromSecondaryColorArray)
+    vertex.secondary_color = bound.secondary_color.fetch(index, {0, 0, 0, 1}).xyz();
+  if (mask & kFromFogCoordArray) vertex.fog_coord = bound.fog_coord.fetch(index, {}).x;
   for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
     if (mask & (kFromTexcoordArray0 << unit))
       vertex.texcoords[unit] = bound.texcoords[unit].fetch(index, {0, 0, 0, 1});
 }
 
 pipeline::VertexInput current_vertex(const CurrentState& current) {
-  return {{0, 0, 0, 1},     current.color, current.normal, current.texcoords, current.edge_flag, 0,
-          current.fog_coord};
+  return {{0, 0, 0, 1},      current.color,
+          current.normal,    current.texcoords,
+          current.edge_flag, 0,
+          current.fog_coord, current.secondary_color.xyz()};
 }
 
 template <class IndexAt>
@@ -164,6 +172,8 @@ void apply_array_element(Context& context, const ArrayElement& element) {
   if (mask & kFromColorArray) current.color = vertex.color;
   if (mask & kFromNormalArray) current.normal = vertex.normal;
   if (mask & kFromEdgeFlagArray) current.edge_flag = vertex.edge_flag;
+  if (mask & kFromSecondaryColorArray) current.secondary_color = Vec4(vertex.secondary_color, 1);
+  if (mask & kFromFogCoordArray) current.fog_coord = vertex.fog_coord;
   for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
     if (mask & (kFromTexcoordArray0 << unit)) current.texcoords[unit] = vertex.texcoords[unit];
   if (mask & kFromVertexArray) emit_vertex(context, vertex.position);
@@ -175,10 +185,12 @@ void refresh_current_attributes(const CurrentState& current, GatheredVertices& g
   // Every vertex holds the same values where no array was read: when the
   // first one is up to date, all are (always so outside display lists).
   const pipeline::VertexInput& first = gathered.vertices.front();
-  bool up_to_date = ((mask & kFromColorArray) || first.color == current.color) &&
-                    ((mask & kFromNormalArray) || first.normal == current.normal) &&
-                    ((mask & kFromEdgeFlagArray) || first.edge_flag == current.edge_flag) &&
-                    first.fog_coord == current.fog_coord;
+  bool up_to_date =
+      ((mask & kFromColorArray) || first.color == current.color) &&
+      ((mask & kFromNormalArray) || first.normal == current.normal) &&
+      ((mask & kFromEdgeFlagArray) || first.edge_flag == current.edge_flag) &&
+      ((mask & kFromFogCoordArray) || first.fog_coord == current.fog_coord) &&
+      ((mask & kFromSecondaryColorArray) || first.secondary_color == current.secondary_color.xyz());
   for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
     up_to_date = up_to_date && ((mask & (kFromTexcoordArray0 << unit)) ||
                                 first.texcoords[unit] == current.texcoords[unit]);
@@ -187,7 +199,8 @@ void refresh_current_attributes(const CurrentState& current, GatheredVertices& g
     if (!(mask & kFromColorArray)) vertex.color = current.color;
     if (!(mask & kFromNormalArray)) vertex.normal = current.normal;
     if (!(mask & kFromEdgeFlagArray)) vertex.edge_flag = current.edge_flag;
-    vertex.fog_coord = current.fog_coord;
+    if (!(mask & kFromFogCoordArray)) vertex.fog_coord = current.fog_coord;
+    if (!(mask & kFromSecondaryColorArray)) vertex.secondary_color = current.secondary_color.xyz();
     for (int unit = 0; unit < pipeline::kMaxTextureUnits; ++unit)
       if (!(mask & (kFromTexcoordArray0 << unit))) vertex.texcoords[unit] = current.texcoords[unit];
   }

@@ -27,6 +27,8 @@ inline constexpr uint32_t kFromColorArray = 1u << 1;
 inline constexpr uint32_t kFromNormalArray = 1u << 2;
 inline constexpr uint32_t kFromEdgeFlagArray = 1u << 3;
 inline constexpr uint32_t kFromTexcoordArray0 = 1u << 4;  // << unit
+inline constexpr uint32_t kFromSecondaryColorArray = 1u << 8;
+inline constexpr uint32_t kFromFogCoordArray = 1u << 9;
 
 // Elements first … first + count - 1 (glDrawArrays); first, count >= 0.
 // The vertices go into `out`, whose capacity is reused (a draw executed at

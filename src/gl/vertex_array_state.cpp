@@ -16,6 +16,10 @@ bool valid_size(ArrayKind kind, GLint size) {
       return size == 3 || size == 4;
     case ArrayKind::kTexcoord:
       return size >= 1 && size <= 4;
+    case ArrayKind::kSecondaryColor:
+      // GL 1.4 §2.8 table 2.4: 3 only. Mesa also takes 4 (GL 3's BGRA
+      // rule); Candela follows the 1.4 spec.
+      return size == 3;
     default:  // normals have 3 components, edge flags 1: no size argument
       return true;
   }
@@ -30,7 +34,10 @@ bool valid_type(ArrayKind kind, GLenum type) {
       return type == GL_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT ||
              type == GL_DOUBLE;
     case ArrayKind::kColor:
+    case ArrayKind::kSecondaryColor:
       return component_size(type) != 0;
+    case ArrayKind::kFogCoord:
+      return type == GL_FLOAT || type == GL_DOUBLE;
     default:
       return type == GL_UNSIGNED_BYTE;  // GLboolean
   }
@@ -46,6 +53,10 @@ ArrayPointer& array_of(VertexArrayState& arrays, ArrayKind kind) {
       return arrays.color;
     case ArrayKind::kTexcoord:
       return arrays.texcoord[arrays.client_active_texture - GL_TEXTURE0];
+    case ArrayKind::kSecondaryColor:
+      return arrays.secondary_color;
+    case ArrayKind::kFogCoord:
+      return arrays.fog_coord;
     default:
       return arrays.edge_flag;
   }
@@ -140,9 +151,13 @@ void set_client_state(Context& context, GLenum array, bool enabled) {
     case GL_EDGE_FLAG_ARRAY:
       arrays.edge_flag.enabled = enabled;
       return;
-    case GL_INDEX_ARRAY:  // accepted as Mesa does; nothing reads these arrays
     case GL_SECONDARY_COLOR_ARRAY:
+      arrays.secondary_color.enabled = enabled;
+      return;
     case GL_FOG_COORD_ARRAY:
+      arrays.fog_coord.enabled = enabled;
+      return;
+    case GL_INDEX_ARRAY:  // accepted as Mesa does; nothing reads this array
       return;
     default:
       return record_error(context, GL_INVALID_ENUM);

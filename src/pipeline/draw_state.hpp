@@ -200,6 +200,18 @@ struct Multisample {
   bool coverage_invert = false;
 };
 
+// glPointParameter (GL 1.4 §3.3): the derived size of a point at eye
+// distance d is clamp(size · sqrt(1 / (a + b·d + c·d²)), size_min, size_max);
+// under multisampling a point below fade_threshold is drawn at the
+// threshold with its alpha scaled by (derived / threshold)² (point_size.hpp).
+struct PointParameters {
+  Vec3 attenuation{1, 0, 0};  // GL_POINT_DISTANCE_ATTENUATION (a, b, c)
+  float size_min = 0.0f, size_max = 255.0f;
+  float fade_threshold = 1.0f;
+  // attenuation ≠ (1, 0, 0): the size varies from vertex to vertex.
+  bool attenuated() const { return !(attenuation == Vec3{1, 0, 0}); }
+};
+
 struct DrawState {
   // Vertex stage.
   Mat4 modelview = Mat4::identity();
@@ -216,6 +228,7 @@ struct DrawState {
   raster::CullState cull;  // GL_CULL_FACE, glCullFace, glFrontFace
   PolygonOffset polygon_offset;
   float point_size = 1.0f;      // glPointSize
+  PointParameters point;        // glPointParameter
   float line_width = 1.0f;      // glLineWidth
   bool point_smooth = false;    // GL_POINT_SMOOTH: antialiased points (smooth_coverage.hpp)
   bool line_smooth = false;     // GL_LINE_SMOOTH: antialiased lines
@@ -232,6 +245,10 @@ struct DrawState {
   std::array<TextureUnit, kMaxTextureUnits> textures{};
 
   Fog fog;  // §3.10, applied to the fragment's colour before §4.1
+  // GL_COLOR_SUM (GL 1.4 §3.9): with lighting off, the vertices' secondary
+  // colour is added after texturing (with lighting on, separate specular
+  // decides, as §3.9 says).
+  bool color_sum = false;
 
   // Per-fragment operations (spec §4.1), in order.
   bool scissor_enabled = false;
@@ -251,8 +268,12 @@ struct DrawState {
 // §3.9: with separate specular lighting and texturing, the secondary colour
 // is added to the textured colour (the colour sum), so it travels apart
 // from the colour (vertex.hpp kVaryingSecondary).
+// With lighting off, GL_COLOR_SUM adds the vertices' secondary colour the same
+// way (GL 1.4 §3.9).
 inline bool colour_sum_after_texturing(const DrawState& state) {
-  if (!state.lighting.enabled || !state.lighting.prepared.model.separate_specular) return false;
+  const bool summed =
+      state.lighting.enabled ? state.lighting.prepared.model.separate_specular : state.color_sum;
+  if (!summed) return false;
   for (const TextureUnit& unit : state.textures)
     if (unit.enabled()) return true;
   return false;

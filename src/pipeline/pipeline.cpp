@@ -16,6 +16,7 @@
 #include "pipeline/fragment_phong.hpp"
 #include "pipeline/fragment_texture.hpp"
 #include "pipeline/multisample.hpp"
+#include "pipeline/point_size.hpp"
 #include "pipeline/raster.hpp"
 #include "pipeline/setup.hpp"
 #include "pipeline/setup_line.hpp"
@@ -79,7 +80,18 @@ struct DrawContext {
   // The textured triangles' plane slots: the units, and kSecondaryPlanes
   // when the colour sum comes after texturing (fragment_texture.hpp).
   uint32_t plane_slots = 0;
+  // Points (§3.3, point_size.hpp), chosen once per draw: the derived size
+  // when every point has it, else (attenuated) each point's from its eye
+  // distance; under multisampling, thin points fade.
+  float point_size = 1.0f;
+  bool attenuated_points = false;
+  bool fade_points = false;
 };
+
+// The derived size of a point at `v` (attenuated draws only).
+float point_size_at(const DrawContext& draw, const ClipSpaceVertex& v) {
+  return derived_point_size(draw.state.point, draw.state.point_size, v.eye);
+}
 
 Vec4 color_of(const ClipSpaceVertex& v, int first = kVaryingColor) {
   return {v.varyings[static_cast<size_t>(first)], v.varyings[static_cast<size_t>(first + 1)],
@@ -188,7 +200,7 @@ struct Pipeline::Impl {
                     bool back_material);
   void outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
                        std::span<const bool> boundary, PolygonMode mode,
-                       const TextureVertex* textures);
+                       const TextureVertex* textures, const float* point_sizes);
   // Queues the quads of a line or point, with texture planes when textured
   // and the region whose coverage trims them when antialiased.
   void add_quads(const DrawContext& draw, std::span<const SetupTriangle> quads,
@@ -205,9 +217,11 @@ struct Pipeline::Impl {
   void add_segment(const DrawContext& draw, const WindowVertex& from, const WindowVertex& to,
                    const std::optional<TexturedTriangle>& textured);
   void add_point(const DrawContext& draw, const WindowVertex& p,
-                 const std::optional<TexturedTriangle>& textured);
+                 const std::optional<TexturedTriangle>& textured, float size);
+  // `provoking`: the vertex whose colours a flat-shaded line takes, else null.
   void draw_line(const DrawContext& draw, const ClipSpaceVertex& a, const ClipSpaceVertex& b,
-                 const Vec4* flat_color, float z_offset, LineStippleCounter* stipple_counter);
+                 const ClipSpaceVertex* provoking, float z_offset,
+                 LineStippleCounter* stipple_counter);
   void draw_point(const DrawContext& draw, const ClipSpaceVertex& v, float z_offset);
 
   void draw_triangles(const DrawContext& draw, Primitive primitive);
@@ -305,8 +319,8 @@ void Pipeline::Impl::fill_polygon(const DrawContext& draw, std::span<const Windo
 }
 
 void Pipeline::Impl::draw_line(const DrawContext& draw, const ClipSpaceVertex& a,
-                               const ClipSpaceVertex& b, const Vec4* flat_color, float z_offset,
-                               LineStippleCounter* stipple_counter) {
+                               const ClipSpaceVertex& b, const ClipSpaceVertex* provoking,
+                               float z_offset, LineStippleCounter* stipple_counter) {
   const std::optional<std::array<ClipSpaceVertex, 2>> clipped =
       raster::clip_segment_homogeneous(a, b, draw.planes.span());
   if (!clipped) return;
@@ -314,11 +328,16 @@ void Pipeline::Impl::draw_line(const DrawContext& draw, const ClipSpaceVertex& a
   WindowVertex q = to_window(draw.window, (*clipped)[1]);
   p.z += z_offset;
   q.z += z_offset;
-  if (flat_color) p.color = q.color = *flat_color;
+  if (provoking) p.color = q.color = color_of(*provoking);
   std::optional<TexturedTriangle> textured;
-  if (draw.texture_units != 0)
-    textured = line_texture_planes(draw, p, q, texture_vertex_of((*clipped)[0]),
-                                   texture_vertex_of((*clipped)[1]));
+  if (draw.texture_units != 0) {
+    TextureVertex from = texture_vertex_of((*clipped)[0]), to = texture_vertex_of((*clipped)[1]);
+    // Flat shading gives the secondary colour of the provoking vertex too
+    // (§2.14.7), for the colour sum after texturing.
+    if (provoking)
+      from[kSecondarySlot] = to[kSecondarySlot] = texture_vertex_of(*provoking)[kSecondarySlot];
+    textured = line_texture_planes(draw, p, q, from, to);
+  }
   auto emit = [&](const WindowVertex& from, const WindowVertex& to) {
     add_segment(draw, from, to, textured);
   };
@@ -337,13 +356,21 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   std::optional<TexturedTriangle> textured;
   if (draw.texture_units != 0)
     textured = constant_textured_triangle(texture_vertex_of(v), 1.0f, draw.plane_slots);
-  add_point(draw, p, textured);
+  add_point(draw, p, textured, draw.attenuated_points ? point_size_at(draw, v) : draw.point_size);
 }
 
-void Pipeline::Impl::add_point(const DrawContext& draw, const WindowVertex& p,
-                               const std::optional<TexturedTriangle>& textured) {
+// `size`: the point's derived size (point_size.hpp). Its fade scales the
+// point's colour alpha, before texturing: the same as §3.13's scaling of
+// the fragment alpha for untextured points and modulating textures.
+void Pipeline::Impl::add_point(const DrawContext& draw, const WindowVertex& point,
+                               const std::optional<TexturedTriangle>& textured, float size) {
   std::array<SetupTriangle, 2> quad;
-  const float size = draw.state.point_size;
+  WindowVertex p = point;
+  if (draw.fade_points) {
+    const FadedPoint faded = fade_point(size, draw.state.point.fade_threshold);
+    size = faded.width;
+    p.color.w *= faded.alpha_scale;
+  }
   const bool multisample = draw.fragment.multisample;
   if (!draw.state.point_smooth && !multisample) {
     const int count = setup_window_point(p, size, draw.clip, {}, quad);
@@ -386,9 +413,10 @@ void Pipeline::Impl::add_segment(const DrawContext& draw, const WindowVertex& fr
 // polygon (edge flags, clip_triangle_with_edges) or their start vertices,
 // through the line and point rasterizers, with the polygon's offset (its
 // slope) and, when flat, its provoking colour (already in the vertices).
+// `point_sizes`: each vertex's derived point size in attenuated draws, else null.
 void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const WindowVertex> polygon,
                                      std::span<const bool> boundary, PolygonMode mode,
-                                     const TextureVertex* textures) {
+                                     const TextureVertex* textures, const float* point_sizes) {
   float z_offset = 0;
   const DepthOffset& offset = draw.offset[static_cast<size_t>(mode)];
   if (offset.enabled && polygon.size() >= 3) {
@@ -414,7 +442,7 @@ void Pipeline::Impl::outline_polygon(const DrawContext& draw, std::span<const Wi
     std::optional<TexturedTriangle> textured;
     if (mode == PolygonMode::kPoint) {
       if (textures) textured = constant_textured_triangle(textures[i], 1.0f, draw.plane_slots);
-      add_point(draw, from, textured);
+      add_point(draw, from, textured, point_sizes ? point_sizes[i] : draw.point_size);
     } else {
       WindowVertex to = polygon[(i + 1) % n];
       to.z += z_offset;
@@ -448,6 +476,9 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   // The colour sum after texturing: each vertex's back secondary colour.
   const bool back_secondary = two_sided && (draw.plane_slots & kSecondaryPlanes) != 0;
   std::array<Vec4, ClippedPolygon::kCapacity> back_secondaries{};
+  // Attenuated points of polygon mode POINT: each vertex's derived size.
+  const bool point_sizes = draw.outlines && draw.attenuated_points;
+  std::array<float, ClippedPolygon::kCapacity> sizes{};
   size_t count = 0;
   if (triangle_inside(a, b, c, draw.planes)) {
     window[0] = to_window(draw.window, a);
@@ -473,6 +504,11 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
       back_secondaries[1] = texture_vertex_of(b, true)[kSecondarySlot];
       back_secondaries[2] = texture_vertex_of(c, true)[kSecondarySlot];
     }
+    if (point_sizes) {
+      sizes[0] = point_size_at(draw, a);
+      sizes[1] = point_size_at(draw, b);
+      sizes[2] = point_size_at(draw, c);
+    }
     for (size_t i = 0; i < 3; ++i) boundary[i] = (triangle.boundary_edges >> i) & 1u;
     count = 3;
   } else if (draw.outlines) {
@@ -482,6 +518,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
     if (!clip_triangle_with_edges(flagged, draw.planes, clipped)) return;
     for (const ClipSpaceVertex& v : clipped.vertices()) {
       boundary[count] = v.edge_flag;
+      if (point_sizes) sizes[count] = point_size_at(draw, v);
       back[count] = color_of(v, kVaryingBackColor);
       if (draw.phong) phong[count] = clipped_phong_vertex(v, triangle);
       if (textured) textures[count] = texture_vertex_of(v);
@@ -526,7 +563,7 @@ void Pipeline::Impl::draw_triangle(const DrawContext& draw, const AssembledTrian
   } else {
     if (triangle.restart_stipple) stipple = {};
     outline_polygon(draw, polygon, {boundary.data(), count}, mode,
-                    textured ? textures.data() : nullptr);
+                    textured ? textures.data() : nullptr, point_sizes ? sizes.data() : nullptr);
   }
 }
 
@@ -569,9 +606,8 @@ void Pipeline::Impl::draw_lines(const DrawContext& draw, Primitive primitive) {
   const bool flat = draw.state.shade_model == ShadeModel::kFlat;
   for (const AssembledLine& line : lines) {
     if (line.restart_stipple) stipple = {};
-    const Vec4 color = color_of(vertices[line.provoking]);
-    draw_line(draw, vertices[line.vertices[0]], vertices[line.vertices[1]], flat ? &color : nullptr,
-              0.0f, &stipple);
+    draw_line(draw, vertices[line.vertices[0]], vertices[line.vertices[1]],
+              flat ? &vertices[line.provoking] : nullptr, 0.0f, &stipple);
   }
 }
 
@@ -614,6 +650,10 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
                    fragment.texturing ? fragment.texturing->enabled_units : 0u};
   draw.plane_slots =
       draw.texture_units | (fragment.colour_sum_after_texturing ? kSecondaryPlanes : 0u);
+  draw.point_size = clamp_point_size(state.point, state.point_size);
+  draw.attenuated_points = state.point.attenuated();
+  draw.fade_points = fragment.multisample &&
+                     (draw.attenuated_points || draw.point_size < state.point.fade_threshold);
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);

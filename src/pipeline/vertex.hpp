@@ -29,6 +29,9 @@ struct VertexInput {
   // tail padding, so VertexInput does not grow.
   uint16_t material = 0;
   float fog_coord = 0;  // glFogCoord (GL 1.4), used when GL_FOG_COORD_SRC is GL_FOG_COORD
+  // glSecondaryColor (GL 1.4 §2.7), R G B as given (clamped by the vertex
+  // stage): the colour sum adds it when GL_COLOR_SUM is on and lighting off.
+  Vec3 secondary_color{0, 0, 0};
 };
 
 // Interpolated attributes, flat for the rasterizer: colour (4), then texture

@@ -52,6 +52,23 @@ void store_lit(ClipSpaceVertex& out, int first, const shade::LitColor& lit, bool
   }
 }
 
+// GL_COLOR_SUM with lighting off (GL 1.4 §3.9): the colour and the
+// secondary colour, each clamped to [0, 1] (§2.14.7), summed here, or the
+// secondary colour kept apart for the sum after texturing. Out of line: the
+// common path stays as small as it was.
+[[gnu::noinline]] void store_color_sum(ClipSpaceVertex& out, const VertexInput& input,
+                                       bool secondary_apart) {
+  store_color(out, kVaryingColor, input.color);
+  for (int c = 0; c < 3; ++c) {
+    const float value = input.secondary_color[c];
+    const float secondary = value > 0.0f ? std::min(value, 1.0f) : 0.0f;
+    if (secondary_apart)
+      out.varyings[static_cast<size_t>(kVaryingSecondary + c)] = secondary;
+    else
+      out.varyings[static_cast<size_t>(kVaryingColor + c)] += secondary;
+  }
+}
+
 // Front colour (and back colour under two-sided lighting) of one vertex,
 // through the one lighting equation of shade/lighting.hpp. Kept out of line:
 // inlined into transform_vertex, its register needs make the unlit path
@@ -117,11 +134,13 @@ VertexTransform make_vertex_transform(const DrawState& state, bool phong_fills_o
     const float len = length(row3);
     t.rescale = len > 0.0f ? 1.0f / len : 1.0f;
   }
+  t.secondary_apart = colour_sum_after_texturing(state);
   if (state.lighting.enabled) {
     t.lighting = &state.lighting;
     t.phong = state.shade_model == ShadeModel::kPhong;
     t.vertex_colors = !(t.phong && phong_fills_only);
-    t.secondary_apart = colour_sum_after_texturing(state);
+  } else {
+    t.color_sum = state.color_sum;
   }
   return t;
 }
@@ -132,6 +151,8 @@ ClipSpaceVertex transform_vertex(const VertexTransform& transform, const VertexI
   out.eye = transform.modelview * input.position;
   if (transform.lighting)
     light_vertex(transform, input, out);
+  else if (transform.color_sum) [[unlikely]]
+    store_color_sum(out, input, transform.secondary_apart);
   else
     store_color(out, kVaryingColor, input.color);
   for (int unit = 0; unit < kMaxTextureUnits; ++unit) {

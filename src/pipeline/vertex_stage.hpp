@@ -50,6 +50,9 @@ struct VertexTransform {
   // colour_sum_after_texturing: the secondary colour goes to its own
   // varyings instead of into the colour.
   bool secondary_apart = false;
+  // GL_COLOR_SUM with lighting off (GL 1.4 §3.9): the current secondary
+  // colour is added to the colour (or kept apart, as above).
+  bool color_sum = false;
   bool fog_from_coord = false;  // the fog varying is glFogCoord's value, not |z_eye|
   // GL_NORMALIZE, GL_RESCALE_NORMAL: they apply to the normals of texture
   // coordinate generation too, with or without lighting.
