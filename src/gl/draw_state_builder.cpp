@@ -177,8 +177,7 @@ pipeline::DrawState make_draw_state(const Context& context) {
   d.polygon_offset = s.polygon.offset;
   d.from_display_list = context.lists.call_depth > 0;
   d.point_size = s.point.size;
-  d.point = {s.point.distance_attenuation, s.point.size_min, s.point.size_max,
-             s.point.fade_threshold};
+  d.point = {s.point.distance_attenuation, s.point.size_min, s.point.size_max};
   d.line_width = s.line.width;
   d.point_smooth = s.point.smooth;
   d.line_smooth = s.line.smooth;

@@ -201,13 +201,12 @@ struct Multisample {
 };
 
 // glPointParameter (GL 1.4 §3.3): the derived size of a point at eye
-// distance d is clamp(size · sqrt(1 / (a + b·d + c·d²)), size_min, size_max);
-// under multisampling a point below fade_threshold is drawn at the
-// threshold with its alpha scaled by (derived / threshold)² (point_size.hpp).
+// distance d is clamp(size · sqrt(1 / (a + b·d + c·d²)), size_min, size_max)
+// (point_size.hpp; GL_POINT_FADE_THRESHOLD_SIZE is not used for drawing,
+// as in llvmpipe: see there).
 struct PointParameters {
   Vec3 attenuation{1, 0, 0};  // GL_POINT_DISTANCE_ATTENUATION (a, b, c)
   float size_min = 0.0f, size_max = 255.0f;
-  float fade_threshold = 1.0f;
   // attenuation ≠ (1, 0, 0): the size varies from vertex to vertex.
   bool attenuated() const { return !(attenuation == Vec3{1, 0, 0}); }
 };

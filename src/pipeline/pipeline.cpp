@@ -82,10 +82,9 @@ struct DrawContext {
   uint32_t plane_slots = 0;
   // Points (§3.3, point_size.hpp), chosen once per draw: the derived size
   // when every point has it, else (attenuated) each point's from its eye
-  // distance; under multisampling, thin points fade.
+  // distance.
   float point_size = 1.0f;
   bool attenuated_points = false;
-  bool fade_points = false;
 };
 
 // The derived size of a point at `v` (attenuated draws only).
@@ -359,18 +358,10 @@ void Pipeline::Impl::draw_point(const DrawContext& draw, const ClipSpaceVertex& 
   add_point(draw, p, textured, draw.attenuated_points ? point_size_at(draw, v) : draw.point_size);
 }
 
-// `size`: the point's derived size (point_size.hpp). Its fade scales the
-// point's colour alpha, before texturing: the same as §3.13's scaling of
-// the fragment alpha for untextured points and modulating textures.
-void Pipeline::Impl::add_point(const DrawContext& draw, const WindowVertex& point,
+// `size`: the point's derived size (point_size.hpp).
+void Pipeline::Impl::add_point(const DrawContext& draw, const WindowVertex& p,
                                const std::optional<TexturedTriangle>& textured, float size) {
   std::array<SetupTriangle, 2> quad;
-  WindowVertex p = point;
-  if (draw.fade_points) {
-    const FadedPoint faded = fade_point(size, draw.state.point.fade_threshold);
-    size = faded.width;
-    p.color.w *= faded.alpha_scale;
-  }
   const bool multisample = draw.fragment.multisample;
   if (!draw.state.point_smooth && !multisample) {
     const int count = setup_window_point(p, size, draw.clip, {}, quad);
@@ -652,8 +643,6 @@ void Pipeline::draw(const DrawState& state, Primitive primitive,
       draw.texture_units | (fragment.colour_sum_after_texturing ? kSecondaryPlanes : 0u);
   draw.point_size = clamp_point_size(state.point, state.point_size);
   draw.attenuated_points = state.point.attenuated();
-  draw.fade_points = fragment.multisample &&
-                     (draw.attenuated_points || draw.point_size < state.point.fade_threshold);
   for (PolygonMode mode : {PolygonMode::kPoint, PolygonMode::kLine, PolygonMode::kFill})
     draw.offset[static_cast<size_t>(mode)] =
         make_depth_offset(state.polygon_offset, mode, framebuffer.depth.bits);

@@ -1,11 +1,17 @@
 // The size a point is rasterized at (GL 1.4 §3.3, ARB_point_parameters):
-// the derived size from glPointSize and glPointParameter, and the fade of
-// points thinner than the threshold under multisampling.
+// the derived size from glPointSize and glPointParameter.
 //
 // Consumes: the draw's PointParameters (draw_state.hpp), glPointSize's value
 //   and the point's eye coordinates.
 // Produces: the width the point set-up draws (setup_line.hpp rounds it for
-//   aliased points) and the factor its alpha is multiplied by.
+//   aliased points).
+//
+// The fade: under multisampling §3.3 lets an implementation draw a point
+// thinner than GL_POINT_FADE_THRESHOLD_SIZE at the threshold with its alpha
+// scaled by (derived / threshold)² — "may optionally". llvmpipe does not
+// (probed: a derived size of 2 under a threshold of 4 in a 4-sample
+// framebuffer covers what a size-2 point covers, at full alpha), so neither
+// does Candela: the threshold is state only, as in Mesa.
 //
 // The distance d is the spec's: from the eye (0, 0, 0, 1) to the vertex,
 // |(x, y, z) / w| in eye coordinates. Mesa's fixed-function vertex program
@@ -43,21 +49,6 @@ inline float derived_point_size(const PointParameters& p, float size, const Vec4
   const Vec3& k = p.attenuation;
   const float denominator = std::abs(k.x + k.y * d + k.z * d * d);
   return clamp_point_size(p, size / std::sqrt(denominator));
-}
-
-// §3.3 under multisampling: a point whose derived size is below the fade
-// threshold is drawn at the threshold, its alpha scaled by
-// (derived / threshold)² (the "fade", which the spec allows and Candela
-// does; single-sampled points are drawn at their derived size, as llvmpipe
-// draws them).
-struct FadedPoint {
-  float width;
-  float alpha_scale;
-};
-inline FadedPoint fade_point(float derived, float threshold) {
-  if (!(derived < threshold)) return {derived, 1.0f};
-  const float ratio = derived / threshold;
-  return {threshold, ratio * ratio};
 }
 
 }  // namespace candela::pipeline
