@@ -258,9 +258,12 @@ void fog_span(const SetupTriangle& triangle, const Fog& fog, int y, int x0, uint
     }
     f = f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;  // NaN → 0: all fog
     const auto p = static_cast<size_t>(i);
-    colors.r[p] = fog.color.x + f * (colors.r[p] - fog.color.x);
-    colors.g[p] = fog.color.y + f * (colors.g[p] - fog.color.y);
-    colors.b[p] = fog.color.z + f * (colors.b[p] - fog.color.z);
+    // The colour sum's result is clamped to [0, 1] before fog (§3.9); an
+    // untextured sum reaches here unclamped (vertex_stage.cpp store_lit).
+    // Mesa 22.3 fogs the unclamped sum (probed: secondary_color.c).
+    colors.r[p] = fog.color.x + f * (std::min(colors.r[p], 1.0f) - fog.color.x);
+    colors.g[p] = fog.color.y + f * (std::min(colors.g[p], 1.0f) - fog.color.y);
+    colors.b[p] = fog.color.z + f * (std::min(colors.b[p], 1.0f) - fog.color.z);
   });
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "pipeline/vertex_stage.hpp"
+#include "pipeline_test_util.hpp"
 
 namespace candela::pipeline {
 namespace {
@@ -65,6 +66,26 @@ TEST(VertexStageColorSum, LightingIgnoresTheVertexSecondaryColour) {
   const ClipSpaceVertex out =
       transform_vertex(make_vertex_transform(state), vertex_with({1, 1, 1, 1}, {0.5f, 0.5f, 0.5f}));
   EXPECT_EQ(varying(out, kVaryingSecondary), 0.0f);
+}
+
+// §3.9 clamps the sum to [0, 1] before fog (§3.10). Mesa 22.3 does not
+// (it fogs the unclamped sum), so tests/conformance keeps its sums in range.
+TEST(VertexStageColorSum, TheSumIsClampedBeforeFog) {
+  testing::TestTarget target(4, 4);
+  DrawState state = testing::window_state(4, 4);
+  state.color_sum = true;
+  state.fog = {true, FogMode::kLinear, 1.0f, 0.0f, 1.0f, {0, 0, 0, 1}, true};
+  std::vector<VertexInput> quad{testing::vertex(0, 0), testing::vertex(4, 0), testing::vertex(4, 4),
+                                testing::vertex(0, 4)};
+  for (VertexInput& v : quad) {
+    v.color = {0.8f, 0.3f, 0, 1};
+    v.secondary_color = {0.8f, 0.3f, 0};
+    v.fog_coord = 0.5f;  // f = 0.5 towards black
+  }
+  Pipeline pipeline(1);
+  testing::draw(pipeline, state, Primitive::kQuads, quad, target);
+  EXPECT_NEAR(target.color(2, 2).x, 0.5f, 1.0f / 255);  // min(1.6, 1) · 0.5, not 0.8
+  EXPECT_NEAR(target.color(2, 2).y, 0.3f, 1.0f / 255);  // 0.6 · 0.5
 }
 
 }  // namespace

@@ -6,7 +6,12 @@
  * glArrayElement), display lists; untextured triangles, lines and points
  * with the sum; GL_COLOR_SUM off (no sum); and lighting on, where the
  * secondary colour is the lit one (zero under GL_SINGLE_COLOR) and
- * glSecondaryColor's is unused. */
+ * glSecondaryColor's is unused; and fog over the sum (§3.10 comes after
+ * §3.9), from per-vertex fog coordinates, with colours halved so that no
+ * sum exceeds 1: §3.9 clamps the sum before fog, and Mesa 22.3 does not
+ * (it fogs a sum of 1.5 as 1.5), nor does it clamp a secondary colour over
+ * 1 there; the spec's clamp is Candela's pipeline tests'
+ * (vertex_stage_color_sum_test). */
 // conformance-class: filled
 // conformance-case: 96x96
 // conformance-case: 96x96 replace
@@ -17,6 +22,7 @@
 // conformance-case: 96x96 untextured
 // conformance-case: 96x96 off
 // conformance-case: 96x96 lit
+// conformance-case: 96x96 fog
 #define GL_GLEXT_PROTOTYPES 1
 
 #include "harness.h"
@@ -59,9 +65,15 @@ static void make_grid(void) {
     }
 }
 
+static int halved; /* the fog variant: every sum at most 1 */
+
 static void immediate_vertex(int v, int ext) {
   glColor4fv(primaries[v]);
-  if (ext)
+  if (halved) {
+    glColor4f(0.5f * primaries[v][0], 0.5f * primaries[v][1], 0.5f * primaries[v][2], 1);
+    glSecondaryColor3f(secondaries[v][0] / 510.0f, secondaries[v][1] / 510.0f,
+                       secondaries[v][2] / 510.0f);
+  } else if (ext)
     glSecondaryColor3ubvEXT(secondaries[v]);
   else if (v % 3 == 0)
     glSecondaryColor3ubv(secondaries[v]);
@@ -72,6 +84,7 @@ static void immediate_vertex(int v, int ext) {
     glSecondaryColor3us((GLushort)(secondaries[v][0] * 257), (GLushort)(secondaries[v][1] * 257),
                         (GLushort)(secondaries[v][2] * 257));
   glTexCoord2fv(texcoords[v]);
+  glFogCoordf(0.1f * (float)(v % 7));
   glVertex2fv(positions[v]);
 }
 
@@ -156,6 +169,16 @@ int main(int argc, char** argv) {
             harness_variant(&h, "replace") ? GL_REPLACE : GL_MODULATE);
   if (!harness_variant(&h, "off")) glEnable(GL_COLOR_SUM);
   if (harness_variant(&h, "flat")) glShadeModel(GL_FLAT);
+  if (harness_variant(&h, "fog")) {
+    halved = 1;
+    const GLfloat fog_color[4] = {0.2f, 0.3f, 0.5f, 1};
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0);
+    glFogf(GL_FOG_END, 0.8f);
+    glFogfv(GL_FOG_COLOR, fog_color);
+    glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+  }
   if (harness_variant(&h, "arrays")) {
     array_grid();
   } else if (harness_variant(&h, "list")) {
