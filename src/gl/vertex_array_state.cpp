@@ -179,7 +179,10 @@ void set_interleaved_arrays(Context& context, GLenum format, GLsizei stride, con
   const GLsizei element_stride = stride != 0 ? stride : layout->packed_stride;
   const auto* base = static_cast<const std::byte*>(pointer);
   VertexArrayState& arrays = context.client.arrays;
-  arrays.edge_flag.enabled = false;  // and the index array, which Candela has not
+  // The edge flag array is disabled (and the index array, which Candela has
+  // not); the secondary colour and fog coordinate arrays stay as they are,
+  // as in Mesa (probed).
+  arrays.edge_flag.enabled = false;
   ArrayPointer& texcoord = array_of(arrays, ArrayKind::kTexcoord);
   texcoord.enabled = layout->texcoord_size != 0;
   if (texcoord.enabled) texcoord = {true, layout->texcoord_size, GL_FLOAT, element_stride, base};

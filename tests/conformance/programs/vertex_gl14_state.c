@@ -184,8 +184,13 @@ static void arrays(void) {
   glFogCoordPointer(GL_FLOAT, 8, data + 5);
   glEndList();
   print_array_state("after compiling glFogCoordPointer");
+  /* glInterleavedArrays leaves both arrays as they are (Mesa too). */
+  glInterleavedArrays(GL_C3F_V3F, 0, data);
+  print_array_state("after glInterleavedArrays");
   glDisableClientState(GL_SECONDARY_COLOR_ARRAY);
   glDisableClientState(GL_FOG_COORD_ARRAY);
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 static void multi_draw(void) {
