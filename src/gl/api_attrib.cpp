@@ -76,6 +76,16 @@ void restore(GLbitfield mask, GLbitfield bit, Group& current, const Group& saved
   if (mask & bit) current = saved;
 }
 
+// GL_PIXEL_MODE_BIT holds the read buffer, the zoom and glPixelTransfer's
+// state, but not the pixel maps: spec 1.5 table 6.20 gives PIXEL_MAP_x no
+// attribute group (Mesa keeps them outside its pixel attributes too).
+void restore_pixel_mode(GLbitfield mask, PixelState& current, const PixelState& saved) {
+  if (!(mask & GL_PIXEL_MODE_BIT)) return;
+  const std::array<PixelMap, kPixelMapCount> maps = current.transfer.maps;
+  current = saved;
+  current.transfer.maps = maps;
+}
+
 void pop_attrib(Context& c) {
   if (reject_inside_begin_end(c)) return;
   if (c.attrib_stack.empty()) return record_error(c, GL_STACK_UNDERFLOW);
@@ -94,7 +104,7 @@ void pop_attrib(Context& c) {
   restore(m, GL_LINE_BIT, s.line, saved.line);
   restore(m, GL_POLYGON_BIT, s.polygon, saved.polygon);
   restore(m, GL_POLYGON_STIPPLE_BIT, s.polygon_stipple_pattern, saved.polygon_stipple_pattern);
-  restore(m, GL_PIXEL_MODE_BIT, s.pixel, saved.pixel);
+  restore_pixel_mode(m, s.pixel, saved.pixel);
   restore(m, GL_LIGHTING_BIT, s.lighting, saved.lighting);
   restore(m, GL_FOG_BIT, s.fog, saved.fog);
   restore(m, GL_DEPTH_BUFFER_BIT, s.depth, saved.depth);

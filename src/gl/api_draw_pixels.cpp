@@ -19,10 +19,14 @@
 //
 // Stencil images (glDrawPixels GL_STENCIL_INDEX, glCopyPixels GL_STENCIL)
 // write the stencil buffer directly, through the scissor and the stencil
-// write mask only. Not done: colour-index images (accepted without error
-// and drawn as nothing), glPixelTransfer and glPixelMap (index shift and
-// offset included). A NULL image draws nothing (Mesa records
-// GL_OUT_OF_MEMORY).
+// write mask only. The pixel transfer operations (§3.6.5,
+// gl/pixel_transfer_ops.hpp) apply to every image: colour-index images
+// become RGBA through the I_TO_* maps; stencil images are shifted, offset
+// and mapped. They run with the state of the moment the image is drawn:
+// executed at once, on the freshly unpacked image; from a display list,
+// on a copy of the list's image (only when the state is not the identity
+// or the values need their clamp). A NULL image draws nothing (Mesa
+// records GL_OUT_OF_MEMORY).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -241,11 +245,12 @@ struct DrawCommand {
   UnpackRequest request;
   GLenum error = GL_NO_ERROR;
   bool too_large = false;
+  bool transferred = false;  // `image` has been through the pixel transfer
   UnpackedImage image;
 };
 
-void draw_pixels(Context& c, const std::shared_ptr<const DrawCommand>& owner) {
-  const DrawCommand& command = *owner;
+void draw_pixels(Context& c, const std::shared_ptr<const DrawCommand>& command_owner) {
+  const DrawCommand& command = *command_owner;
   if (reject_inside_begin_end(c)) return;
   if (command.error) return record_error(c, command.error);
   if (command.request.format == GL_DEPTH_COMPONENT && c.framebuffer.depth.bits == 0)
@@ -255,15 +260,26 @@ void draw_pixels(Context& c, const std::shared_ptr<const DrawCommand>& owner) {
   if (command.too_large) return record_error(c, GL_OUT_OF_MEMORY);
   const CurrentState& current = c.state.current;
   if (!current.raster_position_valid || command.image.width == 0) return;
-  draw_pixel_rectangle(c, command.image, owner, round_position(current.raster_position.x),
+  std::shared_ptr<const void> owner = command_owner;
+  const UnpackedImage* image = &command.image;
+  if (!command.transferred && needs_transfer(c.state.pixel.transfer, command.image)) {
+    auto transferred = std::make_shared<UnpackedImage>(command.image);
+    apply_transfer(c.state.pixel.transfer, *transferred);
+    image = transferred.get();
+    owner = std::move(transferred);
+  }
+  draw_pixel_rectangle(c, *image, owner, round_position(current.raster_position.x),
                        round_position(current.raster_position.y));
 }
 
 // Unpacked when the command is issued, with that moment's unpack modes, so
-// a display list holds the pixels (spec §5.4).
+// a display list holds the pixels (spec §5.4). `transfer`: the pixel
+// transfer state when the command executes at once (then applied here, in
+// place), nullptr when it is compiled (applied when the list runs).
 std::shared_ptr<const DrawCommand> make_draw_command(const UnpackRequest& request,
                                                      const PixelStoreModes& modes,
-                                                     const void* pixels) {
+                                                     const void* pixels,
+                                                     const PixelTransferState* transfer) {
   auto command = std::make_shared<DrawCommand>();
   command->request = request;
   command->error = validate_unpack(request);
@@ -273,12 +289,17 @@ std::shared_ptr<const DrawCommand> make_draw_command(const UnpackRequest& reques
     return command;
   }
   command->image = unpack_pixels(request, modes, pixels);
+  if (transfer) {
+    apply_transfer(*transfer, command->image);
+    command->transferred = true;
+  }
   return command;
 }
 
-// The source rectangle cut to the framebuffer, read (colour clamped as the
-// final conversion clamps), then drawn as glDrawPixels would: source pixels
-// outside the framebuffer give no fragment.
+// The source rectangle cut to the framebuffer, read, through the pixel
+// transfer once (§4.3.3; stencil indices as the buffer's 8 bits, as Mesa's
+// copy) and its final clamp, then drawn as glDrawPixels would: source
+// pixels outside the framebuffer give no fragment.
 void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {
   if (reject_inside_begin_end(c)) return;
   if (width < 0 || height < 0) return record_error(c, GL_INVALID_VALUE);
@@ -305,7 +326,7 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
   image.height = y1 - y0;
   image.depth = type == GL_DEPTH;
   image.stencil = type == GL_STENCIL;
-  auto clamp = [](float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; };
+  image.in_unit_range = image.depth;  // depth buffers hold [0, 1]; float colour buffers need not
   const pipeline::StencilTarget& stencil = c.framebuffer.stencil;
   for (int sy = y0; sy < y1; ++sy)
     for (int sx = x0; sx < x1; ++sx) {
@@ -319,10 +340,10 @@ void copy_pixels(Context& c, GLint x, GLint y, GLsizei width, GLsizei height, GL
         image.depths.push_back(pipeline::read_depth(c.framebuffer.depth, sx, sy));
         continue;
       }
-      const Vec4 v = pipeline::read_color(c.framebuffer.color, sx, sy);
-      image.colors.push_back({clamp(v.x), clamp(v.y), clamp(v.z), clamp(v.w)});
+      image.colors.push_back(pipeline::read_color(c.framebuffer.color, sx, sy));
     }
   const PixelState& pixel = c.state.pixel;
+  apply_transfer(pixel.transfer, image, 8);
   draw_pixel_rectangle(c, image, owned,
                        round_position(current.raster_position.x) + double{pixel.zoom_x} * (x0 - x),
                        round_position(current.raster_position.y) + double{pixel.zoom_y} * (y0 - y));
@@ -344,8 +365,10 @@ extern "C" {
 void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
   Context* context = entry_context();
   if (!context) return;
+  const bool compiling = context->lists.is_compiling();
   std::shared_ptr<const DrawCommand> command =
-      make_draw_command({width, height, format, type}, context->client.pixel_store.unpack, pixels);
+      make_draw_command({width, height, format, type}, context->client.pixel_store.unpack, pixels,
+                        compiling ? nullptr : &context->state.pixel.transfer);
   submit([=](Context& c) { draw_pixels(c, command); });
 }
 

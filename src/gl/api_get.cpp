@@ -127,6 +127,9 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
       case GL_EDGE_FLAG_ARRAY_POINTER:
         pointer = a.edge_flag.pointer;
         break;
+      case GL_INDEX_ARRAY_POINTER:
+        pointer = a.index.pointer;
+        break;
       case GL_FEEDBACK_BUFFER_POINTER:
       case GL_SELECTION_BUFFER_POINTER:
         break;  // no feedback or selection buffers yet

@@ -77,7 +77,7 @@ void read_pixels(Context& c, const ReadRequest& request, void* pixels) {
   if (GLenum error = validate_read(c, request)) return record_error(c, error);
   if (!pixels || request.width == 0 || request.height == 0) return;
   c.pipeline.finish();
-  pack_pixels(c.framebuffer, request, c.client.pixel_store.pack, pixels);
+  pack_pixels(c.framebuffer, request, c.client.pixel_store.pack, pixels, c.state.pixel.transfer);
 }
 
 }  // namespace

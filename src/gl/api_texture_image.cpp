@@ -39,6 +39,13 @@ std::vector<uint32_t> take_level_storage(Context& c, const TexImageArgs& args) {
   return std::move(level.texels);
 }
 
+// The pixel transfer of a command executed at once, applied when it is
+// issued; nullptr while compiling a list, whose commands apply the state
+// of their execution (§5.4).
+const PixelTransferState* transfer_now(const Context& c) {
+  return c.lists.is_compiling() ? nullptr : &c.state.pixel.transfer;
+}
+
 void submit_tex_image(const TexImageArgs& args, const void* pixels) {
   Context* context = entry_context();
   if (!context) return;
@@ -47,7 +54,7 @@ void submit_tex_image(const TexImageArgs& args, const void* pixels) {
   texels.error = validate_tex_image(args);
   if (!texels.error)
     texels = unpack_texels(args.width, args.height, args.format, args.type,
-                           context->client.pixel_store.unpack, pixels,
+                           context->client.pixel_store.unpack, pixels, transfer_now(*context),
                            pixels ? take_level_storage(*context, args) : std::vector<uint32_t>{});
   // Executed at once, the texels move into the level (no copy).
   if (!context->lists.is_compiling()) return tex_image(*context, args, std::move(texels));
@@ -68,7 +75,7 @@ void submit_tex_sub_image(const TexSubImageArgs& args, GLenum format, GLenum typ
     upload->error = check_tex_sub_image(*context, args);
   if (!upload->error && args.width >= 0 && args.height >= 0)
     *upload = unpack_texels(args.width, args.height, format, type,
-                            context->client.pixel_store.unpack, pixels);
+                            context->client.pixel_store.unpack, pixels, transfer_now(*context));
   submit([=](Context& c) { tex_sub_image(c, args, *upload); });
 }
 

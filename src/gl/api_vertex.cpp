@@ -40,6 +40,10 @@ void normal(T x, T y, T z) {
   gl::submit([value](gl::Context& c) { c.state.current.normal = value; });
 }
 
+void current_index(float index) {
+  gl::submit([index](gl::Context& c) { c.state.current.index = index; });
+}
+
 void edge_flag(bool flag) {
   gl::submit([flag](gl::Context& c) { c.state.current.edge_flag = flag; });
 }
@@ -301,17 +305,38 @@ GLAPI void GLAPIENTRY glRectdv(const GLdouble* v1, const GLdouble* v2) {
   rect<GLdouble>(v1[0], v1[1], v2[0], v2[1]);
 }
 
-// Colour-index mode is not supported (every context is RGBA): glIndex sets
-// state nothing reads, so it does nothing.
-GLAPI void GLAPIENTRY glIndexs(GLshort) {}
-GLAPI void GLAPIENTRY glIndexsv(const GLshort*) {}
-GLAPI void GLAPIENTRY glIndexi(GLint) {}
-GLAPI void GLAPIENTRY glIndexiv(const GLint*) {}
-GLAPI void GLAPIENTRY glIndexf(GLfloat) {}
-GLAPI void GLAPIENTRY glIndexfv(const GLfloat*) {}
-GLAPI void GLAPIENTRY glIndexd(GLdouble) {}
-GLAPI void GLAPIENTRY glIndexdv(const GLdouble*) {}
-GLAPI void GLAPIENTRY glIndexub(GLubyte) {}
-GLAPI void GLAPIENTRY glIndexubv(const GLubyte*) {}
+// glIndex sets the current colour index (§2.7), kept in an RGBA context
+// (GL_CURRENT_INDEX, GL_CURRENT_BIT) and read by nothing there. Integer
+// forms convert with a C cast, as Mesa's.
+GLAPI void GLAPIENTRY glIndexs(GLshort c) {
+  current_index(static_cast<float>(c));
+}
+GLAPI void GLAPIENTRY glIndexsv(const GLshort* c) {
+  current_index(static_cast<float>(*c));
+}
+GLAPI void GLAPIENTRY glIndexi(GLint c) {
+  current_index(static_cast<float>(c));
+}
+GLAPI void GLAPIENTRY glIndexiv(const GLint* c) {
+  current_index(static_cast<float>(*c));
+}
+GLAPI void GLAPIENTRY glIndexf(GLfloat c) {
+  current_index(c);
+}
+GLAPI void GLAPIENTRY glIndexfv(const GLfloat* c) {
+  current_index(*c);
+}
+GLAPI void GLAPIENTRY glIndexd(GLdouble c) {
+  current_index(static_cast<float>(c));
+}
+GLAPI void GLAPIENTRY glIndexdv(const GLdouble* c) {
+  current_index(static_cast<float>(*c));
+}
+GLAPI void GLAPIENTRY glIndexub(GLubyte c) {
+  current_index(static_cast<float>(c));
+}
+GLAPI void GLAPIENTRY glIndexubv(const GLubyte* c) {
+  current_index(static_cast<float>(*c));
+}
 
 }  // extern "C"

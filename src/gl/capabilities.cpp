@@ -122,6 +122,7 @@ constexpr std::array kFlags{
     client_array<CANDELA_ARRAY(normal)>(GL_NORMAL_ARRAY),
     client_array<CANDELA_ARRAY(color)>(GL_COLOR_ARRAY),
     client_array<CANDELA_ARRAY(edge_flag)>(GL_EDGE_FLAG_ARRAY),
+    client_array<CANDELA_ARRAY(index)>(GL_INDEX_ARRAY),
     client_array<CANDELA_ARRAY(texcoord[unit])>(GL_TEXTURE_COORD_ARRAY),
 };
 

@@ -26,6 +26,8 @@ struct VertexArrayState {
   ArrayPointer color;
   std::array<ArrayPointer, pipeline::kMaxTextureUnits> texcoord;
   ArrayPointer edge_flag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
+  // glIndexPointer: colour indices, read by nothing in an RGBA context.
+  ArrayPointer index{false, 1, GL_FLOAT, 0, nullptr};
   GLenum client_active_texture = GL_TEXTURE0;
 };
 

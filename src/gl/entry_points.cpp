@@ -192,6 +192,19 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glPixelStorei),
     CANDELA_ENTRY(glPixelStoref),
     CANDELA_ENTRY(glReadPixels),
+    // api_pixel_maps.cpp
+    CANDELA_ENTRY(glPixelTransferf),
+    CANDELA_ENTRY(glPixelTransferi),
+    CANDELA_ENTRY(glPixelMapfv),
+    CANDELA_ENTRY(glPixelMapuiv),
+    CANDELA_ENTRY(glPixelMapusv),
+    CANDELA_ENTRY(glGetPixelMapfv),
+    CANDELA_ENTRY(glGetPixelMapuiv),
+    CANDELA_ENTRY(glGetPixelMapusv),
+    // api_color_index.cpp
+    CANDELA_ENTRY(glClearIndex),
+    CANDELA_ENTRY(glIndexMask),
+    CANDELA_ENTRY(glIndexPointer),
     // api_attrib.cpp
     CANDELA_ENTRY(glPushAttrib),
     CANDELA_ENTRY(glPopAttrib),

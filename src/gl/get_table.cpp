@@ -65,11 +65,17 @@ void put_modes(double* v, const PixelStoreModes& m, GLenum name, GLenum base) {
   CANDELA_GET(name, kind, 1, static_cast<void>(c); v[0] = (value))
 #define CANDELA_PACK(name, base, modes) \
   CANDELA_GET(name, K::kInteger, 1, put_modes(v, c.client.pixel_store.modes, name, base))
+#define CANDELA_TRANSFER(name, field) \
+  CANDELA_GET(name, K::kFloat, 1, v[0] = c.state.pixel.transfer.field)
+// GL_PIXEL_MAP_I_TO_I_SIZE + i is the size of map i (gl/pixel_transfer_state.hpp).
+#define CANDELA_MAP_SIZE(name)      \
+  CANDELA_GET(name, K::kInteger, 1, \
+              v[0] = c.state.pixel.transfer.maps[(name)-GL_PIXEL_MAP_I_TO_I_SIZE].size)
 
 constexpr std::array kGetTable {
   // Current values (table 6.5).
   CANDELA_GET(GL_CURRENT_COLOR, K::kNormalized, 4, put(v, c.state.current.color)),
-      CANDELA_CONSTANT(GL_CURRENT_INDEX, K::kFloat, 1.0),
+      CANDELA_GET(GL_CURRENT_INDEX, K::kFloat, 1, v[0] = c.state.current.index),
       CANDELA_GET(GL_CURRENT_TEXTURE_COORDS, K::kFloat, 4,
                   put(v, c.state.current.texcoords[active_unit(c)])),
       CANDELA_GET(GL_CURRENT_NORMAL, K::kNormalized, 3, put(v, Vec4(c.state.current.normal, 0), 3)),
@@ -98,6 +104,8 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_TEXTURE_COORD_ARRAY_STRIDE, K::kInteger, 1, v[0] = client_texcoord(c).stride),
       CANDELA_GET(GL_EDGE_FLAG_ARRAY_STRIDE, K::kInteger, 1,
                   v[0] = c.client.arrays.edge_flag.stride),
+      CANDELA_GET(GL_INDEX_ARRAY_TYPE, K::kInteger, 1, v[0] = c.client.arrays.index.type),
+      CANDELA_GET(GL_INDEX_ARRAY_STRIDE, K::kInteger, 1, v[0] = c.client.arrays.index.stride),
       CANDELA_GET(GL_CLIENT_ACTIVE_TEXTURE, K::kInteger, 1,
                   v[0] = c.client.arrays.client_active_texture),
 
@@ -166,6 +174,10 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_DEPTH_WRITEMASK, K::kBoolean, 1, v[0] = c.state.depth.mask),
       CANDELA_GET(GL_COLOR_CLEAR_VALUE, K::kNormalized, 4,
                   put(v, clamp_unit(c.state.color_buffer.clear_value))),
+      CANDELA_GET(GL_INDEX_CLEAR_VALUE, K::kInteger, 1,
+                  v[0] = c.state.color_buffer.index_clear_value),
+      CANDELA_GET(GL_INDEX_WRITEMASK, K::kInteger, 1,
+                  v[0] = static_cast<GLint>(c.state.color_buffer.index_mask)),
       CANDELA_GET(GL_DEPTH_CLEAR_VALUE, K::kNormalized, 1, v[0] = c.state.depth.clear_value),
       CANDELA_GET(GL_STENCIL_CLEAR_VALUE, K::kInteger, 1, v[0] = c.state.stencil.clear_value),
       CANDELA_GET(GL_STENCIL_FUNC, K::kInteger, 1, v[0] = c.state.stencil.func),
@@ -194,6 +206,22 @@ constexpr std::array kGetTable {
       CANDELA_GET(GL_READ_BUFFER, K::kInteger, 1, v[0] = c.state.pixel.read_buffer),
       CANDELA_GET(GL_ZOOM_X, K::kFloat, 1, v[0] = c.state.pixel.zoom_x),
       CANDELA_GET(GL_ZOOM_Y, K::kFloat, 1, v[0] = c.state.pixel.zoom_y),
+
+      // Pixel transfer and pixel maps (tables 6.17, 6.18; gl/pixel_transfer_state.hpp).
+      CANDELA_GET(GL_MAP_COLOR, K::kBoolean, 1, v[0] = c.state.pixel.transfer.map_color),
+      CANDELA_GET(GL_MAP_STENCIL, K::kBoolean, 1, v[0] = c.state.pixel.transfer.map_stencil),
+      CANDELA_GET(GL_INDEX_SHIFT, K::kInteger, 1, v[0] = c.state.pixel.transfer.index_shift),
+      CANDELA_GET(GL_INDEX_OFFSET, K::kInteger, 1, v[0] = c.state.pixel.transfer.index_offset),
+      CANDELA_TRANSFER(GL_RED_SCALE, scale[0]), CANDELA_TRANSFER(GL_GREEN_SCALE, scale[1]),
+      CANDELA_TRANSFER(GL_BLUE_SCALE, scale[2]), CANDELA_TRANSFER(GL_ALPHA_SCALE, scale[3]),
+      CANDELA_TRANSFER(GL_RED_BIAS, bias[0]), CANDELA_TRANSFER(GL_GREEN_BIAS, bias[1]),
+      CANDELA_TRANSFER(GL_BLUE_BIAS, bias[2]), CANDELA_TRANSFER(GL_ALPHA_BIAS, bias[3]),
+      CANDELA_TRANSFER(GL_DEPTH_SCALE, depth_scale), CANDELA_TRANSFER(GL_DEPTH_BIAS, depth_bias),
+      CANDELA_MAP_SIZE(GL_PIXEL_MAP_I_TO_I_SIZE), CANDELA_MAP_SIZE(GL_PIXEL_MAP_S_TO_S_SIZE),
+      CANDELA_MAP_SIZE(GL_PIXEL_MAP_I_TO_R_SIZE), CANDELA_MAP_SIZE(GL_PIXEL_MAP_I_TO_G_SIZE),
+      CANDELA_MAP_SIZE(GL_PIXEL_MAP_I_TO_B_SIZE), CANDELA_MAP_SIZE(GL_PIXEL_MAP_I_TO_A_SIZE),
+      CANDELA_MAP_SIZE(GL_PIXEL_MAP_R_TO_R_SIZE), CANDELA_MAP_SIZE(GL_PIXEL_MAP_G_TO_G_SIZE),
+      CANDELA_MAP_SIZE(GL_PIXEL_MAP_B_TO_B_SIZE), CANDELA_MAP_SIZE(GL_PIXEL_MAP_A_TO_A_SIZE),
 
       // Pixel store (table 6.20).
       CANDELA_GET(GL_UNPACK_SWAP_BYTES, K::kBoolean, 1,
@@ -324,6 +352,8 @@ constexpr std::array kGetTable {
 #undef CANDELA_GET
 #undef CANDELA_CONSTANT
 #undef CANDELA_PACK
+#undef CANDELA_TRANSFER
+#undef CANDELA_MAP_SIZE
 
 }  // namespace
 

@@ -149,7 +149,8 @@ GLint build_mipmaps(const MipmapRequest& r, const void* data) {
   if (!data) return 0;
   if (int64_t{r.width} * r.height > kMaxTextureTexels) return GLU_OUT_OF_MEMORY;
   TexelUpload upload =
-      unpack_texels(r.width, r.height, r.format, r.type, context->client.pixel_store.unpack, data);
+      unpack_texels(r.width, r.height, r.format, r.type, context->client.pixel_store.unpack, data,
+                    &kIdentityPixelTransfer);
   if (upload.error) return GLU_OUT_OF_MEMORY;
   TexelRectangle image = std::move(upload.texels);
   if (r.fit_power_of_two) {
@@ -183,8 +184,9 @@ GLint scale_image(GLenum format, GLsizei width_in, GLsizei height_in, GLenum typ
   if (int64_t{width_in} * height_in > kMaxTextureTexels ||
       int64_t{width_out} * height_out > kMaxTextureTexels)
     return GLU_OUT_OF_MEMORY;
-  TexelUpload upload = unpack_texels(width_in, height_in, format, type_in,
-                                     context->client.pixel_store.unpack, data_in);
+  TexelUpload upload =
+      unpack_texels(width_in, height_in, format, type_in, context->client.pixel_store.unpack,
+                    data_in, &kIdentityPixelTransfer);
   if (upload.error) return GLU_OUT_OF_MEMORY;
   TexelRectangle out = box_scale(upload.texels, width_out, height_out);
   // Luminance was unpacked to R = G = B; packing sums R + G + B (§4.3.2),

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "gl/pixel_transfer_ops.hpp"
+
 namespace candela::gl {
 namespace {
 
@@ -331,6 +333,89 @@ void store_packed(unsigned char* p, const PackedType& packed, const std::array<S
   std::memcpy(p, bytes, static_cast<size_t>(packed.bytes));
 }
 
+// Transferred values carry no stored integer: they convert as floats.
+std::array<Sample, 4> float_samples(const Vec4& color) {
+  return {Sample{color.x}, Sample{color.y}, Sample{color.z}, Sample{color.w}};
+}
+
+// A stencil index as `type`, as Mesa's _mesa_pack_stencil_span stores it
+// (GL_BYTE keeps the low 7 bits; OSMesa probe, pixel_maps_state.c).
+void store_stencil(unsigned char* p, GLenum type, uint32_t index, bool swap) {
+  unsigned char bytes[4];
+  const int size = scalar_type_bytes(type);
+  switch (type) {
+    case GL_UNSIGNED_BYTE:
+      bytes[0] = static_cast<uint8_t>(index);
+      break;
+    case GL_BYTE:
+      bytes[0] = static_cast<uint8_t>(index & 0x7Fu);
+      break;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT: {
+      auto v = static_cast<uint16_t>(index);
+      std::memcpy(bytes, &v, 2);
+      break;
+    }
+    case GL_FLOAT: {
+      auto v = static_cast<float>(index);
+      std::memcpy(bytes, &v, 4);
+      break;
+    }
+    default:  // GL_UNSIGNED_INT, GL_INT
+      std::memcpy(bytes, &index, 4);
+      break;
+  }
+  if (swap) std::reverse(bytes, bytes + size);
+  std::memcpy(p, bytes, static_cast<size_t>(size));
+}
+
+// The part of a request inside the framebuffer: request columns [i_begin,
+// i_end) and rows [j_begin, j_end), in 64 bits (x + width may overflow).
+struct ReadSpan {
+  int64_t i_begin, i_end, j_begin, j_end;
+};
+ReadSpan inside_framebuffer(const pipeline::Framebuffer& framebuffer, const ReadRequest& r) {
+  const raster::PixelRect bounds = framebuffer.bounds();
+  return {std::max<int64_t>(0, int64_t{bounds.x_begin} - r.x),
+          std::min<int64_t>(r.width, int64_t{bounds.x_end} - r.x),
+          std::max<int64_t>(0, int64_t{bounds.y_begin} - r.y),
+          std::min<int64_t>(r.height, int64_t{bounds.y_end} - r.y)};
+}
+
+// GL_STENCIL_INDEX: each row's indices through the stencil transfer (in 8
+// bits, as Mesa's), then stored; GL_BITMAP stores a 1 for a non-zero index,
+// each byte of the row cleared when its first bit is written.
+void pack_stencil(const pipeline::Framebuffer& framebuffer, const ReadRequest& r,
+                  const PixelStoreModes& modes, void* pixels, const PixelTransferState& transfer) {
+  const ReadSpan span = inside_framebuffer(framebuffer, r);
+  const pipeline::StencilTarget& stencil = framebuffer.stencil;
+  const PixelLayout layout = pixel_layout(r.format, r.type, r.width, modes);
+  auto* bytes = static_cast<unsigned char*>(pixels);
+  std::vector<uint32_t> row;
+  for (int64_t j = span.j_begin; j < span.j_end; ++j) {
+    const auto y = static_cast<size_t>(r.y + j);
+    row.clear();
+    for (int64_t i = span.i_begin; i < span.i_end; ++i)
+      row.push_back(
+          stencil.values[y * static_cast<size_t>(stencil.width) + static_cast<size_t>(r.x + i)]);
+    transfer_stencil(transfer, row, 8);
+    for (int64_t i = span.i_begin; i < span.i_end; ++i) {
+      const uint32_t index = row[static_cast<size_t>(i - span.i_begin)];
+      if (r.type == GL_BITMAP) {
+        const BitAddress a =
+            bitmap_address(modes, r.width, static_cast<int>(j), static_cast<int>(i));
+        const bool first_bit = i == span.i_begin || a.bit == (modes.lsb_first ? 0 : 7);
+        if (first_bit) bytes[a.byte] = 0;
+        if (index != 0) bytes[a.byte] = static_cast<uint8_t>(bytes[a.byte] | (1u << a.bit));
+        continue;
+      }
+      store_stencil(bytes + layout.first_pixel + static_cast<size_t>(j) * layout.row_stride +
+                        static_cast<size_t>(i) * layout.bytes_per_element,
+                    r.type, index, modes.swap_bytes);
+    }
+  }
+}
+
 }  // namespace
 
 const PackedTypeFields* packed_type_fields(GLenum type) {
@@ -360,14 +445,18 @@ GLenum validate_read(const Context& context, const ReadRequest& r) {
   int components = component_count(r.format);
   const PackedType* packed = find_packed(r.type);
   if (components == 0) return GL_INVALID_ENUM;
-  if (!packed && scalar_type_bytes(r.type) == 0) return GL_INVALID_ENUM;  // GL_BITMAP too
+  const bool index_format = r.format == GL_COLOR_INDEX || r.format == GL_STENCIL_INDEX;
+  if (r.type == GL_BITMAP ? !index_format : !packed && scalar_type_bytes(r.type) == 0)
+    return GL_INVALID_ENUM;
   if (packed) {
     bool rgb = r.format == GL_RGB || r.format == GL_BGR;
     bool rgba = r.format == GL_RGBA || r.format == GL_BGRA;
     if (!(packed->fields == 3 ? rgb : rgba)) return GL_INVALID_OPERATION;
   }
-  // No colour-index or stencil buffers to read from.
-  if (r.format == GL_COLOR_INDEX || r.format == GL_STENCIL_INDEX) return GL_INVALID_OPERATION;
+  if (r.format == GL_COLOR_INDEX) return GL_INVALID_OPERATION;  // an RGBA context has no indices
+  if (r.format == GL_STENCIL_INDEX)
+    return context.framebuffer.stencil.bits == 0 ? GLenum{GL_INVALID_OPERATION}
+                                                 : GLenum{GL_NO_ERROR};
   if (r.format == GL_DEPTH_COMPONENT) {
     if (context.framebuffer.depth.bits == 0) return GL_INVALID_OPERATION;
   } else if (context.state.pixel.read_buffer == GL_NONE) {
@@ -411,31 +500,52 @@ PixelLayout pixel_layout(GLenum format, GLenum type, GLsizei width, const PixelS
 }
 
 void pack_pixels(const pipeline::Framebuffer& framebuffer, const ReadRequest& r,
-                 const PixelStoreModes& modes, void* pixels) {
+                 const PixelStoreModes& modes, void* pixels, const PixelTransferState& transfer) {
+  if (r.format == GL_STENCIL_INDEX) return pack_stencil(framebuffer, r, modes, pixels, transfer);
   PixelLayout layout = pixel_layout(r.format, r.type, r.width, modes);
   const PackedType* packed = find_packed(r.type);
   size_t pixel_bytes = layout.bytes_per_element * static_cast<size_t>(layout.elements_per_pixel);
-  raster::PixelRect bounds = framebuffer.bounds();
-  // The part of the request inside the framebuffer, in 64 bits (x + width may overflow).
-  int64_t i_begin = std::max<int64_t>(0, int64_t{bounds.x_begin} - r.x);
-  int64_t i_end = std::min<int64_t>(r.width, int64_t{bounds.x_end} - r.x);
-  int64_t j_begin = std::max<int64_t>(0, int64_t{bounds.y_begin} - r.y);
-  int64_t j_end = std::min<int64_t>(r.height, int64_t{bounds.y_end} - r.y);
+  const ReadSpan span = inside_framebuffer(framebuffer, r);
   bool swap = modes.swap_bytes;
   const bool through_float = reads_through_float(framebuffer.color.format, r.type);
+  const bool depth = r.format == GL_DEPTH_COMPONENT;
+  // Decided once: a transfer that is not the identity reads each row, runs
+  // it through the transfer, and converts the results as floats.
+  const bool transferring =
+      depth ? !depth_transfer_is_identity(transfer) : !color_transfer_is_identity(transfer);
+  std::vector<Vec4> colors;
+  std::vector<float> depths;
   auto* base = static_cast<unsigned char*>(pixels) + layout.first_pixel;
-  for (int64_t j = j_begin; j < j_end; ++j) {
+  for (int64_t j = span.j_begin; j < span.j_end; ++j) {
     unsigned char* row = base + static_cast<size_t>(j) * layout.row_stride;
     int y = static_cast<int>(r.y + j);
-    for (int64_t i = i_begin; i < i_end; ++i) {
+    if (transferring) {
+      colors.clear();
+      depths.clear();
+      for (int64_t i = span.i_begin; i < span.i_end; ++i) {
+        const int x = static_cast<int>(r.x + i);
+        if (depth)
+          depths.push_back(pipeline::read_depth(framebuffer.depth, x, y));
+        else
+          colors.push_back(pipeline::read_color(framebuffer.color, x, y));
+      }
+      transfer_depths(transfer, depths);
+      transfer_colors(transfer, colors);
+    }
+    for (int64_t i = span.i_begin; i < span.i_end; ++i) {
       int x = static_cast<int>(r.x + i);
+      const auto k_row = static_cast<size_t>(i - span.i_begin);
       unsigned char* p = row + static_cast<size_t>(i) * pixel_bytes;
       std::array<Sample, 4> values{};
       int n = 1;
-      if (r.format == GL_DEPTH_COMPONENT)
-        values[0] = read_depth_sample(framebuffer.depth, x, y);
+      if (depth)
+        values[0] = transferring ? Sample{depths[k_row], 0, 0, true}
+                                 : read_depth_sample(framebuffer.depth, x, y);
       else
-        n = components_of(r.format, read_samples(framebuffer.color, x, y, through_float), values);
+        n = components_of(r.format,
+                          transferring ? float_samples(colors[k_row])
+                                       : read_samples(framebuffer.color, x, y, through_float),
+                          values);
       if (packed) {
         store_packed(p, *packed, values, swap);
         continue;

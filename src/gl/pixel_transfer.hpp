@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gl/context.hpp"
+#include "gl/pixel_transfer_state.hpp"
 
 namespace candela::gl {
 
@@ -23,9 +24,12 @@ GLenum validate_read(const Context& context, const ReadRequest& request);
 
 // Writes the pixels of the request that lie inside the framebuffer;
 // destination pixels of window positions outside it are left untouched.
-// The request must have passed validate_read.
+// The request must have passed validate_read. The pixel transfer
+// operations of `transfer` apply (§4.3.2; gl/pixel_transfer_ops.hpp):
+// the identity state reads as before, through the exact integer paths.
 void pack_pixels(const pipeline::Framebuffer& framebuffer, const ReadRequest& request,
-                 const PixelStoreModes& modes, void* pixels);
+                 const PixelStoreModes& modes, void* pixels,
+                 const PixelTransferState& transfer = {});
 
 // Layout of a packed image in client memory (spec §3.6.4 / §4.3.2).
 struct PixelLayout {
@@ -73,23 +77,40 @@ struct UnpackRequest {
 GLenum validate_unpack(const UnpackRequest& request);
 
 // An image unpacked from client memory: rows bottom (the first in memory)
-// to top, each pixel RGBA in [0, 1] (the final conversion of §3.6.4:
-// missing components R, G, B = 0 and A = 1, luminance to R = G = B, then
-// clamped), or for GL_DEPTH_COMPONENT a depth in [0, 1] in `depths`.
+// to top, each pixel RGBA (§3.6.4's conversion to floats and to RGBA:
+// missing components R, G, B = 0 and A = 1, luminance to R = G = B), or
+// for GL_DEPTH_COMPONENT a depth in `depths`, or indices. The values are
+// those before the pixel transfer (§3.6.5) and its final clamp:
+// apply_transfer does both.
 struct UnpackedImage {
   int width = 0, height = 0;
   bool depth = false;
-  bool stencil = false;  // GL_STENCIL_INDEX: `indices`, as unsigned integers
+  bool stencil = false;      // GL_STENCIL_INDEX: `indices`, as unsigned integers
+  bool color_index = false;  // GL_COLOR_INDEX: `indices`, to become colours
+  // Every colour or depth is in [0, 1] already (an unsigned type, or
+  // after apply_transfer): the identity transfer has nothing to do.
+  bool in_unit_range = false;
   std::vector<Vec4> colors;
   std::vector<float> depths;
   std::vector<uint32_t> indices;
 };
 
-// Unpacks a request that passed validate_unpack with the unpack modes;
-// nothing for colour-index images. Stencil indices are the integers as
-// stored (signed types in two's complement, floats truncated toward zero,
-// GL_BITMAP bits 0 or 1), for the caller to mask to the buffer's bits.
+// Unpacks a request that passed validate_unpack with the unpack modes.
+// Stencil and colour indices are the integers as stored (signed types in
+// two's complement, floats truncated toward zero, GL_BITMAP bits 0 or 1),
+// for the caller to mask to the buffer's bits.
 UnpackedImage unpack_pixels(const UnpackRequest& request, const PixelStoreModes& modes,
                             const void* pixels);
+
+// Whether apply_transfer would change `image` (decided once per image).
+bool needs_transfer(const PixelTransferState& transfer, const UnpackedImage& image);
+
+// The pixel transfer operations of §3.6.5 and the final clamp to [0, 1]:
+// colours and depths transferred in place, stencil indices shifted, offset
+// and mapped, colour indices turned into RGBA through the I_TO_* maps
+// (`color_index` then false, `colors` filled). `stencil_bits`: as
+// transfer_stencil's `bits` (8 for indices read from the stencil buffer).
+void apply_transfer(const PixelTransferState& transfer, UnpackedImage& image,
+                    int stencil_bits = 32);
 
 }  // namespace candela::gl

@@ -3,12 +3,14 @@
 // table of packed types. Conversions as Mesa's (OSMesa probe, one pixel of
 // every type and format drawn and read back): unsigned integers c / (2^n −
 // 1), signed ones max(c / (2^(n−1) − 1), −1), packed fields f / (2^w − 1),
-// floats as given; then clamped to [0, 1] (NaN to 0).
+// floats as given; then the pixel transfer (gl/pixel_transfer_ops.hpp),
+// whose last step clamps to [0, 1] (NaN to 0).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "gl/pixel_transfer.hpp"
+#include "gl/pixel_transfer_ops.hpp"
 
 namespace candela::gl {
 namespace {
@@ -76,11 +78,7 @@ std::array<float, 4> load_components(const unsigned char* p, const UnpackRequest
   return c;
 }
 
-float clamp_unit(float v) {
-  return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}  // NaN → 0
-
-// Format-order components to RGBA (the missing ones 0, alpha 1), clamped.
+// Format-order components to RGBA (the missing ones 0, alpha 1).
 Vec4 to_rgba(GLenum format, const std::array<float, 4>& c) {
   Vec4 v{0, 0, 0, 1};
   switch (format) {
@@ -115,7 +113,14 @@ Vec4 to_rgba(GLenum format, const std::array<float, 4>& c) {
       v = {c[0], c[1], c[2], c[3]};
       break;
   }
-  return {clamp_unit(v.x), clamp_unit(v.y), clamp_unit(v.z), clamp_unit(v.w)};
+  return v;
+}
+
+// Whether every value of `type` converts into [0, 1] (§3.6.4, table 3.8):
+// the unsigned and packed types; signed types reach −1, floats anything.
+bool unsigned_type(GLenum type) {
+  return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT ||
+         packed_type_fields(type) != nullptr;
 }
 
 // A stencil index of a scalar type: the integer as stored; a float
@@ -139,7 +144,8 @@ uint32_t element_to_index(uint32_t bits, GLenum type) {
 
 void unpack_indices(const UnpackRequest& r, const PixelStoreModes& modes, const void* pixels,
                     UnpackedImage& image) {
-  image.stencil = true;
+  image.stencil = r.format == GL_STENCIL_INDEX;
+  image.color_index = r.format == GL_COLOR_INDEX;
   image.indices.resize(static_cast<size_t>(r.width) * static_cast<size_t>(r.height));
   const auto* bytes = static_cast<const unsigned char*>(pixels);
   const PixelLayout layout = pixel_layout(r.format, r.type, r.width, modes);
@@ -184,14 +190,14 @@ UnpackedImage unpack_pixels(const UnpackRequest& r, const PixelStoreModes& modes
                             const void* pixels) {
   UnpackedImage image;
   if (!pixels || r.width <= 0 || r.height <= 0) return image;
-  if (r.format == GL_COLOR_INDEX) return image;
   image.width = r.width;
   image.height = r.height;
-  if (r.format == GL_STENCIL_INDEX) {
+  if (r.format == GL_STENCIL_INDEX || r.format == GL_COLOR_INDEX) {
     unpack_indices(r, modes, pixels, image);
     return image;
   }
   image.depth = r.format == GL_DEPTH_COMPONENT;
+  image.in_unit_range = unsigned_type(r.type);
   const size_t count = static_cast<size_t>(r.width) * static_cast<size_t>(r.height);
   if (image.depth)
     image.depths.resize(count);
@@ -222,12 +228,38 @@ UnpackedImage unpack_pixels(const UnpackRequest& r, const PixelStoreModes& modes
       const size_t index =
           static_cast<size_t>(j) * static_cast<size_t>(r.width) + static_cast<size_t>(i);
       if (image.depth)
-        image.depths[index] = clamp_unit(c[0]);
+        image.depths[index] = c[0];
       else
         image.colors[index] = to_rgba(r.format, c);
     }
   }
   return image;
+}
+
+bool needs_transfer(const PixelTransferState& transfer, const UnpackedImage& image) {
+  if (image.color_index) return true;
+  if (image.stencil) return !stencil_transfer_is_identity(transfer);
+  if (image.depth) return !image.in_unit_range || !depth_transfer_is_identity(transfer);
+  return !image.in_unit_range || !color_transfer_is_identity(transfer);
+}
+
+void apply_transfer(const PixelTransferState& transfer, UnpackedImage& image, int stencil_bits) {
+  if (!needs_transfer(transfer, image)) return;
+  if (image.stencil) {
+    transfer_stencil(transfer, image.indices, stencil_bits);
+    return;
+  }
+  if (image.color_index) {
+    image.colors.resize(image.indices.size());
+    indices_to_colors(transfer, image.indices, image.colors);
+    image.indices = {};
+    image.color_index = false;
+  } else if (image.depth) {
+    transfer_depths(transfer, image.depths);
+  } else {
+    transfer_colors(transfer, image.colors);
+  }
+  image.in_unit_range = true;
 }
 
 }  // namespace candela::gl

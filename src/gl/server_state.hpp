@@ -10,6 +10,7 @@
 #include "core/mat.hpp"
 #include "core/vec.hpp"
 #include "gl/gl_headers.hpp"
+#include "gl/pixel_transfer_state.hpp"
 #include "gl/texture_state.hpp"
 #include "pipeline/draw_state.hpp"
 #include "pipeline/vertex.hpp"
@@ -39,6 +40,7 @@ struct CurrentState {
       {{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
   bool edge_flag = true;
   float fog_coord = 0;  // glFogCoord (GL 1.4)
+  float index = 1;      // glIndex (§2.7): kept in an RGBA context, used by nothing
   // Raster position (spec §2.13), for glRasterPos / glBitmap / glDrawPixels:
   // window x, y, z and clip w; the colour and texture coordinates its
   // fragments get; the eye distance fog uses.
@@ -182,6 +184,10 @@ struct DepthState {
 struct ColorBufferState {
   std::array<bool, 4> mask{true, true, true, true};
   Vec4 clear_value{0, 0, 0, 0};
+  // glClearIndex and glIndexMask (§4.2.2, §4.2.3): colour-index state,
+  // kept and reported in an RGBA context, where it affects nothing.
+  int index_clear_value = 0;  // truncated toward zero, as Mesa stores it
+  GLuint index_mask = 0xFFFFFFFFu;
   GLenum draw_buffer = GL_FRONT;
   bool dither = true;
   bool framebuffer_srgb = false;  // GL_FRAMEBUFFER_SRGB (EXT_framebuffer_sRGB)
@@ -214,10 +220,11 @@ struct HintState {
   GLenum phong = GL_DONT_CARE;  // GL_PHONG_HINT_WIN (GL_WIN_phong_shading)
 };
 
-// GL_PIXEL_MODE_BIT (read buffer) and the client pixel-store state.
+// GL_PIXEL_MODE_BIT: the read buffer, the zoom and the pixel transfer state.
 struct PixelState {
   GLenum read_buffer = GL_FRONT;
   float zoom_x = 1.0f, zoom_y = 1.0f;  // glPixelZoom (spec §3.6.5), as given (even NaN, as Mesa)
+  PixelTransferState transfer;         // glPixelTransfer, glPixelMap (§3.6.3)
 };
 
 // Everything glPushAttrib can save, in one value.

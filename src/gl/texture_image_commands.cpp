@@ -106,6 +106,8 @@ void tex_image(Context& c, const TexImageArgs& a, TexelUpload upload) {
   if (target.proxy) return set_proxy_level(c, a, size_ok);
   if (upload.error) return record_error(c, upload.error);
   if (int64_t{a.width} * a.height > kMaxTextureTexels) return record_error(c, GL_OUT_OF_MEMORY);
+  if (upload.untransferred)
+    upload.texels = transfer_texels(*upload.untransferred, c.state.pixel.transfer);
   TextureObject& object = bound_texture(c, active_unit(c), target.target);
   const pipeline::TextureBaseFormat base = *base_format_of(a.internal_format);
   release_image_from_draws(c, object);
@@ -133,7 +135,8 @@ void copy_tex_image(Context& c, const TexImageArgs& a, GLint x, GLint y) {
   c.pipeline.finish();
   TexelUpload upload;
   try {
-    upload.texels = read_framebuffer_texels(c.framebuffer, x, y, a.width, a.height);
+    upload.texels =
+        read_framebuffer_texels(c.framebuffer, x, y, a.width, a.height, c.state.pixel.transfer);
   } catch (const std::bad_alloc&) {
     return record_error(c, GL_OUT_OF_MEMORY);
   }
@@ -193,7 +196,10 @@ void tex_sub_image(Context& c, const TexSubImageArgs& a, const TexelUpload& uplo
   if (upload.null_data || a.width == 0 || a.height == 0) return;
   release_image_from_draws(c, *object);
   try {
-    write_sub_image(*object, a, upload.texels);
+    if (upload.untransferred)
+      write_sub_image(*object, a, transfer_texels(*upload.untransferred, c.state.pixel.transfer));
+    else
+      write_sub_image(*object, a, upload.texels);
     if (object->parameters.generate_mipmap && a.level == object->parameters.base_level)
       generate_mipmaps(*object);
   } catch (const std::bad_alloc&) {
@@ -209,7 +215,9 @@ void copy_tex_sub_image(Context& c, const TexSubImageArgs& a, GLint x, GLint y) 
   if (a.width == 0 || a.height == 0) return;
   c.pipeline.finish();
   try {
-    write_sub_image(*object, a, read_framebuffer_texels(c.framebuffer, x, y, a.width, a.height));
+    write_sub_image(
+        *object, a,
+        read_framebuffer_texels(c.framebuffer, x, y, a.width, a.height, c.state.pixel.transfer));
     if (object->parameters.generate_mipmap && a.level == object->parameters.base_level)
       generate_mipmaps(*object);
   } catch (const std::bad_alloc&) {

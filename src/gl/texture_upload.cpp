@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "gl/pixel_transfer.hpp"
+#include "gl/pixel_transfer_ops.hpp"
 #include "gl/texture_formats.hpp"
 
 namespace candela::gl {
@@ -19,7 +20,7 @@ namespace {
 constexpr int64_t kBandPixels = int64_t{1} << 16;
 
 uint32_t unit_to_byte(float v) {
-  // The unpacked components are already clamped to [0, 1] (NaN to 0).
+  // The components are already clamped to [0, 1] (NaN to 0) by the transfer.
   return static_cast<uint32_t>(std::lround(v * 255.0f));
 }
 
@@ -87,15 +88,15 @@ void unpack_bytes(const ByteFormat& f, GLenum format, const PixelStoreModes& mod
 
 GLenum validate_texel_format(GLenum format, GLenum type) {
   if (GLenum error = validate_unpack({0, 0, format, type})) return error;
-  if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX)
+  if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX)
     return type == GL_BITMAP ? GL_INVALID_ENUM : GL_INVALID_OPERATION;
-  if (type == GL_BITMAP) return GL_INVALID_ENUM;
+  if (type == GL_BITMAP && format != GL_COLOR_INDEX) return GL_INVALID_ENUM;
   return GL_NO_ERROR;
 }
 
 TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
                           const PixelStoreModes& modes, const void* pixels,
-                          std::vector<uint32_t> storage) {
+                          const PixelTransferState* transfer, std::vector<uint32_t> storage) {
   TexelUpload upload;
   if (!pixels) {
     upload.null_data = true;
@@ -107,12 +108,17 @@ TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
     return upload;
   }
   try {
+    if (!transfer) {
+      upload.untransferred = std::make_shared<const UnpackedImage>(
+          unpack_pixels({width, height, format, type}, modes, pixels));
+      return upload;
+    }
     upload.texels.width = width;
     upload.texels.height = height;
     upload.texels.rgba = std::move(storage);
     upload.texels.rgba.resize(static_cast<size_t>(width) * static_cast<size_t>(height));
     if (const std::optional<ByteFormat> bytes = byte_format(format);
-        bytes && type == GL_UNSIGNED_BYTE) {
+        bytes && type == GL_UNSIGNED_BYTE && color_transfer_is_identity(*transfer)) {
       unpack_bytes(*bytes, format, modes, pixels, upload.texels);
       return upload;
     }
@@ -122,7 +128,8 @@ TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
       const int rows = std::min(band_rows, height - row);
       PixelStoreModes band = modes;
       band.skip_rows += row;  // the same layout, starting `row` rows further
-      const UnpackedImage image = unpack_pixels({width, rows, format, type}, band, pixels);
+      UnpackedImage image = unpack_pixels({width, rows, format, type}, band, pixels);
+      apply_transfer(*transfer, image);
       uint32_t* out = upload.texels.rgba.data() + static_cast<size_t>(row) * size_t(width);
       for (size_t i = 0; i < image.colors.size(); ++i) out[i] = rgba8_of(image.colors[i]);
     }
@@ -133,23 +140,36 @@ TexelUpload unpack_texels(int width, int height, GLenum format, GLenum type,
   return upload;
 }
 
+TexelRectangle transfer_texels(const UnpackedImage& image, const PixelTransferState& transfer) {
+  UnpackedImage transferred = image;
+  apply_transfer(transfer, transferred);
+  TexelRectangle texels;
+  texels.width = image.width;
+  texels.height = image.height;
+  texels.rgba.resize(transferred.colors.size());
+  for (size_t i = 0; i < texels.rgba.size(); ++i) texels.rgba[i] = rgba8_of(transferred.colors[i]);
+  return texels;
+}
+
 TexelRectangle read_framebuffer_texels(const pipeline::Framebuffer& framebuffer, int x, int y,
-                                       int width, int height) {
+                                       int width, int height, const PixelTransferState& transfer) {
   TexelRectangle texels;
   texels.width = width;
   texels.height = height;
   texels.rgba.assign(static_cast<size_t>(width) * static_cast<size_t>(height), 0u);
   const int64_t fb_width = framebuffer.width(), fb_height = framebuffer.height();
+  std::vector<Vec4> row;
   for (int j = 0; j < height; ++j) {
     const int64_t wy = int64_t{y} + j;
     if (wy < 0 || wy >= fb_height) continue;
-    for (int i = 0; i < width; ++i) {
-      const int64_t wx = int64_t{x} + i;
-      if (wx < 0 || wx >= fb_width) continue;
-      Vec4 v = pipeline::read_color(framebuffer.color, static_cast<int>(wx), static_cast<int>(wy));
-      for (int k = 0; k < 4; ++k) v[k] = v[k] > 0.0f ? (v[k] < 1.0f ? v[k] : 1.0f) : 0.0f;
-      texels.rgba[static_cast<size_t>(j) * size_t(width) + static_cast<size_t>(i)] = rgba8_of(v);
-    }
+    const int i_begin = static_cast<int>(std::clamp<int64_t>(-int64_t{x}, 0, width));
+    const int i_end = static_cast<int>(std::clamp<int64_t>(fb_width - x, 0, width));
+    row.clear();
+    for (int i = i_begin; i < i_end; ++i)
+      row.push_back(pipeline::read_color(framebuffer.color, x + i, static_cast<int>(wy)));
+    transfer_colors(transfer, row);  // the identity only clamps
+    uint32_t* out = texels.rgba.data() + static_cast<size_t>(j) * size_t(width);
+    for (int i = i_begin; i < i_end; ++i) out[i] = rgba8_of(row[static_cast<size_t>(i - i_begin)]);
   }
   return texels;
 }

@@ -31,6 +31,9 @@ bool valid_type(ArrayKind kind, GLenum type) {
              type == GL_DOUBLE;
     case ArrayKind::kColor:
       return component_size(type) != 0;
+    case ArrayKind::kIndex:
+      return type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT ||
+             type == GL_DOUBLE;
     default:
       return type == GL_UNSIGNED_BYTE;  // GLboolean
   }
@@ -46,6 +49,8 @@ ArrayPointer& array_of(VertexArrayState& arrays, ArrayKind kind) {
       return arrays.color;
     case ArrayKind::kTexcoord:
       return arrays.texcoord[arrays.client_active_texture - GL_TEXTURE0];
+    case ArrayKind::kIndex:
+      return arrays.index;
     default:
       return arrays.edge_flag;
   }
@@ -140,8 +145,10 @@ void set_client_state(Context& context, GLenum array, bool enabled) {
     case GL_EDGE_FLAG_ARRAY:
       arrays.edge_flag.enabled = enabled;
       return;
-    case GL_INDEX_ARRAY:  // accepted as Mesa does; nothing reads these arrays
-    case GL_SECONDARY_COLOR_ARRAY:
+    case GL_INDEX_ARRAY:
+      arrays.index.enabled = enabled;  // nothing reads it in an RGBA context
+      return;
+    case GL_SECONDARY_COLOR_ARRAY:  // accepted as Mesa does; nothing reads these arrays
     case GL_FOG_COORD_ARRAY:
       return;
     default:
@@ -164,7 +171,8 @@ void set_interleaved_arrays(Context& context, GLenum format, GLsizei stride, con
   const GLsizei element_stride = stride != 0 ? stride : layout->packed_stride;
   const auto* base = static_cast<const std::byte*>(pointer);
   VertexArrayState& arrays = context.client.arrays;
-  arrays.edge_flag.enabled = false;  // and the index array, which Candela has not
+  arrays.edge_flag.enabled = false;  // §2.8: InterleavedArrays disables both
+  arrays.index.enabled = false;
   ArrayPointer& texcoord = array_of(arrays, ArrayKind::kTexcoord);
   texcoord.enabled = layout->texcoord_size != 0;
   if (texcoord.enabled) texcoord = {true, layout->texcoord_size, GL_FLOAT, element_stride, base};

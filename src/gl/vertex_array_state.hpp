@@ -16,7 +16,7 @@
 namespace candela::gl {
 
 // Which array a pointer command sets; each has its own valid sizes and types.
-enum class ArrayKind { kVertex, kNormal, kColor, kTexcoord, kEdgeFlag };
+enum class ArrayKind { kVertex, kNormal, kColor, kTexcoord, kEdgeFlag, kIndex };
 
 // Validates and stores one array pointer (glVertexPointer and friends); the
 // texture coordinate array is the client active unit's.
