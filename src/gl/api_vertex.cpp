@@ -307,36 +307,36 @@ GLAPI void GLAPIENTRY glRectdv(const GLdouble* v1, const GLdouble* v2) {
 
 // glIndex sets the current colour index (§2.7), kept in an RGBA context
 // (GL_CURRENT_INDEX, GL_CURRENT_BIT) and read by nothing there. Integer
-// forms convert with a C cast, as Mesa's.
+// forms convert with a C cast, as Mesa's; a NULL vector is ignored.
 GLAPI void GLAPIENTRY glIndexs(GLshort c) {
   current_index(static_cast<float>(c));
 }
 GLAPI void GLAPIENTRY glIndexsv(const GLshort* c) {
-  current_index(static_cast<float>(*c));
+  if (c) current_index(static_cast<float>(*c));
 }
 GLAPI void GLAPIENTRY glIndexi(GLint c) {
   current_index(static_cast<float>(c));
 }
 GLAPI void GLAPIENTRY glIndexiv(const GLint* c) {
-  current_index(static_cast<float>(*c));
+  if (c) current_index(static_cast<float>(*c));
 }
 GLAPI void GLAPIENTRY glIndexf(GLfloat c) {
   current_index(c);
 }
 GLAPI void GLAPIENTRY glIndexfv(const GLfloat* c) {
-  current_index(*c);
+  if (c) current_index(*c);
 }
 GLAPI void GLAPIENTRY glIndexd(GLdouble c) {
   current_index(static_cast<float>(c));
 }
 GLAPI void GLAPIENTRY glIndexdv(const GLdouble* c) {
-  current_index(static_cast<float>(*c));
+  if (c) current_index(static_cast<float>(*c));
 }
 GLAPI void GLAPIENTRY glIndexub(GLubyte c) {
   current_index(static_cast<float>(c));
 }
 GLAPI void GLAPIENTRY glIndexubv(const GLubyte* c) {
-  current_index(static_cast<float>(*c));
+  if (c) current_index(static_cast<float>(*c));
 }
 
 }  // extern "C"

@@ -258,11 +258,12 @@ TEST_F(VertexTest, AttributeCommandsAreLegalInsideBeginEnd) {
   glMultiTexCoord1f(GL_TEXTURE1, 1);
   glEdgeFlag(GL_TRUE);
   glIndexi(3);
-  glIndexfv(nullptr);  // colour-index mode is not supported: a no-op
+  glIndexfv(nullptr);  // a NULL vector is ignored
   glVertex2f(0, 0);
   glEnd();
   EXPECT_EQ(take_error(), GL_NO_ERROR);
   ASSERT_EQ(draws.size(), 1u);
+  EXPECT_EQ(context.state.current.index, 3.0f);  // kept in an RGBA context (§2.7)
 }
 
 TEST_F(VertexTest, RectIsAQuadOfFourCornersAsInMesa) {

@@ -36,8 +36,8 @@ TEST(TextureUploadTest, BytePathMatchesTheGeneralUnpacking) {
     modes.skip_rows = static_cast<int>(random() % 3);
     modes.skip_pixels = static_cast<int>(random() % 3);
     for (unsigned char& b : client) b = static_cast<unsigned char>(random());
-    const TexelUpload fast =
-        unpack_texels(width, height, format, GL_UNSIGNED_BYTE, modes, client.data());
+    const TexelUpload fast = unpack_texels(width, height, format, GL_UNSIGNED_BYTE, modes,
+                                           client.data(), &kIdentityPixelTransfer);
     const UnpackedImage reference =
         unpack_pixels({width, height, format, GL_UNSIGNED_BYTE}, modes, client.data());
     ASSERT_EQ(fast.texels.rgba.size(), reference.colors.size());
@@ -48,23 +48,29 @@ TEST(TextureUploadTest, BytePathMatchesTheGeneralUnpacking) {
 }
 
 TEST(TextureUploadTest, NullPixelsAndHugeImages) {
-  EXPECT_TRUE(unpack_texels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, {}, nullptr).null_data);
+  EXPECT_TRUE(unpack_texels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, {}, nullptr, &kIdentityPixelTransfer)
+                  .null_data);
   const unsigned char pixel[4] = {};
-  EXPECT_EQ(unpack_texels(1 << 14, 1 << 14, GL_RGBA, GL_UNSIGNED_BYTE, {}, pixel).error,
-            GLenum{GL_OUT_OF_MEMORY});
+  EXPECT_EQ(
+      unpack_texels(1 << 14, 1 << 14, GL_RGBA, GL_UNSIGNED_BYTE, {}, pixel, &kIdentityPixelTransfer)
+          .error,
+      GLenum{GL_OUT_OF_MEMORY});
 }
 
 TEST(TextureUploadTest, FramebufferTexelsOutsideTheWindowAreZero) {
   std::vector<uint8_t> pixels(2 * 2 * 4, 200);
   pipeline::Framebuffer framebuffer;
   framebuffer.color = {pixels.data(), 2, 2, 0, true, pipeline::ColorFormat::kRgba8};
-  const TexelRectangle texels = read_framebuffer_texels(framebuffer, -1, 1, 3, 2);
+  const TexelRectangle texels =
+      read_framebuffer_texels(framebuffer, -1, 1, 3, 2, kIdentityPixelTransfer);
   ASSERT_EQ(texels.rgba.size(), 6u);
   EXPECT_EQ(texels.rgba[0], 0u);           // x = -1
   EXPECT_EQ(texels.rgba[1], 0xC8C8C8C8u);  // (0, 1)
   EXPECT_EQ(texels.rgba[3], 0u);           // y = 2
-  EXPECT_EQ(read_framebuffer_texels(framebuffer, INT32_MAX - 1, INT32_MIN, 2, 1).rgba,
-            std::vector<uint32_t>(2, 0u));  // no overflow at the int range's ends
+  EXPECT_EQ(
+      read_framebuffer_texels(framebuffer, INT32_MAX - 1, INT32_MIN, 2, 1, kIdentityPixelTransfer)
+          .rgba,
+      std::vector<uint32_t>(2, 0u));  // no overflow at the int range's ends
 }
 
 }  // namespace
