@@ -449,7 +449,7 @@ GLenum validate_read(const Context& context, const ReadRequest& r) {
   if (r.type == GL_BITMAP ? !index_format : !packed && scalar_type_bytes(r.type) == 0)
     return GL_INVALID_ENUM;
   if (packed) {
-    bool rgb = r.format == GL_RGB || r.format == GL_BGR;
+    bool rgb = r.format == GL_RGB;  // table 3.8: the 3-field types match RGB only, not BGR
     bool rgba = r.format == GL_RGBA || r.format == GL_BGRA;
     if (!(packed->fields == 3 ? rgb : rgba)) return GL_INVALID_OPERATION;
   }

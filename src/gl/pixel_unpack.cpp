@@ -179,7 +179,7 @@ GLenum validate_unpack(const UnpackRequest& r) {
                                                                       : GL_INVALID_ENUM;
   if (!packed && scalar_type_size(r.type) == 0) return GL_INVALID_ENUM;
   if (packed) {
-    const bool rgb = r.format == GL_RGB || r.format == GL_BGR;
+    const bool rgb = r.format == GL_RGB;  // table 3.8: the 3-field types match RGB only
     const bool rgba = r.format == GL_RGBA || r.format == GL_BGRA;
     if (!(packed->fields == 3 ? rgb : rgba)) return GL_INVALID_OPERATION;
   }

@@ -88,7 +88,11 @@ void unpack_bytes(const ByteFormat& f, GLenum format, const PixelStoreModes& mod
 
 GLenum validate_texel_format(GLenum format, GLenum type) {
   if (GLenum error = validate_unpack({0, 0, format, type})) return error;
-  if (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX)
+  // GL_BITMAP is an index type: with a depth format GL_INVALID_ENUM, with
+  // a stencil one (an index format, just not a colour one) the
+  // GL_INVALID_OPERATION of any stencil image, as Mesa orders them.
+  if (format == GL_STENCIL_INDEX) return GL_INVALID_OPERATION;
+  if (format == GL_DEPTH_COMPONENT)
     return type == GL_BITMAP ? GL_INVALID_ENUM : GL_INVALID_OPERATION;
   if (type == GL_BITMAP && format != GL_COLOR_INDEX) return GL_INVALID_ENUM;
   return GL_NO_ERROR;

@@ -370,6 +370,55 @@ static void check_index_state(void) {
   glDisableClientState(GL_VERTEX_ARRAY);
 }
 
+/* The error of every format × type pair of glReadPixels, glDrawPixels and
+ * glTexImage2D (1 × 1 images; GL_STENCIL_INDEX × GL_BITMAP is read with an
+ * index offset, as llvmpipe loops on it without a transfer). */
+static void check_format_type_matrix(void) {
+  static const GLenum kFormats[] = {GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_DEPTH_COMPONENT,
+                                    GL_RED,         GL_GREEN,         GL_BLUE,
+                                    GL_ALPHA,       GL_RGB,           GL_RGBA,
+                                    GL_BGR,         GL_BGRA,          GL_LUMINANCE,
+                                    GL_LUMINANCE_ALPHA};
+  static const GLenum kTypes[] = {GL_BITMAP,
+                                  GL_UNSIGNED_BYTE,
+                                  GL_BYTE,
+                                  GL_UNSIGNED_SHORT,
+                                  GL_SHORT,
+                                  GL_UNSIGNED_INT,
+                                  GL_INT,
+                                  GL_FLOAT,
+                                  GL_UNSIGNED_BYTE_3_3_2,
+                                  GL_UNSIGNED_BYTE_2_3_3_REV,
+                                  GL_UNSIGNED_SHORT_5_6_5,
+                                  GL_UNSIGNED_SHORT_5_6_5_REV,
+                                  GL_UNSIGNED_SHORT_4_4_4_4,
+                                  GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                                  GL_UNSIGNED_SHORT_5_5_5_1,
+                                  GL_UNSIGNED_SHORT_1_5_5_5_REV,
+                                  GL_UNSIGNED_INT_8_8_8_8,
+                                  GL_UNSIGNED_INT_8_8_8_8_REV,
+                                  GL_UNSIGNED_INT_10_10_10_2,
+                                  GL_UNSIGNED_INT_2_10_10_10_REV,
+                                  0x1234};
+  static GLubyte data[64];
+  for (size_t f = 0; f < sizeof kFormats / sizeof kFormats[0]; ++f) {
+    fprintf(out, "format 0x%04x read/draw/teximage:", kFormats[f]);
+    for (size_t t = 0; t < sizeof kTypes / sizeof kTypes[0]; ++t) {
+      const int bitmap_stencil = kFormats[f] == GL_STENCIL_INDEX && kTypes[t] == GL_BITMAP;
+      if (bitmap_stencil) glPixelTransferi(GL_INDEX_OFFSET, 1);
+      glReadPixels(0, 0, 1, 1, kFormats[f], kTypes[t], data);
+      const GLenum read = glGetError();
+      if (bitmap_stencil) glPixelTransferi(GL_INDEX_OFFSET, 0);
+      glDrawPixels(0, 0, kFormats[f], kTypes[t], data);
+      const GLenum draw = glGetError();
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, kFormats[f], kTypes[t], data);
+      const GLenum tex = glGetError();
+      fprintf(out, " %x/%x/%x", read, draw, tex);
+    }
+    fprintf(out, "\n");
+  }
+}
+
 int main(int argc, char** argv) {
   Harness h;
   harness_parse(&h, argc, argv);
@@ -382,6 +431,7 @@ int main(int argc, char** argv) {
   check_attrib_and_lists();
   check_stencil_reads();
   check_index_state();
+  check_format_type_matrix();
   fclose(out);
   harness_end(&h);
   return 0;
