@@ -7,8 +7,8 @@
  * and the values of GL_ZOOM_X/Y and GL_ACCUM_*_BITS (NaN and infinite
  * zooms are stored as given), stencil images with and without a stencil
  * buffer. Left out: NULL images (Mesa records GL_OUT_OF_MEMORY, Candela
- * draws nothing), colour-index images (accepted by both, drawn only by
- * Mesa), stencil images of GL_BITMAP type (llvmpipe loops printing
+ * draws nothing), colour-index images (pixel_transfer.c draws them through
+ * the I_TO_* maps), stencil images of GL_BITMAP type (llvmpipe loops printing
  * "Unsupported format/type"). Prints one line per check; the outputs must be identical. */
 // conformance-class: text
 // conformance-case: 16x16

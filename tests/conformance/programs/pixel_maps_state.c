@@ -374,10 +374,18 @@ static void check_index_state(void) {
  * glTexImage2D (1 × 1 images; GL_STENCIL_INDEX × GL_BITMAP is read with an
  * index offset, as llvmpipe loops on it without a transfer). */
 static void check_format_type_matrix(void) {
-  static const GLenum kFormats[] = {GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_DEPTH_COMPONENT,
-                                    GL_RED,         GL_GREEN,         GL_BLUE,
-                                    GL_ALPHA,       GL_RGB,           GL_RGBA,
-                                    GL_BGR,         GL_BGRA,          GL_LUMINANCE,
+  static const GLenum kFormats[] = {GL_COLOR_INDEX,
+                                    GL_STENCIL_INDEX,
+                                    GL_DEPTH_COMPONENT,
+                                    GL_RED,
+                                    GL_GREEN,
+                                    GL_BLUE,
+                                    GL_ALPHA,
+                                    GL_RGB,
+                                    GL_RGBA,
+                                    GL_BGR,
+                                    GL_BGRA,
+                                    GL_LUMINANCE,
                                     GL_LUMINANCE_ALPHA};
   static const GLenum kTypes[] = {GL_BITMAP,
                                   GL_UNSIGNED_BYTE,
