@@ -2,6 +2,7 @@
 
 #include "gl/dispatch.hpp"
 #include "gl/draw_state_builder.hpp"
+#include "gl/render_mode.hpp"
 
 namespace candela::gl {
 
@@ -21,6 +22,7 @@ void begin_primitive(Context& context, GLenum mode) {
   begin_end.materials.clear();
   begin_end.material = 0;
   begin_end.vertices_at_material = 0;
+  begin_end.evaluator_mesh = false;
 }
 
 void end_primitive(Context& context) {
@@ -32,14 +34,19 @@ void end_primitive(Context& context) {
   begin_end.vertices.clear();
   begin_end.materials.clear();
   begin_end.material = 0;
+  begin_end.evaluator_mesh = false;
 }
 
 void draw_vertices(Context& context, pipeline::Primitive primitive,
                    std::span<const pipeline::VertexInput> vertices,
                    std::span<const pipeline::VertexMaterial> materials) {
-  if (context.draw_observer) context.draw_observer(primitive, vertices);
   pipeline::DrawState state = make_draw_state(context);
   state.lighting.vertex_materials = materials;
+  state.evaluator_mesh = context.begin_end.evaluator_mesh;  // false after glEnd
+  // Selection and feedback draw nothing (§5.2, §5.3): chosen once per draw.
+  if (context.render_mode.mode != GL_RENDER)
+    return capture_draw(context, state, primitive, vertices);
+  if (context.draw_observer) context.draw_observer(primitive, vertices);
   context.pipeline.draw(state, primitive, vertices, context.framebuffer);
 }
 

@@ -11,7 +11,9 @@
 
 #include "gl/client_state.hpp"
 #include "gl/display_list.hpp"
+#include "gl/evaluator_state.hpp"
 #include "gl/gl_headers.hpp"
+#include "gl/render_mode.hpp"
 #include "gl/server_state.hpp"
 #include "pipeline/accum_buffer.hpp"
 #include "pipeline/framebuffer.hpp"
@@ -41,6 +43,9 @@ struct BeginEndState {
   std::vector<pipeline::VertexMaterial> materials;
   uint16_t material = 0;            // the index the next vertex gets
   size_t vertices_at_material = 0;  // vertices.size() when `material` was set
+  // The primitive is a glEvalMesh2(GL_FILL) row (gl/evaluator_grid.hpp):
+  // pipeline::DrawState::evaluator_mesh.
+  bool evaluator_mesh = false;
 };
 
 // A bound object's parameters as glPushAttrib(GL_TEXTURE_BIT) saw them.
@@ -92,11 +97,14 @@ struct Context {
        {{Mat4::identity()}, kMaxTextureStackDepth},
        {{Mat4::identity()}, kMaxTextureStackDepth}}};
   GLenum active_texture = GL_TEXTURE0;
-  TextureObjects textures;  // gl/texture_state.hpp, gl/texture_objects.hpp
+  TextureObjects textures;       // gl/texture_state.hpp, gl/texture_objects.hpp
+  EvaluatorMaps evaluator_maps;  // glMap1 / glMap2 (gl/evaluator_state.hpp)
   std::vector<AttribStackEntry> attrib_stack;
   std::vector<ClientAttribStackEntry> client_attrib_stack;
 
   BeginEndState begin_end;
+  // glRenderMode with its selection and feedback state (gl/render_mode.hpp).
+  RenderModeState render_mode;
   // glDrawArrays / glDrawElements executed at once gather here, so a draw
   // allocates nothing once the buffer has grown to its size.
   GatheredVertices array_scratch;

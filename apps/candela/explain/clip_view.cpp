@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "explain/layout.hpp"
+#include "option_checks.hpp"
 
 namespace candela::explain {
 namespace {
@@ -17,14 +20,17 @@ bool reasonable(float v) {
 }  // namespace
 
 void declare_clip_args(CLI::App& command, ClipArgs& args) {
-  CLI::Option* x0_option =
-      command.add_option("X0", args.x0, "segment start x")->capture_default_str();
-  CLI::Option* y0_option =
-      command.add_option("Y0", args.y0, "segment start y")->capture_default_str();
+  const CLI::Validator coordinate = cli::number_in(-kMaxCoordinate, kMaxCoordinate);
+  CLI::Option* x0_option = command.add_option("X0", args.x0, "segment start x")
+                               ->check(coordinate)
+                               ->capture_default_str();
+  CLI::Option* y0_option = command.add_option("Y0", args.y0, "segment start y")
+                               ->check(coordinate)
+                               ->capture_default_str();
   CLI::Option* x1_option =
-      command.add_option("X1", args.x1, "segment end x")->capture_default_str();
+      command.add_option("X1", args.x1, "segment end x")->check(coordinate)->capture_default_str();
   CLI::Option* y1_option =
-      command.add_option("Y1", args.y1, "segment end y")->capture_default_str();
+      command.add_option("Y1", args.y1, "segment end y")->check(coordinate)->capture_default_str();
   // The endpoints come all four or not at all (then the defaults draw).
   for (CLI::Option* option : {x0_option, y0_option, x1_option, y1_option})
     for (CLI::Option* other : {x0_option, y0_option, x1_option, y1_option})
@@ -32,6 +38,7 @@ void declare_clip_args(CLI::App& command, ClipArgs& args) {
   command.add_option("--window", args.window, "clip window XMIN,YMIN,XMAX,YMAX")
       ->expected(4)
       ->delimiter(',')
+      ->check(coordinate)
       ->capture_default_str();
 }
 
@@ -42,8 +49,12 @@ Result<ClipInput> validate_clip_args(const ClipArgs& args) {
   for (float v : args.window)
     if (!reasonable(v)) return Error{"--window values must be finite numbers within +-1e6"};
   raster::ClipWindow window{args.window[0], args.window[1], args.window[2], args.window[3]};
-  if (!(window.xmin < window.xmax && window.ymin < window.ymax))
-    return Error{"--window needs XMIN < XMAX and YMIN < YMAX"};
+  if (!(window.xmin < window.xmax && window.ymin < window.ymax)) {
+    char given[128];
+    std::snprintf(given, sizeof given, "%g,%g,%g,%g", window.xmin, window.ymin, window.xmax,
+                  window.ymax);
+    return Error{std::string("--window ") + given + ": needs XMIN < XMAX and YMIN < YMAX"};
+  }
   return ClipInput{{{args.x0, args.y0}, {args.x1, args.y1}}, window};
 }
 
