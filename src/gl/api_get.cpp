@@ -120,6 +120,8 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
         break;
       case GL_FOG_COORD_ARRAY_POINTER:
         pointer = a.fog_coord.pointer;
+      case GL_INDEX_ARRAY_POINTER:
+        pointer = a.index.pointer;
         break;
       case GL_FEEDBACK_BUFFER_POINTER:
         pointer = c.render_mode.feedback.buffer;

@@ -28,6 +28,8 @@ struct VertexArrayState {
   ArrayPointer edge_flag{false, 1, GL_UNSIGNED_BYTE, 0, nullptr};
   ArrayPointer secondary_color{false, 3, GL_FLOAT, 0, nullptr};  // GL 1.4 glSecondaryColorPointer
   ArrayPointer fog_coord{false, 1, GL_FLOAT, 0, nullptr};        // GL 1.4 glFogCoordPointer
+  // glIndexPointer: colour indices, read by nothing in an RGBA context.
+  ArrayPointer index{false, 1, GL_FLOAT, 0, nullptr};
   GLenum client_active_texture = GL_TEXTURE0;
 };
 

@@ -38,6 +38,9 @@ bool valid_type(ArrayKind kind, GLenum type) {
       return component_size(type) != 0;
     case ArrayKind::kFogCoord:
       return type == GL_FLOAT || type == GL_DOUBLE;
+    case ArrayKind::kIndex:
+      return type == GL_UNSIGNED_BYTE || type == GL_SHORT || type == GL_INT || type == GL_FLOAT ||
+             type == GL_DOUBLE;
     default:
       return type == GL_UNSIGNED_BYTE;  // GLboolean
   }
@@ -57,6 +60,8 @@ ArrayPointer& array_of(VertexArrayState& arrays, ArrayKind kind) {
       return arrays.secondary_color;
     case ArrayKind::kFogCoord:
       return arrays.fog_coord;
+    case ArrayKind::kIndex:
+      return arrays.index;
     default:
       return arrays.edge_flag;
   }
@@ -154,10 +159,11 @@ void set_client_state(Context& context, GLenum array, bool enabled) {
     case GL_SECONDARY_COLOR_ARRAY:
       arrays.secondary_color.enabled = enabled;
       return;
+    case GL_INDEX_ARRAY:
+      arrays.index.enabled = enabled;  // nothing reads it in an RGBA context
+      return;
     case GL_FOG_COORD_ARRAY:
       arrays.fog_coord.enabled = enabled;
-      return;
-    case GL_INDEX_ARRAY:  // accepted as Mesa does; nothing reads this array
       return;
     default:
       return record_error(context, GL_INVALID_ENUM);
@@ -179,10 +185,10 @@ void set_interleaved_arrays(Context& context, GLenum format, GLsizei stride, con
   const GLsizei element_stride = stride != 0 ? stride : layout->packed_stride;
   const auto* base = static_cast<const std::byte*>(pointer);
   VertexArrayState& arrays = context.client.arrays;
-  // The edge flag array is disabled (and the index array, which Candela has
-  // not); the secondary colour and fog coordinate arrays stay as they are,
-  // as in Mesa (probed).
+  // §2.8: the edge flag and index arrays are disabled; the secondary colour
+  // and fog coordinate arrays stay as they are, as in Mesa (probed).
   arrays.edge_flag.enabled = false;
+  arrays.index.enabled = false;
   ArrayPointer& texcoord = array_of(arrays, ArrayKind::kTexcoord);
   texcoord.enabled = layout->texcoord_size != 0;
   if (texcoord.enabled) texcoord = {true, layout->texcoord_size, GL_FLOAT, element_stride, base};
