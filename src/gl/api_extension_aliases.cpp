@@ -127,8 +127,7 @@ GLAPI void GLAPIENTRY glPrioritizeTexturesEXT(GLsizei n, const GLuint* textures,
   glPrioritizeTextures(n, textures, priorities);
 }
 
-// GL_EXT_fog_coord: exported for programs that call these names, but not advertised until
-// glFogCoordPointer exists.
+// GL_EXT_fog_coord (glFogCoordPointerEXT is with glFogCoordPointer in api_fog.cpp)
 GLAPI void GLAPIENTRY glFogCoordfEXT(GLfloat coord) {
   glFogCoordf(coord);
 }

@@ -120,6 +120,7 @@ void glGetPointerv(GLenum pname, GLvoid** params) {
         break;
       case GL_FOG_COORD_ARRAY_POINTER:
         pointer = a.fog_coord.pointer;
+        break;
       case GL_INDEX_ARRAY_POINTER:
         pointer = a.index.pointer;
         break;

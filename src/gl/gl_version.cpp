@@ -11,9 +11,9 @@ namespace candela::gl {
 namespace {
 
 // Why GL 1.1 and not 1.5: the core versions above it still miss whole
-// features (1.2 3D textures, 1.3 cube maps and compressed images, 1.4 point
-// parameters, depth textures and multi-draw, 1.5 buffer objects and
-// occlusion queries). docs/gl-api.md lists what is there.
+// features (1.2 3D textures, 1.3 cube maps and compressed images, 1.4 depth
+// textures and their compare modes, 1.5 buffer objects and occlusion
+// queries). docs/gl-api.md lists what is there.
 //
 // Extensions whose every function and token is implemented, in
 // alphabetical order. Those without functions of their own name behaviour
@@ -22,6 +22,7 @@ namespace {
 constexpr std::array kExtensions{
     "GL_ARB_multisample",
     "GL_ARB_multitexture",
+    "GL_ARB_point_parameters",
     "GL_ARB_texture_border_clamp",
     "GL_ARB_texture_env_add",
     "GL_ARB_texture_env_combine",
@@ -37,8 +38,12 @@ constexpr std::array kExtensions{
     "GL_EXT_blend_minmax",
     "GL_EXT_blend_subtract",
     "GL_EXT_draw_range_elements",
+    "GL_EXT_fog_coord",
     "GL_EXT_framebuffer_sRGB",
+    "GL_EXT_multi_draw_arrays",
+    "GL_EXT_point_parameters",
     "GL_EXT_rescale_normal",
+    "GL_EXT_secondary_color",
     "GL_EXT_separate_specular_color",
     "GL_EXT_stencil_wrap",
     "GL_EXT_subtexture",
