@@ -9,6 +9,7 @@
 #include "gl/dispatch.hpp"
 #include "gl/pixel_transfer.hpp"
 #include "gl/texture_formats.hpp"
+#include "gl/texture_image_3d.hpp"
 #include "gl/texture_image_commands.hpp"
 #include "gl/texture_objects.hpp"
 
@@ -16,7 +17,8 @@ namespace candela::gl {
 namespace {
 
 bool is_proxy(GLenum target) {
-  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D ||
+         target == GL_PROXY_TEXTURE_3D;
 }
 bool pixels_target(GLenum target) {
   return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D;
@@ -91,34 +93,53 @@ void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum
                    void* pixels) {
   if (reject_inside_begin_end(c)) return;
   const std::optional<TextureBindingTarget> which =
-      target == GL_TEXTURE_1D || target == GL_TEXTURE_2D ? binding_target(target) : std::nullopt;
+      pixels_target(target) || target == GL_TEXTURE_3D ? binding_target(target) : std::nullopt;
   if (!which) return record_error(c, GL_INVALID_ENUM);
-  if (level < 0 || level >= kMaxTextureLevels) return record_error(c, GL_INVALID_VALUE);
+  const int levels = target == GL_TEXTURE_3D ? kMax3dTextureLevels : kMaxTextureLevels;
+  if (level < 0 || level >= levels) return record_error(c, GL_INVALID_VALUE);
   if (GLenum error = validate_texel_format(format, type)) return record_error(c, error);
   const TextureObject& object = bound_texture(c, active_unit(c), *which);
   const pipeline::TextureLevel* l = query_level(object, level);
   if (!l || !pixels) return;
   // Pack through glReadPixels' packer: the level as an RGBA8 framebuffer.
   const pipeline::TextureBaseFormat base = object.level_formats[static_cast<size_t>(level)].base;
-  const int rows = static_cast<int>(l->texels.size()) / l->stored_width();
+  // A 3D level packs image after image, each GL_PACK_IMAGE_HEIGHT rows
+  // (its height when 0) after the last, GL_PACK_SKIP_IMAGES in (§3.6.4).
+  const bool volume = target == GL_TEXTURE_3D;
+  const int images = volume ? l->depth + 2 * l->border : 1;
+  const int rows = static_cast<int>(l->texels.size()) / l->stored_width() / images;
   std::vector<uint32_t> rgba(l->texels.size());
   for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = texel_for_readback(base, l->texels[i]);
-  pipeline::Framebuffer source;
-  source.color = {rgba.data(), l->stored_width(), rows, 0, true, pipeline::ColorFormat::kRgba8};
-  pack_pixels(source, {0, 0, l->stored_width(), rows, format, type}, c.client.pixel_store.pack,
-              pixels);
+  const PixelStoreModes& pack = c.client.pixel_store.pack;
+  const int64_t image_rows = pack.image_height > 0 ? pack.image_height : rows;
+  for (int k = 0; k < images; ++k) {
+    PixelStoreModes modes = pack;
+    const int64_t skip_rows = pack.skip_rows + (int64_t{pack.skip_images} + k) * image_rows;
+    if (volume && skip_rows > INT32_MAX) return record_error(c, GL_INVALID_VALUE);
+    if (volume) modes.skip_rows = static_cast<GLint>(skip_rows);
+    pipeline::Framebuffer source;
+    source.color = {rgba.data() + static_cast<size_t>(k) * static_cast<size_t>(rows) *
+                                      static_cast<size_t>(l->stored_width()),
+                    l->stored_width(),
+                    rows,
+                    0,
+                    true,
+                    pipeline::ColorFormat::kRgba8};
+    pack_pixels(source, {0, 0, l->stored_width(), rows, format, type}, modes, pixels);
+  }
 }
 
 // One value of glGetTexLevelParameter, or nothing for an unknown pname.
-std::optional<double> level_parameter(int width, int height, int border, TextureLevelFormat format,
-                                      GLenum pname) {
+// `depth`: the 3D level's depth with its border; 1 for 1D and 2D levels.
+std::optional<double> level_parameter(int width, int height, int depth, int border,
+                                      TextureLevelFormat format, GLenum pname) {
   switch (pname) {
     case GL_TEXTURE_WIDTH:
       return width;
     case GL_TEXTURE_HEIGHT:
       return height;
     case GL_TEXTURE_DEPTH:
-      return width > 0 ? 1 : 0;
+      return width > 0 ? depth : 0;
     case GL_TEXTURE_BORDER:
       return border;
     case GL_TEXTURE_INTERNAL_FORMAT:  // == GL_TEXTURE_COMPONENTS
@@ -137,24 +158,27 @@ std::optional<double> level_parameter(int width, int height, int border, Texture
 std::optional<double> get_level_parameter(Context& c, GLenum target, GLint level, GLenum pname) {
   if (reject_inside_begin_end(c)) return std::nullopt;
   const bool proxy = is_proxy(target);
-  if (!proxy && target != GL_TEXTURE_1D && target != GL_TEXTURE_2D)
+  const bool volume = target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D;
+  if (!proxy && !pixels_target(target) && target != GL_TEXTURE_3D)
     return record_error(c, GL_INVALID_ENUM), std::nullopt;
-  if (level < 0 || level >= kMaxTextureLevels)
+  if (level < 0 || level >= (volume ? kMax3dTextureLevels : kMaxTextureLevels))
     return record_error(c, GL_INVALID_VALUE), std::nullopt;
   std::optional<double> value;
   if (proxy) {
-    const ProxyTexture& p =
-        target == GL_PROXY_TEXTURE_1D ? c.textures.proxy_1d : c.textures.proxy_2d;
+    const ProxyTexture& p = target == GL_PROXY_TEXTURE_1D   ? c.textures.proxy_1d
+                            : target == GL_PROXY_TEXTURE_2D ? c.textures.proxy_2d
+                                                            : c.textures.proxy_3d;
     ProxyTextureLevel l;
     if (static_cast<size_t>(level) < p.levels.size()) l = p.levels[static_cast<size_t>(level)];
-    value = level_parameter(l.width, l.height, l.border, l.format, pname);
+    value = level_parameter(l.width, l.height, volume ? l.depth : 1, l.border, l.format, pname);
   } else {
     const TextureObject& object = bound_texture(c, active_unit(c), *binding_target(target));
     const pipeline::TextureLevel* l = query_level(object, level);
     const bool one_d = target == GL_TEXTURE_1D;
-    value = l ? level_parameter(l->stored_width(), one_d ? 1 : l->height + 2 * l->border, l->border,
-                                object.level_formats[static_cast<size_t>(level)], pname)
-              : level_parameter(0, 0, 0, {}, pname);
+    const int depth = l && volume ? l->depth + 2 * l->border : 1;
+    value = l ? level_parameter(l->stored_width(), one_d ? 1 : l->height + 2 * l->border, depth,
+                                l->border, object.level_formats[static_cast<size_t>(level)], pname)
+              : level_parameter(0, 0, 0, 0, {}, pname);
   }
   if (!value || *value < 0) return record_error(c, GL_INVALID_ENUM), std::nullopt;
   return value;

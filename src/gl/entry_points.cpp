@@ -533,6 +533,17 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glFogCoordfvEXT),
     CANDELA_ENTRY(glFogCoorddEXT),
     CANDELA_ENTRY(glFogCoorddvEXT),
+    // api_texture_3d.cpp (GL 1.2 3D textures, EXT_texture3D, EXT_copy_texture)
+    CANDELA_ENTRY(glTexImage3D),
+    CANDELA_ENTRY(glTexSubImage3D),
+    CANDELA_ENTRY(glCopyTexSubImage3D),
+    CANDELA_ENTRY(glTexImage3DEXT),
+    CANDELA_ENTRY(glTexSubImage3DEXT),
+    CANDELA_ENTRY(glCopyTexSubImage3DEXT),
+    CANDELA_ENTRY(glCopyTexImage1DEXT),
+    CANDELA_ENTRY(glCopyTexImage2DEXT),
+    CANDELA_ENTRY(glCopyTexSubImage1DEXT),
+    CANDELA_ENTRY(glCopyTexSubImage2DEXT),
     // api_point_parameters.cpp (GL 1.4, ARB/EXT_point_parameters)
     CANDELA_ENTRY(glPointParameterf),
     CANDELA_ENTRY(glPointParameterfv),

@@ -146,6 +146,7 @@ pipeline::TextureSampler make_sampler(const TextureParameters& p, int max_level,
   s.mag_filter = to_filter(p.mag_filter);
   s.wrap_s = to_wrap(p.wrap_s);
   s.wrap_t = to_wrap(p.wrap_t);
+  s.wrap_r = to_wrap(p.wrap_r);
   s.border_color = p.border_color;
   s.min_lod = p.min_lod;
   s.max_lod = p.max_lod;
@@ -173,8 +174,7 @@ pipeline::TextureUnit make_texture_unit(const Context& context, int unit) {
   const TextureUnitEnables& enables = context.state.texture.units[index];
   const TextureUnitState& state = context.state.texture.unit_state[index];
   const std::optional<TextureBindingTarget> target = enabled_target(enables);
-  if (!target || (*target != TextureBindingTarget::k1d && *target != TextureBindingTarget::k2d))
-    return u;
+  if (!target || *target == TextureBindingTarget::kCubeMap) return u;
   const TextureObject& object = bound_texture(context, unit, *target);
   const std::optional<int> max_level = complete_max_level(object);
   if (!max_level) return u;

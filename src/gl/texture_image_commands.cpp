@@ -15,6 +15,7 @@
 #include "gl/limits.hpp"
 #include "gl/pixel_transfer.hpp"
 #include "gl/texture_formats.hpp"
+#include "gl/texture_image_3d.hpp"
 #include "gl/texture_objects.hpp"
 #include "gl/texture_upload.hpp"
 
@@ -233,9 +234,11 @@ void generate_mipmaps(TextureObject& object) {
     const pipeline::TextureLevel& source = object.image->levels[level];
     // An empty level (a width or height of 0) has nothing to halve.
     if (source.width <= 0 || source.height <= 0 || source.texels.empty()) break;
-    if (source.width <= 1 && source.height <= 1) break;
+    if (source.width <= 1 && source.height <= 1 && source.depth <= 1) break;
     if (static_cast<int>(level) >= object.parameters.max_level) break;
-    pipeline::TextureLevel half = halve_texture_level(source, object.image->target);
+    pipeline::TextureLevel half = object.image->target == pipeline::TextureTarget::k3d
+                                      ? halve_volume_level(source)
+                                      : halve_texture_level(source, object.image->target);
     store_level(object, static_cast<int>(level) + 1, std::move(half), format);
   }
 }

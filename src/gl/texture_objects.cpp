@@ -124,8 +124,13 @@ void store_level(TextureObject& object, int level, pipeline::TextureLevel&& texe
   if (object.level_formats.size() <= index) object.level_formats.resize(index + 1);
   image.levels[index] = std::move(texels);
   object.level_formats[index] = format;
-  image.target =
-      object.target == GL_TEXTURE_1D ? pipeline::TextureTarget::k1d : pipeline::TextureTarget::k2d;
+  // The default 3D object has target 0: its image already says k3d
+  // (texture_image_3d.cpp).
+  using pipeline::TextureTarget;
+  image.target = object.target == GL_TEXTURE_1D ? TextureTarget::k1d
+                 : object.target == GL_TEXTURE_3D || image.target == TextureTarget::k3d
+                     ? TextureTarget::k3d
+                     : TextureTarget::k2d;
   sync_image_format(object);
 }
 
@@ -149,9 +154,9 @@ std::optional<int> complete_max_level(const TextureObject& object) {
   const pipeline::TextureLevel& first = image.levels[base];
   if (first.width <= 0 || first.height <= 0) return std::nullopt;
   if (!min_filter_uses_mipmaps(p.min_filter)) return p.base_level;
-  // The chain halves each dimension (floor, at least 1) down to 1 × 1, up
-  // to max_level; every level the same border and internal format.
-  const int largest = std::max(first.width, first.height);
+  // The chain halves each dimension (floor, at least 1) down to 1 × 1
+  // (× 1), up to max_level; every level the same border and internal format.
+  const int largest = std::max({first.width, first.height, first.depth});
   const int chain = std::bit_width(static_cast<unsigned>(largest)) - 1;
   const int last = std::min(p.base_level + chain, p.max_level);
   const GLint internal_format = object.level_formats[base].internal_format;
@@ -161,7 +166,8 @@ std::optional<int> complete_max_level(const TextureObject& object) {
     const pipeline::TextureLevel& l = image.levels[index];
     const int shift = level - p.base_level;
     if (l.width != std::max(1, first.width >> shift) ||
-        l.height != std::max(1, first.height >> shift) || l.border != first.border ||
+        l.height != std::max(1, first.height >> shift) ||
+        l.depth != std::max(1, first.depth >> shift) || l.border != first.border ||
         object.level_formats[index].internal_format != internal_format)
       return std::nullopt;
   }

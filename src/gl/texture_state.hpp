@@ -62,7 +62,7 @@ struct TextureObject {
 
 // The proxy targets' state (§3.8.1): only the level sizes and formats.
 struct ProxyTextureLevel {
-  int width = 0, height = 0, border = 0;
+  int width = 0, height = 0, depth = 0, border = 0;
   TextureLevelFormat format;
 };
 struct ProxyTexture {
@@ -79,7 +79,7 @@ struct TextureObjects {
       std::make_shared<TextureObject>(), std::make_shared<TextureObject>(),
       std::make_shared<TextureObject>(), std::make_shared<TextureObject>()};
   GLuint next_name = 1;  // glGenTextures searches upward from here
-  ProxyTexture proxy_1d, proxy_2d;
+  ProxyTexture proxy_1d, proxy_2d, proxy_3d;
 };
 
 // glTexEnv (table 6.21) for GL_TEXTURE_ENV and GL_TEXTURE_FILTER_CONTROL.

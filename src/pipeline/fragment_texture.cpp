@@ -10,27 +10,55 @@ namespace candela::pipeline {
 namespace {
 
 struct Coordinates {
-  float s = 0, t = 0;
+  float s = 0, t = 0, r = 0;  // r: kThreeD only
 };
 
-// (s/q, t/q) of `unit` at the centre of pixel (x, y).
+// (s/q, t/q) of `unit` at the centre of pixel (x, y), and r/q for a 3D
+// texture (kThreeD; chosen per unit and span, so 2D units never pay it).
+template <bool kThreeD>
 Coordinates coordinates_at(const SetupTriangle& triangle, const std::array<Plane, 4>& planes, int x,
                            int y) {
   const float w = 1.0f / triangle.inverse_w.at(x, y);
   const float s = planes[0].at(x, y) * w, t = planes[1].at(x, y) * w, q = planes[3].at(x, y) * w;
-  if (q == 1.0f) return {s, t};
+  float r = 0.0f;
+  if constexpr (kThreeD) r = planes[2].at(x, y) * w;
+  if (q == 1.0f) return {s, t, r};
   const float inverse_q = 1.0f / q;
-  return {s * inverse_q, t * inverse_q};
+  return {s * inverse_q, t * inverse_q, r * inverse_q};
 }
 
 // λ of the 2×2 quad whose lower-left pixel is (qx, qy).
+template <bool kThreeD>
 float quad_lod(const SetupTriangle& triangle, const std::array<Plane, 4>& planes,
                const TextureUnit& unit, int qx, int qy) {
-  const Coordinates c00 = coordinates_at(triangle, planes, qx, qy);
-  const Coordinates c10 = coordinates_at(triangle, planes, qx + 1, qy);
-  const Coordinates c01 = coordinates_at(triangle, planes, qx, qy + 1);
+  const Coordinates c00 = coordinates_at<kThreeD>(triangle, planes, qx, qy);
+  const Coordinates c10 = coordinates_at<kThreeD>(triangle, planes, qx + 1, qy);
+  const Coordinates c01 = coordinates_at<kThreeD>(triangle, planes, qx, qy + 1);
   return texture_lod(*unit.image, unit.sampler, c10.s - c00.s, c10.t - c00.t, c01.s - c00.s,
-                     c01.t - c00.t);
+                     c01.t - c00.t, c10.r - c00.r, c01.r - c00.r);
+}
+
+// Coordinates and λ (when `needs_lod`) of the fragments of `mask`.
+template <bool kThreeD>
+void span_coordinates(const SetupTriangle& triangle, const std::array<Plane, 4>& planes,
+                      const TextureUnit& unit, bool needs_lod, int y, int x0, uint64_t mask,
+                      float* s, float* t, float* r, float* lod) {
+  const int quad_y = y & ~1;
+  int lod_quad_x = x0 - 2;  // no quad yet
+  float quad_value = 0.0f;
+  for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
+    const int i = std::countr_zero(bits);
+    const int x = x0 + i;
+    const Coordinates c = coordinates_at<kThreeD>(triangle, planes, x, y);
+    s[i] = c.s;
+    t[i] = c.t;
+    if constexpr (kThreeD) r[i] = c.r;
+    if (needs_lod && (x & ~1) != lod_quad_x) {
+      lod_quad_x = x & ~1;
+      quad_value = quad_lod<kThreeD>(triangle, planes, unit, lod_quad_x, quad_y);
+    }
+    lod[i] = quad_value;
+  }
 }
 
 }  // namespace
@@ -120,30 +148,21 @@ void texture_span(const SetupTriangle& triangle, const TexturedTriangle& texture
                   SpanColors& colors) {
   // Unit by unit: coordinates and λ of every fragment, then one call of the
   // unit's span sampler; then the texture functions fragment by fragment.
-  alignas(16) float s[kMaxSpanPixels], t[kMaxSpanPixels], lod[kMaxSpanPixels];
+  alignas(16) float s[kMaxSpanPixels], t[kMaxSpanPixels], r[kMaxSpanPixels], lod[kMaxSpanPixels];
   alignas(16) float texels[kMaxTextureUnits][4 * kMaxSpanPixels];
-  const int quad_y = y & ~1;
   for (uint32_t units = texturing.enabled_units; units != 0; units &= units - 1) {
     const int unit_index = std::countr_zero(units);
     const auto u = static_cast<size_t>(unit_index);
     const std::array<Plane, 4>& planes = textured.over_w[u];
     const bool needs_lod = (texturing.lod_units >> unit_index) & 1u;
-    int lod_quad_x = x0 - 2;  // no quad yet
-    float quad_value = 0.0f;
-    for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {
-      const int i = std::countr_zero(bits);
-      const int x = x0 + i;
-      const Coordinates c = coordinates_at(triangle, planes, x, y);
-      s[i] = c.s;
-      t[i] = c.t;
-      if (needs_lod && (x & ~1) != lod_quad_x) {
-        lod_quad_x = x & ~1;
-        quad_value = quad_lod(triangle, planes, texturing.units[u], lod_quad_x, quad_y);
-      }
-      lod[i] = quad_value;
-    }
     const PreparedTexture& prepared = texturing.prepared[u];
-    prepared.sample_span(prepared, s, t, lod, mask, texels[u]);
+    if (prepared.three_d)
+      span_coordinates<true>(triangle, planes, texturing.units[u], needs_lod, y, x0, mask, s, t, r,
+                             lod);
+    else
+      span_coordinates<false>(triangle, planes, texturing.units[u], needs_lod, y, x0, mask, s, t, r,
+                              lod);
+    prepared.sample_span(prepared, s, t, r, lod, mask, texels[u]);
   }
   if (texturing.single_unit_env) {
     const auto u = static_cast<size_t>(std::countr_zero(texturing.enabled_units));

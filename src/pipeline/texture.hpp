@@ -46,14 +46,16 @@ struct TextureLevel {
   int border = 0;             // 0 or 1 (glTexImage's border argument)
   // (width + 2·border) × rows texels, row-major, row 0 at t = 0 (the
   // bottom, as glTexImage's first row), the border included; rows is
-  // height + 2·border for 2D and 1 for 1D. Byte order R, G, B, A:
-  // texel = R | G << 8 | B << 16 | A << 24.
+  // height + 2·border for 2D and 1 for 1D. A 3D level stacks depth +
+  // 2·border such images, image 0 at r = 0 (§3.8.1: glTexImage3D's first).
+  // Byte order R, G, B, A: texel = R | G << 8 | B << 16 | A << 24.
   std::vector<uint32_t> texels;
+  int depth = 1;  // without the border; 1 for 1D and 2D
 
   int stored_width() const { return width + 2 * border; }
 };
 
-enum class TextureTarget : uint8_t { k1d, k2d };
+enum class TextureTarget : uint8_t { k1d, k2d, k3d };
 
 struct TextureImage {
   TextureTarget target = TextureTarget::k2d;
@@ -75,7 +77,7 @@ enum class TextureFilter : uint8_t {
   kLinearMipmapLinear,
 };
 
-// GL_TEXTURE_WRAP_S / _T (§3.8.7): GL_CLAMP clamps the coordinate to
+// GL_TEXTURE_WRAP_S / _T / _R (§3.8.7): GL_CLAMP clamps the coordinate to
 // [0, 1] (linear filtering then reaches the border), CLAMP_TO_EDGE (1.2)
 // to the edge texel centres, CLAMP_TO_BORDER (1.3) to half a texel past
 // the edge (border only), MIRRORED_REPEAT (1.4) mirrors every other repeat.
@@ -94,7 +96,8 @@ struct TextureSampler {
   TextureFilter mag_filter = TextureFilter::kLinear;
   TextureWrap wrap_s = TextureWrap::kRepeat;
   TextureWrap wrap_t = TextureWrap::kRepeat;
-  Vec4 border_color{0, 0, 0, 0};  // clamped to [0, 1]
+  TextureWrap wrap_r = TextureWrap::kRepeat;  // 3D textures only
+  Vec4 border_color{0, 0, 0, 0};              // clamped to [0, 1]
   float min_lod = -1000.0f, max_lod = 1000.0f;
   // The levels sampling may use: base_level … max_level, both present
   // (the GL side clamps max_level to the last level of a complete chain).

@@ -231,14 +231,71 @@ struct LevelSampler {
   }
 };
 
-// The filters of one level, as policies the span sampler inlines: the
-// general ones (any wrap mode, border texels, 1D) …
+// The filters of a 3D level (§3.8.8): NEAREST the texel (⌊u⌋, ⌊v⌋, ⌊w⌋),
+// LINEAR the 2×2×2 texels around (u − ½, v − ½, w − ½), any wrap mode on
+// each of s, t, r, border texels included.
+struct VolumeSampler {
+  const TextureLevel& level;
+  Vec4 border;  // 0 … 255
+
+  // Texel (i, j, k), each counted from the first texel inside the border.
+  Vec4 fetch(int i, int j, int k) const {
+    const int b = level.border;
+    if (i < -b || i >= level.width + b || j < -b || j >= level.height + b || k < -b ||
+        k >= level.depth + b)
+      return border;
+    const auto row_texels = static_cast<size_t>(level.stored_width());
+    const auto image_texels = row_texels * static_cast<size_t>(level.height + 2 * b);
+    const size_t index = static_cast<size_t>(k + b) * image_texels +
+                         static_cast<size_t>(j + b) * row_texels + static_cast<size_t>(i + b);
+    return index < level.texels.size() ? unpack_texel(level.texels[index]) : border;
+  }
+
+  Vec4 nearest(const TextureSampler& sampler, float s, float t, float r) const {
+    return fetch(wrap_nearest(sampler.wrap_s, s, level.width),
+                 wrap_nearest(sampler.wrap_t, t, level.height),
+                 wrap_nearest(sampler.wrap_r, r, level.depth));
+  }
+
+  // Equation 3.21 extended by γ: two bilinear images blended along r.
+  Vec4 linear(const TextureSampler& sampler, float s, float t, float r) const {
+    const LinearTaps x = wrap_linear(sampler.wrap_s, s, level.width);
+    const LinearTaps y = wrap_linear(sampler.wrap_t, t, level.height);
+    const LinearTaps z = wrap_linear(sampler.wrap_r, r, level.depth);
+    auto bilinear = [&](int k) {
+      const Vec4 bottom = lerp(fetch(x.i0, y.i0, k), fetch(x.i1, y.i0, k), x.alpha);
+      const Vec4 top = lerp(fetch(x.i0, y.i1, k), fetch(x.i1, y.i1, k), x.alpha);
+      return lerp(bottom, top, y.alpha);
+    };
+    return lerp(bilinear(z.i0), bilinear(z.i1), z.alpha);
+  }
+};
+
+// The filters of one level, as policies the span sampler inlines
+// (kThreeD: they read r): the general ones (any wrap mode, border
+// texels, 1D) …
 struct GeneralFilters {
-  static Lanes nearest(const PreparedTexture& p, const TextureLevel& level, float s, float t) {
+  static constexpr bool kThreeD = false;
+  static Lanes nearest(const PreparedTexture& p, const TextureLevel& level, float s, float t,
+                       float) {
     return to_lanes(LevelSampler{level, p.one_d, p.border}.nearest(p.sampler, s, t));
   }
-  static Lanes linear(const PreparedTexture& p, const TextureLevel& level, float s, float t) {
+  static Lanes linear(const PreparedTexture& p, const TextureLevel& level, float s, float t,
+                      float) {
     return to_lanes(LevelSampler{level, p.one_d, p.border}.linear(p.sampler, s, t));
+  }
+};
+
+// … the 3D ones …
+struct VolumeFilters {
+  static constexpr bool kThreeD = true;
+  static Lanes nearest(const PreparedTexture& p, const TextureLevel& level, float s, float t,
+                       float r) {
+    return to_lanes(VolumeSampler{level, p.border}.nearest(p.sampler, s, t, r));
+  }
+  static Lanes linear(const PreparedTexture& p, const TextureLevel& level, float s, float t,
+                      float r) {
+    return to_lanes(VolumeSampler{level, p.border}.linear(p.sampler, s, t, r));
   }
 };
 
@@ -247,8 +304,9 @@ struct GeneralFilters {
 // nearest_index and linear_taps, which the general filters use too).
 template <bool kRepeatS, bool kRepeatT>
 struct FastFilters {
+  static constexpr bool kThreeD = false;
   [[gnu::always_inline]] static Lanes nearest(const PreparedTexture&, const TextureLevel& level,
-                                              float s, float t) {
+                                              float s, float t, float) {
     const int i = nearest_index<kRepeatS>(s, level.width);
     const int j = nearest_index<kRepeatT>(t, level.height);
     return texel_lanes(level.texels[static_cast<size_t>(j) * static_cast<size_t>(level.width) +
@@ -256,7 +314,7 @@ struct FastFilters {
   }
   // LevelSampler::linear's three lerps, a + (b − a)·t.
   [[gnu::always_inline]] static Lanes linear(const PreparedTexture&, const TextureLevel& level,
-                                             float s, float t) {
+                                             float s, float t, float) {
     const LinearTaps x = linear_taps<kRepeatS>(s, level.width);
     const LinearTaps y = linear_taps<kRepeatT>(t, level.height);
     const uint32_t* row0 = level.texels.data() + static_cast<size_t>(y.i0) * level.width;
@@ -297,14 +355,18 @@ bool texture_needs_lod(const TextureSampler& sampler) {
 }
 
 float texture_lod(const TextureImage& image, const TextureSampler& sampler, float ds_dx,
-                  float dt_dx, float ds_dy, float dt_dy) {
+                  float dt_dx, float ds_dy, float dt_dy, float dr_dx, float dr_dy) {
   const auto base = static_cast<size_t>(sampler.base_level);
   if (base >= image.levels.size()) return 0.0f;
   const TextureLevel& level = image.levels[base];
   const auto w = static_cast<float>(level.width);
   const float h = image.target == TextureTarget::k1d ? 0.0f : static_cast<float>(level.height);
+  // §3.8.8 equation 3.17 with its third term: the 3D scale factor.
+  const float d = image.target == TextureTarget::k3d ? static_cast<float>(level.depth) : 0.0f;
   const float du_dx = ds_dx * w, dv_dx = dt_dx * h, du_dy = ds_dy * w, dv_dy = dt_dy * h;
-  const float rho_squared = std::max(du_dx * du_dx + dv_dx * dv_dx, du_dy * du_dy + dv_dy * dv_dy);
+  const float dw_dx = dr_dx * d, dw_dy = dr_dy * d;
+  const float rho_squared = std::max(du_dx * du_dx + dv_dx * dv_dx + dw_dx * dw_dx,
+                                     du_dy * du_dy + dv_dy * dv_dy + dw_dy * dw_dy);
   return 0.5f * fast_log2(rho_squared);  // log2 √x
 }
 
@@ -314,12 +376,12 @@ namespace {
 // (equations 3.22–3.23), F filters them.
 template <class F>
 [[gnu::always_inline]] inline Lanes filter_fragment(const PreparedTexture& p, float s, float t,
-                                                    float lod) {
+                                                    float r, float lod) {
   const TextureSampler& sampler = p.sampler;
   const TextureLevel* levels = p.image->levels.data();
   auto filter = [&](int d, bool linear) __attribute__((always_inline)) {
     const TextureLevel& level = levels[std::clamp(d, p.base, p.last)];
-    return linear ? F::linear(p, level, s, t) : F::nearest(p, level, s, t);
+    return linear ? F::linear(p, level, s, t, r) : F::nearest(p, level, s, t, r);
   };
   constexpr float kInverse255 = 1.0f / 255.0f;
   float lambda = lod + sampler.lod_bias;
@@ -355,11 +417,13 @@ template <class F>
 }
 
 template <class F>
-void sample_span_with(const PreparedTexture& p, const float* s, const float* t, const float* lod,
-                      uint64_t mask, float* out) {
+void sample_span_with(const PreparedTexture& p, const float* s, const float* t, const float* r,
+                      const float* lod, uint64_t mask, float* out) {
   for (; mask != 0; mask &= mask - 1) {
     const int i = std::countr_zero(mask);
-    store_lanes(filter_fragment<F>(p, s[i], t[i], lod[i]), out + 4 * i);
+    float r_i = 0.0f;
+    if constexpr (F::kThreeD) r_i = r[i];
+    store_lanes(filter_fragment<F>(p, s[i], t[i], r_i, lod[i]), out + 4 * i);
   }
 }
 
@@ -373,7 +437,7 @@ SpanSampler fast_span_sampler(bool repeat_s, bool repeat_t) {
 
 // No level to sample (an incomplete texture reaching the pipeline).
 void sample_span_empty(const PreparedTexture&, const float*, const float*, const float*,
-                       uint64_t mask, float* out) {
+                       const float*, uint64_t mask, float* out) {
   for (; mask != 0; mask &= mask - 1) {
     float* texel = out + 4 * std::countr_zero(mask);
     texel[0] = texel[1] = texel[2] = 0.0f;
@@ -390,6 +454,7 @@ PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler&
   p.last = std::min(sampler.max_level, static_cast<int>(image.levels.size()) - 1);
   p.base = std::clamp(sampler.base_level, 0, std::max(p.last, 0));
   p.one_d = image.target == TextureTarget::k1d;
+  p.three_d = image.target == TextureTarget::k3d;
   p.border = border_texel(image.format, sampler.border_color) * 255.0f;
   const TextureFilter min = sampler.min_filter;
   p.mag_threshold = sampler.mag_filter == TextureFilter::kLinear &&
@@ -399,6 +464,10 @@ PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler&
                         : 0.0f;
   if (p.last < 0) {
     p.sample_span = sample_span_empty;
+    return p;
+  }
+  if (p.three_d) {
+    p.sample_span = sample_span_with<VolumeFilters>;
     return p;
   }
   bool fast = !p.one_d;
@@ -419,10 +488,10 @@ PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler&
 }
 
 Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, float s, float t,
-                    float lod) {
+                    float lod, float r) {
   const PreparedTexture p = prepare_texture(image, sampler);
   float out[4];
-  p.sample_span(p, &s, &t, &lod, 1, out);
+  p.sample_span(p, &s, &t, &r, &lod, 1, out);
   return {out[0], out[1], out[2], out[3]};
 }
 

@@ -3,7 +3,8 @@
 // selection, for one texture coordinate.
 //
 // Consumes: a TextureImage and its TextureSampler (texture.hpp), the
-//   coordinates (s, t) after the division by q, and the level of detail λ
+//   coordinates (s, t, r) after the division by q (r read by 3D textures
+//   only), and the level of detail λ
 //   (texture_lod below) of the fragment.
 // Produces: the filtered texel τ as RGBA in [0, 1] (texels are 8-bit and
 //   already expanded from their base format, texture.hpp).
@@ -14,8 +15,10 @@
 //   [TEXTURE_MIN_LOD, TEXTURE_MAX_LOD]; λ > c is minification, with c = 0.5
 //   when the magnification filter is LINEAR and the minification filter
 //   NEAREST_MIPMAP_NEAREST or NEAREST_MIPMAP_LINEAR, else c = 0 (§3.8.9);
+//   For a 3D texture w = r·d enters ρ as a third term (equation 3.17).
 // - NEAREST: the texel (⌊u⌋, ⌊v⌋) after wrapping; LINEAR: the 2×2 texels
-//   around (u − ½, v − ½) weighted by the fractions α, β (equation 3.21),
+//   around (u − ½, v − ½) weighted by the fractions α, β (equation 3.21;
+//   3D: the 2×2×2 texels around (u − ½, v − ½, w − ½) with γ as well),
 //   texels outside the image (CLAMP, CLAMP_TO_BORDER) being the border
 //   texel or, without one, the border colour;
 // - *_MIPMAP_NEAREST: level d = base + ⌈λ + ½⌉ − 1 (base for λ ≤ ½),
@@ -32,10 +35,10 @@
 
 namespace candela::pipeline {
 
-// ρ in texels of the base level from the screen-space derivatives of s and
-// t, then λ (before the bias and the clamp).
+// ρ in texels of the base level from the screen-space derivatives of s, t
+// and (3D textures) r, then λ (before the bias and the clamp).
 float texture_lod(const TextureImage& image, const TextureSampler& sampler, float ds_dx,
-                  float dt_dx, float ds_dy, float dt_dy);
+                  float dt_dx, float ds_dy, float dt_dy, float dr_dx = 0.0f, float dr_dy = 0.0f);
 
 // Whether λ is needed: the filters differ or a mipmap filter is used.
 bool texture_needs_lod(const TextureSampler& sampler);
@@ -43,18 +46,20 @@ bool texture_needs_lod(const TextureSampler& sampler);
 // A texture and sampler with the per-draw choices made: the levels in use,
 // the border colour as a texel, and the span sampler (a fast one for 2D
 // images without border under REPEAT / CLAMP_TO_EDGE, whose taps are
-// always inside the image, with the filters inlined; the general one
-// otherwise). `image` must outlive it.
+// always inside the image, with the filters inlined; a 3D one; the general
+// one otherwise). `image` must outlive it.
 struct PreparedTexture;
-// τ of the fragments of `mask`: RGBA at out[4i … 4i + 3] for (s[i], t[i])
-// at λ lod[i] (other entries untouched).
+// τ of the fragments of `mask`: RGBA at out[4i … 4i + 3] for (s[i], t[i],
+// r[i]) at λ lod[i] (other entries untouched; r is read by 3D textures
+// only, and may be null for the others).
 using SpanSampler = void (*)(const PreparedTexture& texture, const float* s, const float* t,
-                             const float* lod, uint64_t mask, float* out);
+                             const float* r, const float* lod, uint64_t mask, float* out);
 struct PreparedTexture {
   const TextureImage* image = nullptr;
   TextureSampler sampler;
   Vec4 border;  // the border colour as a texel of the format, 0 … 255
   bool one_d = false;
+  bool three_d = false;        // the coordinates include r (TextureTarget::k3d)
   int base = 0, last = -1;     // the levels sampled
   float mag_threshold = 0.0f;  // c of §3.8.9: λ ≤ c magnifies
   SpanSampler sample_span = nullptr;
@@ -62,9 +67,9 @@ struct PreparedTexture {
 
 PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler);
 
-// τ for (s, t) at level of detail `lod` (texture_lod's value; bias and
+// τ for (s, t, r) at level of detail `lod` (texture_lod's value; bias and
 // clamps are applied here). NaN coordinates sample texel 0 of each axis.
 Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, float s, float t,
-                    float lod);
+                    float lod, float r = 0.0f);
 
 }  // namespace candela::pipeline
