@@ -21,6 +21,8 @@
 // compiled records them, as with SGI's GLU. Return values: 0, or
 // GLU_INVALID_VALUE (sizes, levels), GLU_INVALID_ENUM (format, type,
 // target) or GLU_INVALID_OPERATION (a packed type of the wrong format).
+#include "gl/glu_mipmap.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -35,7 +37,6 @@
 #include <GL/glu.h>
 
 namespace candela::gl {
-namespace {
 
 GLint glu_error_of(GLenum format, GLenum type) {
   switch (validate_texel_format(format, type)) {
@@ -49,10 +50,12 @@ GLint glu_error_of(GLenum format, GLenum type) {
 }
 
 // A box reaching past the image's edge reads the opposite edge, as SGI's.
-int wrap_index(double position, int size) {
+int glu_wrap_index(double position, int size) {
   const int i = static_cast<int>(position) % size;
   return i < 0 ? i + size : i;
 }
+
+namespace {
 
 // Area-weighted box filter over RGBA8, one output pixel at a time.
 TexelRectangle box_scale(const TexelRectangle& in, int width, int height) {
@@ -70,10 +73,10 @@ TexelRectangle box_scale(const TexelRectangle& in, int width, int height) {
       double totals[4] = {0, 0, 0, 0}, area = 0;
       for (double y = cy - hy; y < cy + hy - 1e-9;) {
         const double y_next = std::min(std::floor(y) + 1, cy + hy);
-        const int row = wrap_index(std::floor(y), in.height);
+        const int row = glu_wrap_index(std::floor(y), in.height);
         for (double x = cx - hx; x < cx + hx - 1e-9;) {
           const double x_next = std::min(std::floor(x) + 1, cx + hx);
-          const int column = wrap_index(std::floor(x), in.width);
+          const int column = glu_wrap_index(std::floor(x), in.width);
           const double weight = (x_next - x) * (y_next - y);
           const uint32_t texel =
               in.rgba[static_cast<size_t>(row) * size_t(in.width) + static_cast<size_t>(column)];
@@ -91,6 +94,8 @@ TexelRectangle box_scale(const TexelRectangle& in, int width, int height) {
   return out;
 }
 
+}  // namespace
+
 // SGI's nearestPower: halve until 1 (→ that power) or 3 (→ twice it).
 int nearest_power(int value) {
   int power = 1;
@@ -107,6 +112,8 @@ int floor_log2(int value) {
   while (value > 1) value >>= 1, ++log;
   return log;
 }
+
+namespace {
 
 TexelRectangle halve(const TexelRectangle& in, bool one_d) {
   pipeline::TextureLevel level{in.width, in.height, 0, in.rgba};

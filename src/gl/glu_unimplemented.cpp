@@ -1,9 +1,8 @@
 // The parts of GLU 1.3 Candela does not implement yet: the NURBS renderer
-// (§7), the polygon tessellator (§5) and the 3D mipmap helpers (§3.1,
-// Candela has no 3D textures). They are defined so that programs which only
-// reference them link; a call prints one clear line on stderr per function
-// (once) and does nothing: the constructors return NULL, which GLU's own
-// functions accept, and the image helpers return GLU_INVALID_OPERATION.
+// (§7) and the polygon tessellator (§5). They are defined so that programs
+// which only reference them link; a call prints one clear line on stderr
+// per function (once) and does nothing: the constructors return NULL,
+// which GLU's own functions accept.
 #include <cstdio>
 #include <mutex>
 #include <set>
@@ -29,10 +28,6 @@ void nurbs(const char* function) {
 }
 void tess(const char* function) {
   report_unimplemented(function, "tessellator");
-}
-GLint image(const char* function) {
-  report_unimplemented(function, "3D mipmap helpers (3D textures are not implemented)");
-  return GLU_INVALID_OPERATION;
 }
 
 }  // namespace
@@ -139,17 +134,6 @@ GLAPI void GLAPIENTRY gluNextContour(GLUtesselator*, GLenum) {
 }
 GLAPI void GLAPIENTRY gluEndPolygon(GLUtesselator*) {
   tess("gluEndPolygon");
-}
-
-// 3D mipmaps (§3.1; Candela samples no 3D textures; the rest of §3.1 is
-// gl/glu_mipmap.cpp).
-GLAPI GLint GLAPIENTRY gluBuild3DMipmaps(GLenum, GLint, GLsizei, GLsizei, GLsizei, GLenum, GLenum,
-                                         const void*) {
-  return image("gluBuild3DMipmaps");
-}
-GLAPI GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum, GLint, GLsizei, GLsizei, GLsizei, GLenum,
-                                              GLenum, GLint, GLint, GLint, const void*) {
-  return image("gluBuild3DMipmapLevels");
 }
 
 }  // extern "C"

@@ -48,8 +48,8 @@ int64_t texel_count(GLsizei width, GLsizei height, GLsizei depth) {
   return int64_t{width} * height * depth;
 }
 
-// The width × height × depth texels of `upload` (a width × rows image),
-// image k from row k · image_rows.
+}  // namespace
+
 std::vector<uint32_t> gather_volume(const TexelRectangle& rows, int height, int depth,
                                     int image_rows) {
   const auto row_texels = static_cast<size_t>(rows.width);
@@ -64,6 +64,8 @@ std::vector<uint32_t> gather_volume(const TexelRectangle& rows, int height, int 
     }
   return out;
 }
+
+namespace {
 
 // The upload's texels after the pixel transfer of this execution (a
 // display list defers it, §5.4), image after image.
@@ -266,7 +268,7 @@ AxisTaps axis_taps(int x, int half_size, int source_size, int border) {
 
 }  // namespace
 
-pipeline::TextureLevel halve_volume_level(const pipeline::TextureLevel& source) {
+pipeline::TextureLevel halve_volume_level(const pipeline::TextureLevel& source, bool round) {
   pipeline::TextureLevel half;
   const int b = source.border;
   half.border = b;
@@ -297,7 +299,7 @@ pipeline::TextureLevel halve_volume_level(const pipeline::TextureLevel& source) 
             }
         uint32_t texel = 0;
         for (size_t channel = 0; channel < 4; ++channel)
-          texel |= ((sums[channel] + count / 2) / count) << (8 * channel);
+          texel |= ((sums[channel] + (round ? count / 2 : 0)) / count) << (8 * channel);
         half.texels[out] = texel;
       }
     }

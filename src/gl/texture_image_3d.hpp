@@ -62,6 +62,11 @@ VolumeUpload unpack_volume(int width, int height, int depth, GLenum format, GLen
                            const PixelStoreModes& modes, const void* pixels,
                            const PixelTransferState* transfer);
 
+// The width × height × depth texels of an unpacked volume (`rows`: its
+// width × rows image, image k from row k · image_rows).
+std::vector<uint32_t> gather_volume(const TexelRectangle& rows, int height, int depth,
+                                    int image_rows);
+
 void tex_image_3d(Context& context, const TexImage3dArgs& args, VolumeUpload upload);
 void tex_sub_image_3d(Context& context, const TexSubImage3dArgs& args, const VolumeUpload& upload);
 // `args.depth` is 1: one framebuffer rectangle into image zoffset.
@@ -70,7 +75,8 @@ void copy_tex_sub_image_3d(Context& context, const TexSubImage3dArgs& args, GLin
 // One box-filter halving of a 3D level: each texel the rounded mean of the
 // 2 × 2 × 2 texels it covers (a dimension of 1 stays 1 and is not
 // averaged); border texels come from the source's border at the matching
-// place.
-pipeline::TextureLevel halve_volume_level(const pipeline::TextureLevel& source);
+// place. `round`: the mean rounded to nearest (GL_GENERATE_MIPMAP), else
+// truncated (SGI's GLU halves 3D images so, after its 16-bit scaling).
+pipeline::TextureLevel halve_volume_level(const pipeline::TextureLevel& source, bool round = true);
 
 }  // namespace candela::gl
