@@ -40,7 +40,12 @@ void pixel_store(Context& c, GLenum pname, GLint value) {
       break;
   }
   PixelStoreModes& modes = pack ? store.pack : store.unpack;
-  if (!pack) name = pname + (GL_PACK_SWAP_BYTES - GL_UNPACK_SWAP_BYTES);
+  // The GL 1.1 unpack enums sit 0x10 below their pack twins; GL 1.2's
+  // image height and skip images 2 above (0x806D/E against 0x806B/C).
+  if (!pack)
+    name = pname == GL_UNPACK_IMAGE_HEIGHT  ? GLenum{GL_PACK_IMAGE_HEIGHT}
+           : pname == GL_UNPACK_SKIP_IMAGES ? GLenum{GL_PACK_SKIP_IMAGES}
+                                            : pname + (GL_PACK_SWAP_BYTES - GL_UNPACK_SWAP_BYTES);
   auto set_count = [&](GLint& field) {
     if (value < 0) return record_error(c, GL_INVALID_VALUE);
     field = value;
