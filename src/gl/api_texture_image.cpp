@@ -176,9 +176,13 @@ std::optional<double> get_level_parameter(Context& c, GLenum target, GLint level
     const pipeline::TextureLevel* l = query_level(object, level);
     const bool one_d = target == GL_TEXTURE_1D;
     const int depth = l && volume ? l->depth + 2 * l->border : 1;
+    // A level specified empty (a size of 0) keeps its format, as Mesa.
+    const auto index = static_cast<size_t>(level);
+    const TextureLevelFormat format =
+        index < object.level_formats.size() ? object.level_formats[index] : TextureLevelFormat{};
     value = l ? level_parameter(l->stored_width(), one_d ? 1 : l->height + 2 * l->border, depth,
-                                l->border, object.level_formats[static_cast<size_t>(level)], pname)
-              : level_parameter(0, 0, 0, 0, {}, pname);
+                                l->border, format, pname)
+              : level_parameter(0, 0, 0, 0, format, pname);
   }
   if (!value || *value < 0) return record_error(c, GL_INVALID_ENUM), std::nullopt;
   return value;
