@@ -295,13 +295,48 @@ TEST_F(GluTest, QuadricsCompileIntoDisplayLists) {
   gluDeleteQuadric(q);
 }
 
-TEST(GluUnimplemented, ConstructorsReturnNullAndImageHelpersFail) {
+TEST(GluUnimplemented, ConstructorsReturnNull) {
   EXPECT_EQ(gluNewTess(), nullptr);
   EXPECT_EQ(gluNewNurbsRenderer(), nullptr);
   gluTessVertex(nullptr, nullptr, nullptr);  // accepted, does nothing
-  unsigned char pixels[4] = {};
-  EXPECT_EQ(gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixels),
+}
+
+// gluBuild3DMipmaps* (glu_mipmap_3d.cpp): GLU's error codes, and the
+// levels down to 1 × 1 × 1 (their texels are the conformance program
+// texture_3d_mipmap's, against Mesa's GLU).
+TEST_F(GluTest, Build3DMipmapsChecksAndLoadsEveryLevel) {
+  std::vector<unsigned char> pixels(4 * 4 * 2 * 4, 100);
+  EXPECT_EQ(
+      gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data()),
+      GLU_INVALID_VALUE);
+  EXPECT_EQ(
+      gluBuild3DMipmaps(GL_TEXTURE_2D, GL_RGBA, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data()),
+      GLU_INVALID_ENUM);
+  EXPECT_EQ(gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 1, 1, 1, GL_RGBA, GL_RGBA, pixels.data()),
+            GLU_INVALID_ENUM);
+  EXPECT_EQ(gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 1, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5,
+                              pixels.data()),
             GLU_INVALID_OPERATION);
+  EXPECT_EQ(gluBuild3DMipmapLevels(GL_TEXTURE_3D, GL_RGBA, 4, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, 0, 0,
+                                   3, pixels.data()),
+            GLU_INVALID_VALUE);  // a 4 × 4 × 2 volume has levels 0 … 2
+  ASSERT_EQ(
+      gluBuild3DMipmaps(GL_TEXTURE_3D, GL_RGBA, 4, 4, 2, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data()),
+      0);
+  EXPECT_EQ(glGetError(), GLenum{GL_NO_ERROR});
+  const int expected[3][3] = {{4, 4, 2}, {2, 2, 1}, {1, 1, 1}};
+  for (int level = 0; level < 3; ++level) {
+    GLint w = 0, h = 0, d = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_WIDTH, &w);
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_HEIGHT, &h);
+    glGetTexLevelParameteriv(GL_TEXTURE_3D, level, GL_TEXTURE_DEPTH, &d);
+    EXPECT_EQ(w, expected[level][0]);
+    EXPECT_EQ(h, expected[level][1]);
+    EXPECT_EQ(d, expected[level][2]);
+  }
+  unsigned char last[4] = {};
+  glGetTexImage(GL_TEXTURE_3D, 2, GL_RGBA, GL_UNSIGNED_BYTE, last);
+  EXPECT_EQ(last[0], 100);  // a constant volume stays constant
 }
 
 }  // namespace
