@@ -3,7 +3,7 @@
  * depth too) on a floor at a slant whose r runs along its depth as well.
  * "nearest" (NEAREST_MIPMAP_NEAREST) and "trilinear" (LINEAR_MIPMAP_LINEAR)
  * on a 16 x 16 x 16 texture whose levels each have one colour, r spanning
- * 4 repeats of the depth so the r term decides λ; "flat_r" the same with
+ * 12 repeats of the depth so the r term decides λ; "flat_r" the same with
  * r constant (the 2D λ); "generate": GL_GENERATE_MIPMAP from a glTexImage3D
  * of a checker volume; "glu": gluBuild3DMipmaps of a 16 x 8 x 4 checker
  * volume; "glu_npot": of a 12 x 10 x 6 one, which GLU scales to 16 x 8 x 8
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
       harness_variant(&h, "flat_r")) {
     level_colors(16);
     filters(harness_variant(&h, "nearest") ? GL_NEAREST_MIPMAP_NEAREST : GL_LINEAR_MIPMAP_LINEAR);
-    volume_floor(1.3f, harness_variant(&h, "flat_r") ? 0.0f : 4.0f);
+    volume_floor(1.3f, harness_variant(&h, "flat_r") ? 0.0f : 12.0f);
   }
   if (harness_variant(&h, "generate")) {
     GLubyte* texels = checker_volume(16, 16, 16, 2);
