@@ -138,5 +138,25 @@ TEST(TextureSample3d, MipmapNearestSelectsTheVolumeLevel) {
   EXPECT_FLOAT_EQ(sample_texture(image, s, 0.1f, 0.1f, 0.2f, 0.9f).z, 60.0f / 255.0f);
 }
 
+// §3.8.9: with a LINEAR magnification filter and a NEAREST_MIPMAP_*
+// minification one, λ ≤ c = 0.5 still magnifies, for 3D textures as for
+// 2D (llvmpipe minifies 3D textures from λ > 0: texture_3d_mipmap.c).
+TEST(TextureSample3d, MagnificationThresholdIsAHalfForNearestMipmaps) {
+  TextureImage image = volume_image(4, 4, 4);
+  TextureLevel level1 = ramp_volume(2, 2, 2);
+  for (uint32_t& texel : level1.texels) texel = pack(255, 255, 255, 255);
+  image.levels.push_back(level1);
+  TextureLevel level2 = ramp_volume(1, 1, 1);
+  image.levels.push_back(level2);
+  TextureSampler s = sampler(TextureFilter::kNearestMipmapLinear, TextureWrap::kClampToEdge);
+  s.mag_filter = TextureFilter::kLinear;
+  s.max_level = 2;
+  // λ = 0.4: magnified, LINEAR on level 0 between texels 1 and 2 of s.
+  EXPECT_NEAR(sample_texture(image, s, 0.5f, 0.125f, 0.4f, 0.125f).x, 30.0f / 255.0f, 1e-6f);
+  // λ = 0.75: minified, NEAREST on levels 0 and 1 blended 1 : 3.
+  EXPECT_NEAR(sample_texture(image, s, 0.5f, 0.125f, 0.75f, 0.125f).x,
+              (0.25f * 40.0f + 0.75f * 255.0f) / 255.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace candela::pipeline

@@ -9,10 +9,12 @@
  * volume; "glu_npot": of a 12 x 10 x 6 one, which GLU scales to 16 x 8 x 8
  * first; "glu_levels": gluBuild3DMipmapLevels loading levels 1-4 of an
  * 8 x 8 x 8 volume given as level 1, with GL_TEXTURE_BASE_LEVEL 1.
- * Left out: GL_NEAREST_MIPMAP_LINEAR on the non-cubic glu_npot volume,
- * where llvmpipe minifies with NEAREST near λ = 0.5 and Candela magnifies
- * with LINEAR (the c = 0.5 of §3.8.9, which the 2D filters match);
- * not yet understood. */
+ * Left out: GL_NEAREST_MIPMAP_* with a GL_LINEAR magnification filter
+ * at λ in (0, 0.5]: §3.8.9 sets the magnification threshold c to 0.5
+ * there, and llvmpipe, which keeps c = 0.5 for 2D textures (the
+ * texture_filters program), minifies from λ > 0 for 3D ones (a probe:
+ * level 0 and 1 blended 61 : 39 where λ ≈ 0.39). Candela follows the
+ * spec for both; tests/pipeline/texture_sample_3d_test.cpp checks it. */
 // conformance-class: filled
 // conformance-case: 96x72 nearest
 // conformance-case: 96x72 trilinear
