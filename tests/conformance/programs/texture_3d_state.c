@@ -30,9 +30,9 @@ static void print_ints(const char* what, const GLenum* names, size_t count) {
 }
 
 static void print_level(GLenum target, GLint level) {
-  static const GLenum names[] = {GL_TEXTURE_WIDTH,       GL_TEXTURE_HEIGHT,   GL_TEXTURE_DEPTH,
-                                 GL_TEXTURE_BORDER,      GL_TEXTURE_RED_SIZE, GL_TEXTURE_ALPHA_SIZE,
-                                 GL_TEXTURE_INTERNAL_FORMAT};
+  static const GLenum names[] = {
+      GL_TEXTURE_WIDTH,    GL_TEXTURE_HEIGHT,     GL_TEXTURE_DEPTH,          GL_TEXTURE_BORDER,
+      GL_TEXTURE_RED_SIZE, GL_TEXTURE_ALPHA_SIZE, GL_TEXTURE_INTERNAL_FORMAT};
   fprintf(out, "  level 0x%04x %d:", target, level);
   for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
     GLint v = -7;
@@ -44,10 +44,9 @@ static void print_level(GLenum target, GLint level) {
 }
 
 static void limits_and_bindings(void) {
-  static const GLenum names[] = {GL_MAX_3D_TEXTURE_SIZE,  GL_TEXTURE_BINDING_3D,
-                                 GL_UNPACK_IMAGE_HEIGHT,  GL_UNPACK_SKIP_IMAGES,
-                                 GL_PACK_IMAGE_HEIGHT,    GL_PACK_SKIP_IMAGES,
-                                 GL_TEXTURE_BINDING_2D};
+  static const GLenum names[] = {
+      GL_MAX_3D_TEXTURE_SIZE, GL_TEXTURE_BINDING_3D, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_IMAGES,
+      GL_PACK_IMAGE_HEIGHT,   GL_PACK_SKIP_IMAGES,   GL_TEXTURE_BINDING_2D};
   print_ints("initial", names, sizeof names / sizeof names[0]);
   fprintf(out, "  3D enabled %d\n", glIsEnabled(GL_TEXTURE_3D));
   GLuint name = 0;
@@ -141,27 +140,26 @@ static void proxies(void) {
   CHECK(glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4096, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      NULL));
   print_level(GL_PROXY_TEXTURE_3D, 0);
-  CHECK(glTexImage3D(GL_PROXY_TEXTURE_3D, 4, GL_RGB, 256, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     NULL));
+  CHECK(
+      glTexImage3D(GL_PROXY_TEXTURE_3D, 4, GL_RGB, 256, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
   print_level(GL_PROXY_TEXTURE_3D, 4);
-  CHECK(glTexImage3D(GL_PROXY_TEXTURE_3D, 3, GL_RGB, 128, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     NULL));
+  CHECK(
+      glTexImage3D(GL_PROXY_TEXTURE_3D, 3, GL_RGB, 128, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
   print_level(GL_PROXY_TEXTURE_3D, 3);
-  CHECK(glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGB, 2048, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     NULL));
+  CHECK(
+      glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGB, 2048, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
   print_level(GL_PROXY_TEXTURE_3D, 0);
   CHECK(glTexImage3D(GL_PROXY_TEXTURE_3D, 0, 7, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
-  CHECK(glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGBA, 4, 4, -4, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     NULL));
-  CHECK(glTexSubImage3D(GL_PROXY_TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE,
-                        NULL));
+  CHECK(
+      glTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_RGBA, 4, 4, -4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
+  CHECK(glTexSubImage3D(GL_PROXY_TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
 }
 
 static void image_errors(void) {
   static GLubyte texels[8 * 8 * 8 * 4];
   CHECK(glTexImage3D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels));
-  CHECK(glTexImage3D(GL_TEXTURE_CUBE_MAP, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     texels));
+  CHECK(
+      glTexImage3D(GL_TEXTURE_CUBE_MAP, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels));
   CHECK(glTexImage3D(GL_TEXTURE_3D, -1, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels));
   CHECK(glTexImage3D(GL_TEXTURE_3D, 12, GL_RGBA, 1, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels));
   CHECK(glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels));
@@ -170,8 +168,8 @@ static void image_errors(void) {
   CHECK(glTexImage3D(GL_TEXTURE_3D, 2, GL_RGBA, 1024, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
   CHECK(glTexImage3D(GL_TEXTURE_3D, 0, 0, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels));
   CHECK(glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_CLEAR, texels));
-  CHECK(glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RED + 100, GL_UNSIGNED_BYTE,
-                     texels));
+  CHECK(
+      glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RED + 100, GL_UNSIGNED_BYTE, texels));
   CHECK(glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5,
                      texels));
   CHECK(glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, GL_DEPTH_COMPONENT, GL_FLOAT, texels));
