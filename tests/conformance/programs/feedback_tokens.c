@@ -368,7 +368,10 @@ static void textured(void) {
 }
 
 static void pixel_tokens(void) {
-  static const GLubyte bits[8] = {0xff, 0x81, 0x81, 0x81, 0x81, 0x81, 0x81, 0xff};
+  /* 8 rows of one byte, each padded to GL_UNPACK_ALIGNMENT (4): glBitmap
+   * reads 29 bytes whatever the render mode. */
+  static const GLubyte bits[32] = {0xff, 0, 0, 0, 0x81, 0, 0, 0, 0x81, 0, 0, 0, 0x81, 0, 0, 0,
+                                   0x81, 0, 0, 0, 0x81, 0, 0, 0, 0x81, 0, 0, 0, 0xff, 0, 0, 0};
   GLuint list = glGenLists(1);
   glNewList(list, GL_COMPILE);
   glPassThrough(42.0f);

@@ -19,6 +19,7 @@
 // conformance-case: 96x96
 #define GL_GLEXT_PROTOTYPES 1 /* glWindowPos (GL 1.4) */
 #include <GL/glu.h>
+#include <string.h>
 
 #include "harness.h"
 
@@ -178,7 +179,9 @@ static void pick_primitives(void) {
   glRasterPos3f(0.0f, 0.0f, 0.0f);
   glPopName();
   glPushName(12);
-  const GLubyte bits[8] = {0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
+  /* 8 rows of one byte padded to GL_UNPACK_ALIGNMENT (4): 29 bytes read. */
+  GLubyte bits[32];
+  memset(bits, 0xff, sizeof bits);
   glBitmap(8, 8, 0.0f, 0.0f, 1.0f, 1.0f, bits);
   glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, bits);
   glCopyPixels(0, 0, 2, 2, GL_COLOR);
