@@ -8,6 +8,7 @@
 
 #include "gl/dispatch.hpp"
 #include "gl/pixel_transfer.hpp"
+#include "gl/texture_compression.hpp"
 #include "gl/texture_formats.hpp"
 #include "gl/texture_image_commands.hpp"
 #include "gl/texture_objects.hpp"
@@ -16,10 +17,22 @@ namespace candela::gl {
 namespace {
 
 bool is_proxy(GLenum target) {
-  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+  return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D ||
+         target == GL_PROXY_TEXTURE_CUBE_MAP;
 }
-bool pixels_target(GLenum target) {
-  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D;
+
+// A target with images of its own: 1D, 2D or a cube map's face (§3.8.6),
+// with the binding it changes and the face.
+struct ImageOf {
+  TextureBindingTarget binding;
+  int face = 0;
+};
+std::optional<ImageOf> pixels_target(GLenum target) {
+  if (target == GL_TEXTURE_1D) return ImageOf{TextureBindingTarget::k1d};
+  if (target == GL_TEXTURE_2D) return ImageOf{TextureBindingTarget::k2d};
+  if (std::optional<int> face = cube_map_face(target))
+    return ImageOf{TextureBindingTarget::kCubeMap, *face};
+  return std::nullopt;
 }
 
 // Executed at once, a glTexImage that replaces a level of the same size
@@ -27,12 +40,14 @@ bool pixels_target(GLenum target) {
 // dominate a large upload). The level is left unspecified meanwhile, so a
 // failure (GL_OUT_OF_MEMORY) leaves no inconsistent level behind.
 std::vector<uint32_t> take_level_storage(Context& c, const TexImageArgs& args) {
-  if (c.begin_end.active || c.lists.is_compiling() || !pixels_target(args.target)) return {};
-  TextureObject& object = bound_texture(c, active_unit(c), *binding_target(args.target));
+  const std::optional<ImageOf> target = pixels_target(args.target);
+  if (c.begin_end.active || c.lists.is_compiling() || !target) return {};
+  TextureObject& object = bound_texture(c, active_unit(c), target->binding);
   release_image_from_draws(c, object);
+  std::vector<pipeline::TextureLevel>& levels = object.image->face_levels(target->face);
   const auto index = static_cast<size_t>(args.level);
-  if (object.image.use_count() != 1 || index >= object.image->levels.size()) return {};
-  pipeline::TextureLevel& level = object.image->levels[index];
+  if (object.image.use_count() != 1 || index >= levels.size()) return {};
+  pipeline::TextureLevel& level = levels[index];
   if (level.texels.size() != static_cast<size_t>(args.width) * static_cast<size_t>(args.height))
     return {};
   level.width = level.height = 0;
@@ -80,26 +95,26 @@ void submit_tex_sub_image(const TexSubImageArgs& args, GLenum format, GLenum typ
 }
 
 // The level glGetTexImage / glGetTexLevelParameter read, or nullptr.
-const pipeline::TextureLevel* query_level(const TextureObject& object, GLint level) {
+const pipeline::TextureLevel* query_level(const TextureObject& object, int face, GLint level) {
+  const std::vector<pipeline::TextureLevel>& levels = object.image->face_levels(face);
   const auto index = static_cast<size_t>(level);
-  if (index >= object.image->levels.size() || object.image->levels[index].width == 0)
-    return nullptr;
-  return &object.image->levels[index];
+  if (index >= levels.size() || levels[index].width == 0) return nullptr;
+  return &levels[index];
 }
 
 void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum type,
                    void* pixels) {
   if (reject_inside_begin_end(c)) return;
-  const std::optional<TextureBindingTarget> which =
-      target == GL_TEXTURE_1D || target == GL_TEXTURE_2D ? binding_target(target) : std::nullopt;
+  const std::optional<ImageOf> which = pixels_target(target);
   if (!which) return record_error(c, GL_INVALID_ENUM);
   if (level < 0 || level >= kMaxTextureLevels) return record_error(c, GL_INVALID_VALUE);
   if (GLenum error = validate_texel_format(format, type)) return record_error(c, error);
-  const TextureObject& object = bound_texture(c, active_unit(c), *which);
-  const pipeline::TextureLevel* l = query_level(object, level);
+  const TextureObject& object = bound_texture(c, active_unit(c), which->binding);
+  const pipeline::TextureLevel* l = query_level(object, which->face, level);
   if (!l || !pixels) return;
   // Pack through glReadPixels' packer: the level as an RGBA8 framebuffer.
-  const pipeline::TextureBaseFormat base = object.level_formats[static_cast<size_t>(level)].base;
+  const pipeline::TextureBaseFormat base =
+      object.face_formats(which->face)[static_cast<size_t>(level)].base;
   const int rows = static_cast<int>(l->texels.size()) / l->stored_width();
   std::vector<uint32_t> rgba(l->texels.size());
   for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = texel_for_readback(base, l->texels[i]);
@@ -108,6 +123,10 @@ void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum
   pack_pixels(source, {0, 0, l->stored_width(), rows, format, type}, c.client.pixel_store.pack,
               pixels);
 }
+
+// GL_TEXTURE_COMPRESSED_IMAGE_SIZE's answer for every image: none is
+// compressed (Candela supports no specific compressed format).
+constexpr double kNotCompressed = -2;
 
 // One value of glGetTexLevelParameter, or nothing for an unknown pname.
 std::optional<double> level_parameter(int width, int height, int border, TextureLevelFormat format,
@@ -123,9 +142,12 @@ std::optional<double> level_parameter(int width, int height, int border, Texture
       return border;
     case GL_TEXTURE_INTERNAL_FORMAT:  // == GL_TEXTURE_COMPONENTS
       // An unspecified level reports GL_RGBA, as Mesa and GL 3 (GL 1.x: 1).
-      return format.internal_format != 0 ? format.internal_format : GL_RGBA;
+      return format.internal_format != 0 ? reported_internal_format(format.internal_format)
+                                         : GL_RGBA;
     case GL_TEXTURE_COMPRESSED:
       return 0;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+      return kNotCompressed;
     default:
       if (format.internal_format == 0)
         return texture_component_size(pipeline::TextureBaseFormat::kRgba, pname) ? 0 : -1;
@@ -137,25 +159,28 @@ std::optional<double> level_parameter(int width, int height, int border, Texture
 std::optional<double> get_level_parameter(Context& c, GLenum target, GLint level, GLenum pname) {
   if (reject_inside_begin_end(c)) return std::nullopt;
   const bool proxy = is_proxy(target);
-  if (!proxy && target != GL_TEXTURE_1D && target != GL_TEXTURE_2D)
-    return record_error(c, GL_INVALID_ENUM), std::nullopt;
+  const std::optional<ImageOf> which = pixels_target(target);
+  if (!proxy && !which) return record_error(c, GL_INVALID_ENUM), std::nullopt;
   if (level < 0 || level >= kMaxTextureLevels)
     return record_error(c, GL_INVALID_VALUE), std::nullopt;
   std::optional<double> value;
   if (proxy) {
-    const ProxyTexture& p =
-        target == GL_PROXY_TEXTURE_1D ? c.textures.proxy_1d : c.textures.proxy_2d;
+    const ProxyTexture& p = target == GL_PROXY_TEXTURE_1D   ? c.textures.proxy_1d
+                            : target == GL_PROXY_TEXTURE_2D ? c.textures.proxy_2d
+                                                            : c.textures.proxy_cube_map;
     ProxyTextureLevel l;
     if (static_cast<size_t>(level) < p.levels.size()) l = p.levels[static_cast<size_t>(level)];
     value = level_parameter(l.width, l.height, l.border, l.format, pname);
   } else {
-    const TextureObject& object = bound_texture(c, active_unit(c), *binding_target(target));
-    const pipeline::TextureLevel* l = query_level(object, level);
+    const TextureObject& object = bound_texture(c, active_unit(c), which->binding);
+    const pipeline::TextureLevel* l = query_level(object, which->face, level);
     const bool one_d = target == GL_TEXTURE_1D;
     value = l ? level_parameter(l->stored_width(), one_d ? 1 : l->height + 2 * l->border, l->border,
-                                object.level_formats[static_cast<size_t>(level)], pname)
+                                object.face_formats(which->face)[static_cast<size_t>(level)], pname)
               : level_parameter(0, 0, 0, {}, pname);
   }
+  // §6.1.3: the compressed size of an image that is not compressed.
+  if (value == kNotCompressed) return record_error(c, GL_INVALID_OPERATION), std::nullopt;
   if (!value || *value < 0) return record_error(c, GL_INVALID_ENUM), std::nullopt;
   return value;
 }

@@ -495,6 +495,22 @@ const std::array kEntryPoints{
     CANDELA_ENTRY(glGetTexGeniv),
     CANDELA_ENTRY(glGetTexGenfv),
     CANDELA_ENTRY(glGetTexGendv),
+    // api_texture_compression.cpp
+    CANDELA_ENTRY(glCompressedTexImage1D),
+    CANDELA_ENTRY(glCompressedTexImage2D),
+    CANDELA_ENTRY(glCompressedTexImage3D),
+    CANDELA_ENTRY(glCompressedTexSubImage1D),
+    CANDELA_ENTRY(glCompressedTexSubImage2D),
+    CANDELA_ENTRY(glCompressedTexSubImage3D),
+    CANDELA_ENTRY(glGetCompressedTexImage),
+    // api_texture_compression_arb.cpp
+    CANDELA_ENTRY(glCompressedTexImage1DARB),
+    CANDELA_ENTRY(glCompressedTexImage2DARB),
+    CANDELA_ENTRY(glCompressedTexImage3DARB),
+    CANDELA_ENTRY(glCompressedTexSubImage1DARB),
+    CANDELA_ENTRY(glCompressedTexSubImage2DARB),
+    CANDELA_ENTRY(glCompressedTexSubImage3DARB),
+    CANDELA_ENTRY(glGetCompressedTexImageARB),
     // api_extension_aliases.cpp
     CANDELA_ENTRY(glLoadTransposeMatrixfARB),
     CANDELA_ENTRY(glLoadTransposeMatrixdARB),

@@ -303,6 +303,10 @@ constexpr std::array kGetTable {
       CANDELA_CONSTANT(GL_MAX_TEXTURE_SIZE, K::kInteger, kMaxTextureSize),
       CANDELA_CONSTANT(GL_MAX_3D_TEXTURE_SIZE, K::kInteger, kMax3dTextureSize),
       CANDELA_CONSTANT(GL_MAX_CUBE_MAP_TEXTURE_SIZE, K::kInteger, kMaxCubeMapTextureSize),
+      // texture_compression.hpp: no specific compressed format (§3.8.1).
+      CANDELA_CONSTANT(GL_NUM_COMPRESSED_TEXTURE_FORMATS, K::kInteger, 0),
+      CANDELA_GET(GL_COMPRESSED_TEXTURE_FORMATS, K::kInteger, 0, static_cast<void>(c);
+                  static_cast<void>(v)),
       CANDELA_CONSTANT(GL_MAX_PIXEL_MAP_TABLE, K::kInteger, kMaxPixelMapTable),
       CANDELA_CONSTANT(GL_MAX_NAME_STACK_DEPTH, K::kInteger, kMaxNameStackDepth),
       CANDELA_CONSTANT(GL_MAX_LIST_NESTING, K::kInteger, kMaxListNesting),

@@ -173,8 +173,7 @@ pipeline::TextureUnit make_texture_unit(const Context& context, int unit) {
   const TextureUnitEnables& enables = context.state.texture.units[index];
   const TextureUnitState& state = context.state.texture.unit_state[index];
   const std::optional<TextureBindingTarget> target = enabled_target(enables);
-  if (!target || (*target != TextureBindingTarget::k1d && *target != TextureBindingTarget::k2d))
-    return u;
+  if (!target || *target == TextureBindingTarget::k3d) return u;
   const TextureObject& object = bound_texture(context, unit, *target);
   const std::optional<int> max_level = complete_max_level(object);
   if (!max_level) return u;

@@ -5,8 +5,9 @@
 //
 // Consumes: the context's texture objects, per-unit state and matrices.
 // Produces: DrawState::textures. A unit whose chosen target Candela does
-// not sample (3D, cube map) or whose texture is incomplete is off (its
-// image null), as the spec says of an incomplete texture.
+// not sample (3D) or whose texture is incomplete (a cube map: not cube
+// complete, §3.8.10) is off (its image null), as the spec says of an
+// incomplete texture.
 #pragma once
 
 #include "gl/context.hpp"

@@ -24,6 +24,7 @@ namespace {
 struct ImageTarget {
   TextureBindingTarget target;
   bool proxy;
+  int face = 0;  // a cube map's face (§3.8.6), 0 otherwise
 };
 
 std::optional<ImageTarget> image_target(GLenum target, int dimensions) {
@@ -33,6 +34,10 @@ std::optional<ImageTarget> image_target(GLenum target, int dimensions) {
   } else {
     if (target == GL_TEXTURE_2D) return ImageTarget{TextureBindingTarget::k2d, false};
     if (target == GL_PROXY_TEXTURE_2D) return ImageTarget{TextureBindingTarget::k2d, true};
+    if (std::optional<int> face = cube_map_face(target))
+      return ImageTarget{TextureBindingTarget::kCubeMap, false, *face};
+    if (target == GL_PROXY_TEXTURE_CUBE_MAP)
+      return ImageTarget{TextureBindingTarget::kCubeMap, true};
   }
   return std::nullopt;
 }
@@ -43,26 +48,30 @@ bool level_in_range(GLint level) {
 
 // The size limit of `level` (§3.8.1: the largest image is
 // GL_MAX_TEXTURE_SIZE + 2·border wide, each level half the one before).
-bool size_fits(const TexImageArgs& a) {
-  const int64_t limit = int64_t{kMaxTextureSize >> a.level} + 2 * a.border;
+bool size_fits(const TexImageArgs& a, bool cube_map) {
+  const int largest = cube_map ? kMaxCubeMapTextureSize : kMaxTextureSize;
+  const int64_t limit = int64_t{largest >> a.level} + 2 * a.border;
   return a.width <= limit && (a.dimensions == 1 || a.height <= limit);
 }
 
 // The copy commands pass format 0: their source is the framebuffer.
 GLenum validate_tex_image_args(const TexImageArgs& a, bool& size_ok) {
   size_ok = true;
-  if (!image_target(a.target, a.dimensions)) return GL_INVALID_ENUM;
+  const std::optional<ImageTarget> target = image_target(a.target, a.dimensions);
+  if (!target) return GL_INVALID_ENUM;
   if (!level_in_range(a.level)) return GL_INVALID_VALUE;
   if (a.border != 0 && a.border != 1) return GL_INVALID_VALUE;
   if (a.width < 0 || a.height < 0) return GL_INVALID_VALUE;
+  // §3.8.6: a cube map's images are square.
+  const bool cube_map = target->target == TextureBindingTarget::kCubeMap;
+  if (cube_map && a.width != a.height) return GL_INVALID_VALUE;
   if (!base_format_of(a.internal_format)) return GL_INVALID_VALUE;
   if (a.format != 0)
     if (GLenum error = validate_texel_format(a.format, a.type)) return error;
   const bool has_border_room =
       a.width >= 2 * a.border && (a.dimensions == 1 || a.height >= 2 * a.border);
-  size_ok = has_border_room && size_fits(a);
-  const bool proxy = image_target(a.target, a.dimensions)->proxy;
-  return size_ok || proxy ? GL_NO_ERROR : GLenum{GL_INVALID_VALUE};
+  size_ok = has_border_room && size_fits(a, cube_map);
+  return size_ok || target->proxy ? GL_NO_ERROR : GLenum{GL_INVALID_VALUE};
 }
 
 // One level from RGBA texels of the full stored size (border included).
@@ -84,7 +93,9 @@ pipeline::TextureLevel make_level(const TexImageArgs& a, TexelUpload&& upload,
 }
 
 void set_proxy_level(Context& c, const TexImageArgs& a, bool size_ok) {
-  ProxyTexture& proxy = a.dimensions == 1 ? c.textures.proxy_1d : c.textures.proxy_2d;
+  ProxyTexture& proxy = a.dimensions == 1                       ? c.textures.proxy_1d
+                        : a.target == GL_PROXY_TEXTURE_CUBE_MAP ? c.textures.proxy_cube_map
+                                                                : c.textures.proxy_2d;
   const auto index = static_cast<size_t>(a.level);
   if (proxy.levels.size() <= index) proxy.levels.resize(index + 1);
   ProxyTextureLevel& level = proxy.levels[index];
@@ -112,12 +123,19 @@ void tex_image(Context& c, const TexImageArgs& a, TexelUpload upload) {
   const pipeline::TextureBaseFormat base = *base_format_of(a.internal_format);
   release_image_from_draws(c, object);
   try {
-    store_level(object, a.level, make_level(a, std::move(upload), base), {a.internal_format, base});
+    store_level(object, a.level, make_level(a, std::move(upload), base), {a.internal_format, base},
+                target.face);
     if (object.parameters.generate_mipmap && a.level == object.parameters.base_level)
-      generate_mipmaps(object);
+      generate_mipmaps(object, target.face);
   } catch (const std::bad_alloc&) {
     record_error(c, GL_OUT_OF_MEMORY);
   }
+}
+
+std::optional<int> cube_map_face(GLenum target) {
+  if (target < GL_TEXTURE_CUBE_MAP_POSITIVE_X || target > GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
+    return std::nullopt;
+  return static_cast<int>(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X);
 }
 
 GLenum validate_tex_image(const TexImageArgs& a) {
@@ -143,17 +161,15 @@ void copy_tex_image(Context& c, const TexImageArgs& a, GLint x, GLint y) {
   tex_image(c, a, std::move(upload));
 }
 
-namespace {}  // namespace
-
 GLenum check_tex_sub_image(const Context& c, const TexSubImageArgs& a) {
   const std::optional<ImageTarget> target = image_target(a.target, a.dimensions);
   if (!target || target->proxy) return GL_INVALID_ENUM;
   if (!level_in_range(a.level) || a.width < 0 || a.height < 0) return GL_INVALID_VALUE;
   const TextureObject& object = bound_texture(c, active_unit(c), target->target);
+  const std::vector<pipeline::TextureLevel>& levels = object.image->face_levels(target->face);
   const auto index = static_cast<size_t>(a.level);
-  if (index >= object.image->levels.size() || object.image->levels[index].width == 0)
-    return GL_INVALID_OPERATION;
-  const pipeline::TextureLevel& level = object.image->levels[index];
+  if (index >= levels.size() || levels[index].width == 0) return GL_INVALID_OPERATION;
+  const pipeline::TextureLevel& level = levels[index];
   const int64_t b = level.border;
   const bool x_ok = a.xoffset >= -b && int64_t{a.xoffset} + a.width <= level.width + b;
   const int64_t rows = a.dimensions == 1 ? 1 : level.height + b;
@@ -168,13 +184,18 @@ namespace {
 // error of check_tex_sub_image.
 TextureObject* sub_image_object(Context& c, const TexSubImageArgs& a) {
   if (GLenum error = check_tex_sub_image(c, a)) return record_error(c, error), nullptr;
-  return &bound_texture(c, active_unit(c), *binding_target(a.target));
+  return &bound_texture(c, active_unit(c), image_target(a.target, a.dimensions)->target);
+}
+
+int face_of(const TexSubImageArgs& a) {
+  return image_target(a.target, a.dimensions)->face;
 }
 
 void write_sub_image(TextureObject& object, const TexSubImageArgs& a, const TexelRectangle& t) {
   const auto index = static_cast<size_t>(a.level);
-  const pipeline::TextureBaseFormat base = object.level_formats[index].base;
-  pipeline::TextureLevel& level = mutable_image(object).levels[index];
+  const int face = face_of(a);
+  const pipeline::TextureBaseFormat base = object.face_formats(face)[index].base;
+  pipeline::TextureLevel& level = mutable_image(object).face_levels(face)[index];
   const int b = level.border;
   const int y_shift = a.dimensions == 1 ? 0 : b;
   const auto stride = static_cast<size_t>(level.stored_width());
@@ -201,7 +222,7 @@ void tex_sub_image(Context& c, const TexSubImageArgs& a, const TexelUpload& uplo
     else
       write_sub_image(*object, a, upload.texels);
     if (object->parameters.generate_mipmap && a.level == object->parameters.base_level)
-      generate_mipmaps(*object);
+      generate_mipmaps(*object, face_of(a));
   } catch (const std::bad_alloc&) {
     record_error(c, GL_OUT_OF_MEMORY);
   }
@@ -219,24 +240,24 @@ void copy_tex_sub_image(Context& c, const TexSubImageArgs& a, GLint x, GLint y) 
         *object, a,
         read_framebuffer_texels(c.framebuffer, x, y, a.width, a.height, c.state.pixel.transfer));
     if (object->parameters.generate_mipmap && a.level == object->parameters.base_level)
-      generate_mipmaps(*object);
+      generate_mipmaps(*object, face_of(a));
   } catch (const std::bad_alloc&) {
     record_error(c, GL_OUT_OF_MEMORY);
   }
 }
 
-void generate_mipmaps(TextureObject& object) {
+void generate_mipmaps(TextureObject& object, int face) {
   const auto base = static_cast<size_t>(object.parameters.base_level);
-  if (base >= object.image->levels.size()) return;
-  const TextureLevelFormat format = object.level_formats[base];
+  if (base >= object.image->face_levels(face).size()) return;
+  const TextureLevelFormat format = object.face_formats(face)[base];
   for (size_t level = base; level + 1 < static_cast<size_t>(kMaxTextureLevels); ++level) {
-    const pipeline::TextureLevel& source = object.image->levels[level];
+    const pipeline::TextureLevel& source = object.image->face_levels(face)[level];
     // An empty level (a width or height of 0) has nothing to halve.
     if (source.width <= 0 || source.height <= 0 || source.texels.empty()) break;
     if (source.width <= 1 && source.height <= 1) break;
     if (static_cast<int>(level) >= object.parameters.max_level) break;
     pipeline::TextureLevel half = halve_texture_level(source, object.image->target);
-    store_level(object, static_cast<int>(level) + 1, std::move(half), format);
+    store_level(object, static_cast<int>(level) + 1, std::move(half), format, face);
   }
 }
 

@@ -1,5 +1,6 @@
 // The work of the texture image commands (OpenGL 1.5 spec §3.8.1–3.8.2):
-// glTexImage1D/2D (proxies included), glTexSubImage1D/2D,
+// glTexImage1D/2D (proxies included; 2D also on the six faces of a cube
+// map, §3.8.6), glTexSubImage1D/2D,
 // glCopyTexImage1D/2D, glCopyTexSubImage1D/2D, and GL_GENERATE_MIPMAP
 // (GL 1.4 §3.8.8). The entry points (api_texture_image.cpp) unpack client
 // images when the command is issued, with that moment's unpack modes, so
@@ -11,6 +12,8 @@
 // Produces: the object's new levels (copy on write, texture_objects.hpp),
 // or the proxy's level sizes.
 #pragma once
+
+#include <optional>
 
 #include "gl/context.hpp"
 #include "gl/texture_upload.hpp"
@@ -49,9 +52,14 @@ void copy_tex_image(Context& context, const TexImageArgs& args, GLint x, GLint y
 void tex_sub_image(Context& context, const TexSubImageArgs& args, const TexelUpload& upload);
 void copy_tex_sub_image(Context& context, const TexSubImageArgs& args, GLint x, GLint y);
 
-// Replaces levels base + 1 … of the object by successive 2 × 2 box-filter
-// halvings of its base level (up to 1 × 1 or GL_TEXTURE_MAX_LEVEL).
-void generate_mipmaps(TextureObject& object);
+// Replaces levels base + 1 … of the object (of a cube map: of `face`, the
+// face whose base level changed, as GL_GENERATE_MIPMAP works per image) by
+// successive 2 × 2 box-filter halvings of its base level (up to 1 × 1 or
+// GL_TEXTURE_MAX_LEVEL).
+void generate_mipmaps(TextureObject& object, int face = 0);
+
+// GL_TEXTURE_CUBE_MAP_POSITIVE_X … NEGATIVE_Z: the face 0 … 5 (§3.8.6).
+std::optional<int> cube_map_face(GLenum target);
 
 // One box-filter halving (§3.8.8 leaves the filter to the implementation):
 // each texel the rounded mean of the 2 × 2 (1D: 2) texels it covers, a

@@ -117,15 +117,18 @@ void release_image_from_draws(Context& context, const TextureObject& object) {
 }
 
 void store_level(TextureObject& object, int level, pipeline::TextureLevel&& texels,
-                 TextureLevelFormat format) {
+                 TextureLevelFormat format, int face) {
   pipeline::TextureImage& image = mutable_image(object);
+  std::vector<pipeline::TextureLevel>& levels = image.face_levels(face);
+  std::vector<TextureLevelFormat>& formats = object.face_formats(face);
   const auto index = static_cast<size_t>(level);
-  if (image.levels.size() <= index) image.levels.resize(index + 1);
-  if (object.level_formats.size() <= index) object.level_formats.resize(index + 1);
-  image.levels[index] = std::move(texels);
-  object.level_formats[index] = format;
-  image.target =
-      object.target == GL_TEXTURE_1D ? pipeline::TextureTarget::k1d : pipeline::TextureTarget::k2d;
+  if (levels.size() <= index) levels.resize(index + 1);
+  if (formats.size() <= index) formats.resize(index + 1);
+  levels[index] = std::move(texels);
+  formats[index] = format;
+  image.target = object.target == GL_TEXTURE_1D         ? pipeline::TextureTarget::k1d
+                 : object.target == GL_TEXTURE_CUBE_MAP ? pipeline::TextureTarget::kCubeMap
+                                                        : pipeline::TextureTarget::k2d;
   sync_image_format(object);
 }
 
@@ -141,12 +144,16 @@ bool min_filter_uses_mipmaps(GLenum min_filter) {
   return min_filter != GL_NEAREST && min_filter != GL_LINEAR;
 }
 
-std::optional<int> complete_max_level(const TextureObject& object) {
+namespace {
+
+// The last level of one face's (or a 1D / 2D texture's) complete chain.
+std::optional<int> complete_face_max_level(const TextureObject& object, int face) {
   const TextureParameters& p = object.parameters;
-  const pipeline::TextureImage& image = *object.image;
+  const std::vector<pipeline::TextureLevel>& levels = object.image->face_levels(face);
+  const std::vector<TextureLevelFormat>& formats = object.face_formats(face);
   const auto base = static_cast<size_t>(p.base_level);
-  if (p.base_level > p.max_level || base >= image.levels.size()) return std::nullopt;
-  const pipeline::TextureLevel& first = image.levels[base];
+  if (p.base_level > p.max_level || base >= levels.size()) return std::nullopt;
+  const pipeline::TextureLevel& first = levels[base];
   if (first.width <= 0 || first.height <= 0) return std::nullopt;
   if (!min_filter_uses_mipmaps(p.min_filter)) return p.base_level;
   // The chain halves each dimension (floor, at least 1) down to 1 × 1, up
@@ -154,18 +161,43 @@ std::optional<int> complete_max_level(const TextureObject& object) {
   const int largest = std::max(first.width, first.height);
   const int chain = std::bit_width(static_cast<unsigned>(largest)) - 1;
   const int last = std::min(p.base_level + chain, p.max_level);
-  const GLint internal_format = object.level_formats[base].internal_format;
+  const GLint internal_format = formats[base].internal_format;
   for (int level = p.base_level + 1; level <= last; ++level) {
     const auto index = static_cast<size_t>(level);
-    if (index >= image.levels.size()) return std::nullopt;
-    const pipeline::TextureLevel& l = image.levels[index];
+    if (index >= levels.size()) return std::nullopt;
+    const pipeline::TextureLevel& l = levels[index];
     const int shift = level - p.base_level;
     if (l.width != std::max(1, first.width >> shift) ||
         l.height != std::max(1, first.height >> shift) || l.border != first.border ||
-        object.level_formats[index].internal_format != internal_format)
+        formats[index].internal_format != internal_format)
       return std::nullopt;
   }
   return last;
+}
+
+// §3.8.10's cube completeness on top of each face's own completeness.
+std::optional<int> complete_cube_max_level(const TextureObject& object) {
+  const std::optional<int> last = complete_face_max_level(object, 0);
+  if (!last) return std::nullopt;
+  const auto base = static_cast<size_t>(object.parameters.base_level);
+  const pipeline::TextureLevel& first = object.image->levels[base];
+  if (first.width != first.height) return std::nullopt;
+  for (int face = 1; face < pipeline::kCubeFaces; ++face) {
+    if (complete_face_max_level(object, face) != last) return std::nullopt;
+    const pipeline::TextureLevel& l = object.image->face_levels(face)[base];
+    if (l.width != first.width || l.height != first.height || l.border != first.border ||
+        object.face_formats(face)[base].internal_format !=
+            object.level_formats[base].internal_format)
+      return std::nullopt;
+  }
+  return last;
+}
+
+}  // namespace
+
+std::optional<int> complete_max_level(const TextureObject& object) {
+  if (object.target == GL_TEXTURE_CUBE_MAP) return complete_cube_max_level(object);
+  return complete_face_max_level(object, 0);
 }
 
 }  // namespace candela::gl

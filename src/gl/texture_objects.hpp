@@ -45,8 +45,9 @@ void release_image_from_draws(Context& context, const TextureObject& object);
 
 // Stores `level` with its format, growing the level list as needed, and
 // keeps image->format the base level's base format.
+// `face`: a cube map's face (0 … 5, §3.8.6), 0 for the other targets.
 void store_level(TextureObject& object, int level, pipeline::TextureLevel&& texels,
-                 TextureLevelFormat format);
+                 TextureLevelFormat format, int face = 0);
 // After GL_TEXTURE_BASE_LEVEL changes: image->format follows the base level.
 void sync_image_format(TextureObject& object);
 
@@ -54,6 +55,9 @@ bool min_filter_uses_mipmaps(GLenum min_filter);
 
 // §3.8.10: the last level a complete texture samples (base level when the
 // minification filter takes no mipmaps), or nothing when it is incomplete.
+// A cube map must be cube complete as well: every face's base level
+// square, of one size, border and internal format, and (mipmapped) every
+// face's chain complete.
 std::optional<int> complete_max_level(const TextureObject& object);
 
 }  // namespace candela::gl

@@ -58,6 +58,16 @@ struct TextureObject {
   // image->format is the base level's base format.
   std::shared_ptr<pipeline::TextureImage> image = std::make_shared<pipeline::TextureImage>();
   std::vector<TextureLevelFormat> level_formats;  // parallel to image->levels
+  // A cube map's faces 1 … 5 (−X … −Z), parallel to image->cube_faces;
+  // face 0 (+X) is level_formats.
+  std::array<std::vector<TextureLevelFormat>, pipeline::kCubeFaces - 1> cube_face_formats;
+
+  const std::vector<TextureLevelFormat>& face_formats(int face) const {
+    return face == 0 ? level_formats : cube_face_formats[static_cast<size_t>(face - 1)];
+  }
+  std::vector<TextureLevelFormat>& face_formats(int face) {
+    return face == 0 ? level_formats : cube_face_formats[static_cast<size_t>(face - 1)];
+  }
 };
 
 // The proxy targets' state (§3.8.1): only the level sizes and formats.
@@ -79,7 +89,7 @@ struct TextureObjects {
       std::make_shared<TextureObject>(), std::make_shared<TextureObject>(),
       std::make_shared<TextureObject>(), std::make_shared<TextureObject>()};
   GLuint next_name = 1;  // glGenTextures searches upward from here
-  ProxyTexture proxy_1d, proxy_2d;
+  ProxyTexture proxy_1d, proxy_2d, proxy_cube_map;
 };
 
 // glTexEnv (table 6.21) for GL_TEXTURE_ENV and GL_TEXTURE_FILTER_CONTROL.

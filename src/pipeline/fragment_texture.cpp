@@ -75,7 +75,12 @@ std::shared_ptr<const FragmentTexturing> make_fragment_texturing(
   texturing->units = units;
   for (uint32_t bits = enabled; bits != 0; bits &= bits - 1) {
     const auto i = static_cast<size_t>(std::countr_zero(bits));
-    texturing->prepared[i] = prepare_texture(*texturing->units[i].image, units[i].sampler);
+    const TextureImage& image = *texturing->units[i].image;
+    if (image.target == TextureTarget::kCubeMap) {
+      texturing->cube_units |= 1u << i;
+      texturing->cube_faces[i] = prepare_cube_faces(image, units[i].sampler);
+    }
+    texturing->prepared[i] = prepare_texture(image, units[i].sampler);
   }
   texturing->enabled_units = enabled;
   texturing->lod_units = lod;
@@ -128,6 +133,11 @@ void texture_span(const SetupTriangle& triangle, const TexturedTriangle& texture
     const auto u = static_cast<size_t>(unit_index);
     const std::array<Plane, 4>& planes = textured.over_w[u];
     const bool needs_lod = (texturing.lod_units >> unit_index) & 1u;
+    if ((texturing.cube_units >> unit_index) & 1u) {
+      sample_cube_span(triangle, planes, texturing.units[u], texturing.cube_faces[u], needs_lod, y,
+                       x0, mask, texels[u]);
+      continue;
+    }
     int lod_quad_x = x0 - 2;  // no quad yet
     float quad_value = 0.0f;
     for (uint64_t bits = mask; bits != 0; bits &= bits - 1) {

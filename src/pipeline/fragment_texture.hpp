@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "pipeline/fragment_texture_cube.hpp"
 #include "pipeline/framebuffer.hpp"
 #include "pipeline/setup.hpp"
 #include "pipeline/texture.hpp"
@@ -52,6 +53,10 @@ struct FragmentTexturing {
   std::array<PreparedTexture, kMaxTextureUnits> prepared;  // of units[i]'s image and sampler
   uint32_t enabled_units = 0;                              // bit i: units[i].enabled()
   uint32_t lod_units = 0;  // bit i: unit i needs λ (texture_needs_lod)
+  // bit i: unit i samples a cube map, through cube_faces[i] (the span
+  // routine of fragment_texture_cube.hpp instead of prepared[i]).
+  uint32_t cube_units = 0;
+  std::array<CubeFaces, kMaxTextureUnits> cube_faces{};
   // One unit with a classic texture function: its span routine
   // (texture_env.hpp), else null (the functions run fragment by fragment).
   ClassicEnvSpan single_unit_env = nullptr;

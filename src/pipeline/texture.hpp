@@ -53,15 +53,29 @@ struct TextureLevel {
   int stored_width() const { return width + 2 * border; }
 };
 
-enum class TextureTarget : uint8_t { k1d, k2d };
+// kCubeMap (GL 1.3, §3.8.6): six square 2D faces, each with its own levels.
+enum class TextureTarget : uint8_t { k1d, k2d, kCubeMap };
+
+// The faces of a cube map in the order of their targets,
+// GL_TEXTURE_CUBE_MAP_POSITIVE_X + face: +X, −X, +Y, −Y, +Z, −Z.
+inline constexpr int kCubeFaces = 6;
 
 struct TextureImage {
   TextureTarget target = TextureTarget::k2d;
   TextureBaseFormat format = TextureBaseFormat::kRgba;
   // levels[i] is mipmap level i as specified; a level never specified has
   // width 0. The sampler's base_level … max_level are present and
-  // consistent (the GL side checks completeness, §3.8.10).
+  // consistent (the GL side checks completeness, §3.8.10). A cube map's
+  // `levels` are those of face 0 (+X), cube_faces[f − 1] those of face f.
   std::vector<TextureLevel> levels;
+  std::array<std::vector<TextureLevel>, kCubeFaces - 1> cube_faces;
+
+  const std::vector<TextureLevel>& face_levels(int face) const {
+    return face == 0 ? levels : cube_faces[static_cast<size_t>(face - 1)];
+  }
+  std::vector<TextureLevel>& face_levels(int face) {
+    return face == 0 ? levels : cube_faces[static_cast<size_t>(face - 1)];
+  }
 };
 
 // glTexParameter GL_TEXTURE_MIN_FILTER / GL_TEXTURE_MAG_FILTER (§3.8.8–9).

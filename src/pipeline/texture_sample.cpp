@@ -316,7 +316,7 @@ template <class F>
 [[gnu::always_inline]] inline Lanes filter_fragment(const PreparedTexture& p, float s, float t,
                                                     float lod) {
   const TextureSampler& sampler = p.sampler;
-  const TextureLevel* levels = p.image->levels.data();
+  const TextureLevel* levels = p.levels->data();
   auto filter = [&](int d, bool linear) __attribute__((always_inline)) {
     const TextureLevel& level = levels[std::clamp(d, p.base, p.last)];
     return linear ? F::linear(p, level, s, t) : F::nearest(p, level, s, t);
@@ -383,11 +383,15 @@ void sample_span_empty(const PreparedTexture&, const float*, const float*, const
 
 }  // namespace
 
-PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler) {
+namespace {
+
+PreparedTexture prepare_levels(const TextureImage& image, const std::vector<TextureLevel>& levels,
+                               const TextureSampler& sampler) {
   PreparedTexture p;
   p.image = &image;
+  p.levels = &levels;
   p.sampler = sampler;
-  p.last = std::min(sampler.max_level, static_cast<int>(image.levels.size()) - 1);
+  p.last = std::min(sampler.max_level, static_cast<int>(levels.size()) - 1);
   p.base = std::clamp(sampler.base_level, 0, std::max(p.last, 0));
   p.one_d = image.target == TextureTarget::k1d;
   p.border = border_texel(image.format, sampler.border_color) * 255.0f;
@@ -403,7 +407,7 @@ PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler&
   }
   bool fast = !p.one_d;
   for (int d = p.base; fast && d <= p.last; ++d) {
-    const TextureLevel& level = image.levels[static_cast<size_t>(d)];
+    const TextureLevel& level = levels[static_cast<size_t>(d)];
     fast = level.border == 0 && level.width > 0 && level.height > 0 &&
            level.texels.size() >= static_cast<size_t>(level.width) * level.height;
   }
@@ -416,6 +420,19 @@ PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler&
   else
     p.sample_span = sample_span_with<GeneralFilters>;
   return p;
+}
+
+}  // namespace
+
+PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler) {
+  return prepare_levels(image, image.levels, sampler);
+}
+
+PreparedTexture prepare_cube_face(const TextureImage& image, const TextureSampler& sampler,
+                                  int face) {
+  TextureSampler face_sampler = sampler;
+  face_sampler.wrap_s = face_sampler.wrap_t = TextureWrap::kClampToEdge;
+  return prepare_levels(image, image.face_levels(face), face_sampler);
 }
 
 Vec4 sample_texture(const TextureImage& image, const TextureSampler& sampler, float s, float t,

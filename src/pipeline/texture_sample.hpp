@@ -52,6 +52,7 @@ using SpanSampler = void (*)(const PreparedTexture& texture, const float* s, con
                              const float* lod, uint64_t mask, float* out);
 struct PreparedTexture {
   const TextureImage* image = nullptr;
+  const std::vector<TextureLevel>* levels = nullptr;  // image's (a cube map: one face's)
   TextureSampler sampler;
   Vec4 border;  // the border colour as a texel of the format, 0 … 255
   bool one_d = false;
@@ -61,6 +62,13 @@ struct PreparedTexture {
 };
 
 PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler);
+
+// One face of a cube map (§3.8.6) as a 2D texture. Like llvmpipe, which
+// leaves cube maps' wrap modes out (gallium has no texture borders, so GL's
+// other modes cannot join faces anyway), both axes CLAMP_TO_EDGE: the
+// filters stay inside the face.
+PreparedTexture prepare_cube_face(const TextureImage& image, const TextureSampler& sampler,
+                                  int face);
 
 // τ for (s, t) at level of detail `lod` (texture_lod's value; bias and
 // clamps are applied here). NaN coordinates sample texel 0 of each axis.
