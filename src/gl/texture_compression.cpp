@@ -1,8 +1,10 @@
 // The order of the checks is Mesa's (the spec names the errors, not their
 // order): inside glBegin (GL_INVALID_OPERATION), the target
-// (GL_INVALID_ENUM), the format (GL_INVALID_ENUM: §3.8.3, not a specific
-// compressed format, which here is every format), then the level and the
-// image for glGetCompressedTexImage.
+// (GL_INVALID_ENUM), then for glCompressedTexImage the format
+// (GL_INVALID_ENUM: §3.8.3, not a specific compressed format, which here
+// is every format), for glCompressedTexSubImage2D the image, which is
+// never compressed (GL_INVALID_OPERATION), for glGetCompressedTexImage the
+// level, then the image.
 #include "gl/texture_compression.hpp"
 
 #include "gl/limits.hpp"
@@ -65,8 +67,14 @@ GLenum compressed_tex_image_error(const Context& c, const CompressedImageArgs& a
 GLenum compressed_tex_sub_image_error(const Context& c, const CompressedImageArgs& a) {
   if (c.begin_end.active) return GL_INVALID_OPERATION;
   if (!compressed_target(a.dimensions, a.target, false)) return GL_INVALID_ENUM;
-  if (!is_supported_compressed_format(a.format)) return GL_INVALID_ENUM;
-  return GL_INVALID_OPERATION;  // no image has a compressed format to match
+  // 1D and 3D: no format compresses such images (Mesa has none for 1D; 3D
+  // textures have no images yet), so the format decides, as for
+  // glCompressedTexImage (GL_INVALID_ENUM).
+  if (a.dimensions != 2 && !is_supported_compressed_format(a.format)) return GL_INVALID_ENUM;
+  // §3.8.3: `format` must match the image's internal format, and no image
+  // has a compressed one: GL_INVALID_OPERATION for any format, an unknown
+  // enum included, before the level is looked at (Mesa's order).
+  return GL_INVALID_OPERATION;
 }
 
 GLenum get_compressed_tex_image_error(const Context& c, GLenum target, GLint level) {

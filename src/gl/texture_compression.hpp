@@ -7,7 +7,8 @@
 //
 // Consumes: the arguments of glCompressedTexImage / SubImage /
 //   glGetCompressedTexImage, the bound texture objects.
-// Produces: the error each records (the checks, in Mesa's order), and the
+// Produces: the error each records (the checks, in Mesa's order, compared
+//   with it by the texture_cube_state conformance program), and the
 //   internal format glGetTexLevelParameter reports.
 #pragma once
 

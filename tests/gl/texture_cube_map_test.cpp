@@ -130,6 +130,10 @@ TEST_F(TextureCubeMapTest, CompressedCommandsFailWithoutChangingTheImage) {
   glCompressedTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 2, 2, 2, 0, 16, texels.data());
   EXPECT_EQ(take_error(), GLenum{GL_INVALID_ENUM});
   glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, 16, texels.data());
+  EXPECT_EQ(take_error(), GLenum{GL_INVALID_OPERATION});  // the image is not compressed
+  glCompressedTexSubImage2D(GL_TEXTURE_2D, -1, 0, 0, 4, 4, GL_RGBA, 16, texels.data());
+  EXPECT_EQ(take_error(), GLenum{GL_INVALID_OPERATION});  // before the level, as Mesa
+  glCompressedTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, 2, 2, 2, GL_RGBA, 16, texels.data());
   EXPECT_EQ(take_error(), GLenum{GL_INVALID_ENUM});
   glGetCompressedTexImage(GL_TEXTURE_2D, 0, texels.data());
   EXPECT_EQ(take_error(), GLenum{GL_INVALID_OPERATION});

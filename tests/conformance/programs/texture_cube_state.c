@@ -16,8 +16,11 @@
  * GL_COMPRESSED_TEXTURE_FORMATS, and GL_TEXTURE_COMPRESSED /
  * GL_TEXTURE_INTERNAL_FORMAT / GL_TEXTURE_COMPRESSED_IMAGE_SIZE of an
  * image of a generic compressed format (Candela's answers, the base format
- * and an uncompressed image, are in its gl tests); and the exact
- * GL_MAX_CUBE_MAP_TEXTURE_SIZE (printed as at least 1024). */
+ * and an uncompressed image, are in its gl tests); the exact
+ * GL_MAX_CUBE_MAP_TEXTURE_SIZE (printed as at least 1024); and
+ * GL_GENERATE_MIPMAP set while some faces are empty (Mesa 22 regenerates
+ * every face of the cube and crashes on the empty ones; the spec makes each
+ * face its own mipmap array, as Candela does). */
 // conformance-class: text
 // conformance-case: 32x32
 #define GL_GLEXT_PROTOTYPES 1
@@ -103,15 +106,20 @@ static void cube_state(void) {
   fprintf(out, "  -X after copy: %d %d %d\n", back[4 * 9], back[4 * 9 + 1], back[4 * 9 + 2]);
   CHECK(glCopyTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 1, GL_RGBA, 0, 0, 4, 4, 0));
   print_level(GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 1);
-  /* GL_GENERATE_MIPMAP builds the chain of the face whose base changed. */
+  /* GL_GENERATE_MIPMAP builds each face's chain from its base. */
   glBindTexture(GL_TEXTURE_CUBE_MAP, names[1]);
   glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_GENERATE_MIPMAP, GL_TRUE);
-  fill(16, 3);
-  CHECK(glTexImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 0, GL_RGBA, 16, 16, 0, GL_RGBA,
-                     GL_UNSIGNED_BYTE, pixels));
+  for (int face = 0; face < 6; ++face) {
+    fill(16, 3 + face);
+    glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA, 16, 16, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, pixels);
+    report("face image, generated mipmaps");
+  }
   print_level(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 2);
   print_level(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 4);
-  print_level(GL_TEXTURE_CUBE_MAP_POSITIVE_Y, 1);
+  print_level(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 1);
+  glGetTexImage(GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 3, GL_RGBA, GL_UNSIGNED_BYTE, back);
+  fprintf(out, "  +Z level 3 texel: %d %d %d %d\n", back[0], back[1], back[2], back[3]);
   /* Proxies. */
   CHECK(glTexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      NULL));
@@ -226,6 +234,7 @@ static void compression(void) {
   fprintf(out, "  GL_RGBA compressed %d\n", v);
   CHECK(glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_COMPRESSED_IMAGE_SIZE, &v));
   static const GLubyte data[64] = {0};
+  GLubyte back[64];
   CHECK(glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, 16, data));
   CHECK(glCompressedTexImage2D(GL_TEXTURE_2D, 0, GL_COMPRESSED_RGB, 4, 4, 0, 16, data));
   CHECK(glCompressedTexImage2D(GL_TEXTURE_2D, 0, 0x1234, 4, 4, 0, 16, data));
@@ -237,11 +246,18 @@ static void compression(void) {
   CHECK(glCompressedTexImage3D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 4, 0, 16, data));
   CHECK(glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, 16, data));
   CHECK(glCompressedTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 4, 4, 0x1234, 16, data));
+  CHECK(glCompressedTexSubImage2D(GL_TEXTURE_2D, -1, 0, 0, 4, 4, GL_RGBA, 16, data));
+  CHECK(glCompressedTexSubImage2D(GL_TEXTURE_2D, 5, 0, 0, 4, 4, GL_RGBA, 16, data));
+  CHECK(glCompressedTexSubImage2D(GL_TEXTURE_CUBE_MAP, 0, 0, 0, 4, 4, GL_RGBA, 16, data));
+  CHECK(glCompressedTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 4, 4, 4, 0, 16, data));
+  CHECK(glCompressedTexImage3D(GL_PROXY_TEXTURE_3D, 0, GL_COMPRESSED_RGBA, 4, 4, 4, 0, 16, data));
+  CHECK(glCompressedTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 4, 0, 16, data));
+  CHECK(glCompressedTexSubImage1D(GL_TEXTURE_1D, 0, 0, 4, GL_RGBA, 16, data));
+  CHECK(glGetCompressedTexImage(GL_TEXTURE_2D, 3, back));
   CHECK(glCompressedTexSubImage2D(GL_PROXY_TEXTURE_2D, 0, 0, 0, 4, 4, GL_RGBA, 16, data));
   CHECK(glCompressedTexSubImage2D(GL_TEXTURE_3D, 0, 0, 0, 4, 4, GL_RGBA, 16, data));
   CHECK(glCompressedTexSubImage1D(GL_TEXTURE_2D, 0, 0, 4, GL_RGBA, 16, data));
   CHECK(glCompressedTexSubImage3D(GL_TEXTURE_2D, 0, 0, 0, 0, 4, 4, 4, GL_RGBA, 16, data));
-  GLubyte back[64];
   CHECK(glGetCompressedTexImage(GL_TEXTURE_2D, 0, back));
   CHECK(glGetCompressedTexImage(GL_TEXTURE_CUBE_MAP, 0, back));
   CHECK(glGetCompressedTexImage(GL_PROXY_TEXTURE_2D, 0, back));
@@ -270,6 +286,7 @@ int main(int argc, char** argv) {
   harness_parse(&h, argc, argv);
   harness_begin(&h);
   out = harness_open_text(&h);
+  setvbuf(out, NULL, _IONBF, 0); /* all lines written before any crash */
   report("initial");
   cube_state();
   cube_errors();
