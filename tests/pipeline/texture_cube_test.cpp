@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 
+#include "pipeline/texture_sample.hpp"
+
 namespace candela::pipeline {
 namespace {
 
@@ -90,6 +92,36 @@ TEST(CubeFaceDerivatives, MatchCentralDifferences) {
   EXPECT_NEAR(d.ds, -0.0038889f, 1e-6f);
   EXPECT_NEAR(d.ds, (after.s - before.s) / (2 * h), 2e-5f);
   EXPECT_NEAR(d.dt, (after.t - before.t) / (2 * h), 2e-5f);
+}
+
+// A face samples as a 2D texture whose wrap modes are CLAMP_TO_EDGE
+// whatever the object's (as llvmpipe), with §3.8.9's c = 0.5 for LINEAR
+// magnification and a NEAREST_MIPMAP_* minification (llvmpipe uses 0 for
+// cube maps; the spec decides).
+TEST(CubeFace, SamplesAsAClampedTwoDimensionalTexture) {
+  TextureImage image;
+  image.target = TextureTarget::kCubeMap;
+  for (int face = 0; face < kCubeFaces; ++face) {
+    TextureLevel level;
+    level.width = level.height = 2;
+    const auto texel = static_cast<uint32_t>(face * 40) | 0xFF000000u;
+    level.texels.assign(4, texel);
+    image.face_levels(face).push_back(level);
+  }
+  TextureSampler sampler;
+  sampler.wrap_s = sampler.wrap_t = TextureWrap::kRepeat;
+  sampler.min_filter = TextureFilter::kNearestMipmapNearest;
+  sampler.mag_filter = TextureFilter::kLinear;
+  for (int face = 0; face < kCubeFaces; ++face) {
+    const PreparedTexture p = prepare_cube_face(image, sampler, face);
+    EXPECT_EQ(p.sampler.wrap_s, TextureWrap::kClampToEdge);
+    EXPECT_EQ(p.sampler.wrap_t, TextureWrap::kClampToEdge);
+    EXPECT_FLOAT_EQ(p.mag_threshold, 0.5f);
+    const float s = 1.0f, t = 0.0f, lod = 0.0f;
+    float out[4];
+    p.sample_span(p, &s, &t, &lod, 1, out);
+    EXPECT_FLOAT_EQ(out[0], static_cast<float>(face * 40) / 255.0f) << "face " << face;
+  }
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
  *   texgen on s, t and r, under a rotated modelview;
  * - "reflect_mipmap": the same, LINEAR_MIPMAP_LINEAR over explicit levels,
  *   each level of each face a darker shade, so the λ of cube maps shows;
+ *   "reflect_mipmap_nearest" (LINEAR_MIPMAP_NEAREST) and
+ *   "reflect_nearest_mipmap_linear" (NEAREST_MIPMAP_LINEAR, NEAREST
+ *   magnification) the other level selections;
  * - "normal_linear": a sphere with GL_NORMAL_MAP texgen;
  * - "skybox", "skybox_mipmap": the inside of a cube with explicit (s, t, r)
  *   at its corners, seen through a perspective camera;
@@ -14,14 +17,24 @@
  *   (ties of the major axis) and just inside them;
  * - "copy": glCopyTexImage2D of a drawn pattern into the +Z face, then the
  *   sphere; "generate": GL_GENERATE_MIPMAP on every face, then the
- *   mipmapped skybox. */
+ *   mipmapped skybox.
+ * Left out: a NEAREST_MIPMAP_* minification filter with LINEAR
+ * magnification. §3.8.9 switches between them at λ = c = 0.5 there; for
+ * cube maps (whose λ it takes per fragment) llvmpipe switches at λ = 0, so
+ * the fragments with 0 < λ ≤ 0.5 differ (about 1 % of a mipmapped sphere).
+ * Candela follows the spec, as it does (and llvmpipe does) for 2D
+ * textures; pipeline/texture_cube_test.cpp checks c for a cube face. */
 // conformance-class: filled
 // conformance-case: 64x64 reflect_nearest
 // conformance-case: 64x64 reflect_linear
 // conformance-case: 64x64 reflect_mipmap
+// conformance-case: 160x120 reflect_mipmap
+// conformance-case: 96x96 reflect_mipmap_nearest
+// conformance-case: 96x96 reflect_nearest_mipmap_linear
 // conformance-case: 64x64 normal_linear
 // conformance-case: 64x64 skybox
 // conformance-case: 64x64 skybox_mipmap
+// conformance-case: 160x120 skybox_mipmap
 // conformance-case: 64x64 boundary
 // conformance-case: 64x64 copy
 // conformance-case: 64x64 generate
@@ -189,7 +202,8 @@ int main(int argc, char** argv) {
   glBindTexture(GL_TEXTURE_CUBE_MAP, texture);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
   const int mipmapped =
-      harness_variant(&h, "reflect_mipmap") || harness_variant(&h, "skybox_mipmap");
+      harness_variant(&h, "reflect_mipmap") || harness_variant(&h, "reflect_mipmap_nearest") ||
+      harness_variant(&h, "reflect_nearest_mipmap_linear") || harness_variant(&h, "skybox_mipmap");
   if (harness_variant(&h, "generate")) {
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_GENERATE_MIPMAP, GL_TRUE);
     load_faces(0);
@@ -206,6 +220,12 @@ int main(int argc, char** argv) {
     sphere_scene(GL_REFLECTION_MAP);
   } else if (harness_variant(&h, "reflect_mipmap")) {
     filters(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    sphere_scene(GL_REFLECTION_MAP);
+  } else if (harness_variant(&h, "reflect_mipmap_nearest")) {
+    filters(GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR);
+    sphere_scene(GL_REFLECTION_MAP);
+  } else if (harness_variant(&h, "reflect_nearest_mipmap_linear")) {
+    filters(GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST);
     sphere_scene(GL_REFLECTION_MAP);
   } else if (harness_variant(&h, "normal_linear")) {
     filters(GL_LINEAR, GL_LINEAR);
