@@ -63,10 +63,13 @@ struct PreparedTexture {
 
 PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler);
 
-// One face of a cube map (§3.8.6) as a 2D texture. Like llvmpipe, which
-// leaves cube maps' wrap modes out (gallium has no texture borders, so GL's
-// other modes cannot join faces anyway), both axes CLAMP_TO_EDGE: the
-// filters stay inside the face.
+// One face of a cube map (§3.8.6) as a 2D texture, both axes
+// CLAMP_TO_EDGE whatever the object's wrap modes: the filters stay inside
+// the face. That is llvmpipe's rule (gallium has no texture borders, so
+// the other modes cannot join faces anyway) and what the conformance
+// programs compare; §3.8.6 hands (s, t) to the rules of §3.8.7–3.8.9 with
+// the object's wrap modes, which differs under REPEAT only in the last
+// half texel of a face (LINEAR) or at s or t exactly 1 (NEAREST).
 PreparedTexture prepare_cube_face(const TextureImage& image, const TextureSampler& sampler,
                                   int face);
 
