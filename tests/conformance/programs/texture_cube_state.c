@@ -24,6 +24,7 @@
 // conformance-class: text
 // conformance-case: 32x32
 #define GL_GLEXT_PROTOTYPES 1
+#include <stdlib.h>
 #include <string.h>
 
 #include "error_report.h"
@@ -199,6 +200,26 @@ static void cube_errors(void) {
                      GL_UNSIGNED_BYTE, pixels));
   CHECK_IN_BEGIN(glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, GL_RGBA, 8, 8, 0, GL_RGBA,
                               GL_UNSIGNED_BYTE, pixels));
+  /* A complete mipmapped cube map drawn with degenerate directions: zero,
+   * NaN, infinite and huge (s, t, r), q = 0; no error, no crash. */
+  for (int face = 0; face < 6; ++face)
+    for (int level = 0, size = 8; size >= 1; ++level, size /= 2)
+      glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, GL_RGBA, size, size, 0, GL_RGBA,
+                   GL_UNSIGNED_BYTE, pixels);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glEnable(GL_TEXTURE_CUBE_MAP);
+  const float nan = strtof("nan", NULL), inf = strtof("inf", NULL);
+  glBegin(GL_TRIANGLES);
+  glTexCoord3f(0, 0, 0), glVertex2f(-1, -1);
+  glTexCoord3f(nan, 1, 0), glVertex2f(1, -1);
+  glTexCoord3f(inf, -inf, 1e30f), glVertex2f(0, 1);
+  glTexCoord4f(1, 2, 3, 0), glVertex2f(-1, 1);
+  glTexCoord4f(-1e-30f, 1e-30f, 0, 1), glVertex2f(1, 1);
+  glTexCoord3f(1, 1, 1), glVertex2f(0, -1);
+  glEnd();
+  glFinish();
+  report("degenerate directions drawn");
+  glDisable(GL_TEXTURE_CUBE_MAP);
   glDeleteTextures(1, &name);
 }
 
