@@ -8,6 +8,7 @@
 
 #include "gl/dispatch.hpp"
 #include "gl/pixel_transfer.hpp"
+#include "gl/texture_compression.hpp"
 #include "gl/texture_formats.hpp"
 #include "gl/texture_image_3d.hpp"
 #include "gl/texture_image_commands.hpp"
@@ -18,10 +19,21 @@ namespace {
 
 bool is_proxy(GLenum target) {
   return target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D ||
-         target == GL_PROXY_TEXTURE_3D;
+         target == GL_PROXY_TEXTURE_3D || target == GL_PROXY_TEXTURE_CUBE_MAP;
 }
-bool pixels_target(GLenum target) {
-  return target == GL_TEXTURE_1D || target == GL_TEXTURE_2D;
+
+// A target with images of its own: 1D, 2D or a cube map's face (§3.8.6),
+// with the binding it changes and the face.
+struct ImageOf {
+  TextureBindingTarget binding;
+  int face = 0;
+};
+std::optional<ImageOf> pixels_target(GLenum target) {
+  if (target == GL_TEXTURE_1D) return ImageOf{TextureBindingTarget::k1d};
+  if (target == GL_TEXTURE_2D) return ImageOf{TextureBindingTarget::k2d};
+  if (std::optional<int> face = cube_map_face(target))
+    return ImageOf{TextureBindingTarget::kCubeMap, *face};
+  return std::nullopt;
 }
 
 // Executed at once, a glTexImage that replaces a level of the same size
@@ -29,12 +41,14 @@ bool pixels_target(GLenum target) {
 // dominate a large upload). The level is left unspecified meanwhile, so a
 // failure (GL_OUT_OF_MEMORY) leaves no inconsistent level behind.
 std::vector<uint32_t> take_level_storage(Context& c, const TexImageArgs& args) {
-  if (c.begin_end.active || c.lists.is_compiling() || !pixels_target(args.target)) return {};
-  TextureObject& object = bound_texture(c, active_unit(c), *binding_target(args.target));
+  const std::optional<ImageOf> target = pixels_target(args.target);
+  if (c.begin_end.active || c.lists.is_compiling() || !target) return {};
+  TextureObject& object = bound_texture(c, active_unit(c), target->binding);
   release_image_from_draws(c, object);
+  std::vector<pipeline::TextureLevel>& levels = object.image->face_levels(target->face);
   const auto index = static_cast<size_t>(args.level);
-  if (object.image.use_count() != 1 || index >= object.image->levels.size()) return {};
-  pipeline::TextureLevel& level = object.image->levels[index];
+  if (object.image.use_count() != 1 || index >= levels.size()) return {};
+  pipeline::TextureLevel& level = levels[index];
   if (level.texels.size() != static_cast<size_t>(args.width) * static_cast<size_t>(args.height))
     return {};
   level.width = level.height = 0;
@@ -82,27 +96,28 @@ void submit_tex_sub_image(const TexSubImageArgs& args, GLenum format, GLenum typ
 }
 
 // The level glGetTexImage / glGetTexLevelParameter read, or nullptr.
-const pipeline::TextureLevel* query_level(const TextureObject& object, GLint level) {
+const pipeline::TextureLevel* query_level(const TextureObject& object, int face, GLint level) {
+  const std::vector<pipeline::TextureLevel>& levels = object.image->face_levels(face);
   const auto index = static_cast<size_t>(level);
-  if (index >= object.image->levels.size() || object.image->levels[index].width == 0)
-    return nullptr;
-  return &object.image->levels[index];
+  if (index >= levels.size() || levels[index].width == 0) return nullptr;
+  return &levels[index];
 }
 
 void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum type,
                    void* pixels) {
   if (reject_inside_begin_end(c)) return;
-  const std::optional<TextureBindingTarget> which =
-      pixels_target(target) || target == GL_TEXTURE_3D ? binding_target(target) : std::nullopt;
+  const std::optional<ImageOf> which =
+      target == GL_TEXTURE_3D ? ImageOf{TextureBindingTarget::k3d} : pixels_target(target);
   if (!which) return record_error(c, GL_INVALID_ENUM);
   const int levels = target == GL_TEXTURE_3D ? kMax3dTextureLevels : kMaxTextureLevels;
   if (level < 0 || level >= levels) return record_error(c, GL_INVALID_VALUE);
   if (GLenum error = validate_texel_format(format, type)) return record_error(c, error);
-  const TextureObject& object = bound_texture(c, active_unit(c), *which);
-  const pipeline::TextureLevel* l = query_level(object, level);
+  const TextureObject& object = bound_texture(c, active_unit(c), which->binding);
+  const pipeline::TextureLevel* l = query_level(object, which->face, level);
   if (!l || !pixels) return;
   // Pack through glReadPixels' packer: the level as an RGBA8 framebuffer.
-  const pipeline::TextureBaseFormat base = object.level_formats[static_cast<size_t>(level)].base;
+  const pipeline::TextureBaseFormat base =
+      object.face_formats(which->face)[static_cast<size_t>(level)].base;
   // A 3D level packs image after image, each GL_PACK_IMAGE_HEIGHT rows
   // (its height when 0) after the last, GL_PACK_SKIP_IMAGES in (§3.6.4).
   const bool volume = target == GL_TEXTURE_3D;
@@ -129,6 +144,10 @@ void get_tex_image(Context& c, GLenum target, GLint level, GLenum format, GLenum
   }
 }
 
+// GL_TEXTURE_COMPRESSED_IMAGE_SIZE's answer for every image: none is
+// compressed (Candela supports no specific compressed format).
+constexpr double kNotCompressed = -2;
+
 // One value of glGetTexLevelParameter, or nothing for an unknown pname.
 // `depth`: the 3D level's depth with its border; 1 for 1D and 2D levels.
 std::optional<double> level_parameter(int width, int height, int depth, int border,
@@ -144,9 +163,12 @@ std::optional<double> level_parameter(int width, int height, int depth, int bord
       return border;
     case GL_TEXTURE_INTERNAL_FORMAT:  // == GL_TEXTURE_COMPONENTS
       // An unspecified level reports GL_RGBA, as Mesa and GL 3 (GL 1.x: 1).
-      return format.internal_format != 0 ? format.internal_format : GL_RGBA;
+      return format.internal_format != 0 ? reported_internal_format(format.internal_format)
+                                         : GL_RGBA;
     case GL_TEXTURE_COMPRESSED:
       return 0;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+      return kNotCompressed;
     default:
       if (format.internal_format == 0)
         return texture_component_size(pipeline::TextureBaseFormat::kRgba, pname) ? 0 : -1;
@@ -159,31 +181,36 @@ std::optional<double> get_level_parameter(Context& c, GLenum target, GLint level
   if (reject_inside_begin_end(c)) return std::nullopt;
   const bool proxy = is_proxy(target);
   const bool volume = target == GL_TEXTURE_3D || target == GL_PROXY_TEXTURE_3D;
-  if (!proxy && !pixels_target(target) && target != GL_TEXTURE_3D)
-    return record_error(c, GL_INVALID_ENUM), std::nullopt;
+  const std::optional<ImageOf> which =
+      target == GL_TEXTURE_3D ? ImageOf{TextureBindingTarget::k3d} : pixels_target(target);
+  if (!proxy && !which) return record_error(c, GL_INVALID_ENUM), std::nullopt;
   if (level < 0 || level >= (volume ? kMax3dTextureLevels : kMaxTextureLevels))
     return record_error(c, GL_INVALID_VALUE), std::nullopt;
   std::optional<double> value;
   if (proxy) {
     const ProxyTexture& p = target == GL_PROXY_TEXTURE_1D   ? c.textures.proxy_1d
                             : target == GL_PROXY_TEXTURE_2D ? c.textures.proxy_2d
-                                                            : c.textures.proxy_3d;
+                            : target == GL_PROXY_TEXTURE_3D ? c.textures.proxy_3d
+                                                            : c.textures.proxy_cube_map;
     ProxyTextureLevel l;
     if (static_cast<size_t>(level) < p.levels.size()) l = p.levels[static_cast<size_t>(level)];
     value = level_parameter(l.width, l.height, volume ? l.depth : 1, l.border, l.format, pname);
   } else {
-    const TextureObject& object = bound_texture(c, active_unit(c), *binding_target(target));
-    const pipeline::TextureLevel* l = query_level(object, level);
+    const TextureObject& object = bound_texture(c, active_unit(c), which->binding);
+    const pipeline::TextureLevel* l = query_level(object, which->face, level);
     const bool one_d = target == GL_TEXTURE_1D;
     const int depth = l && volume ? l->depth + 2 * l->border : 1;
     // A level specified empty (a size of 0) keeps its format, as Mesa.
     const auto index = static_cast<size_t>(level);
+    const std::vector<TextureLevelFormat>& formats = object.face_formats(which->face);
     const TextureLevelFormat format =
-        index < object.level_formats.size() ? object.level_formats[index] : TextureLevelFormat{};
+        index < formats.size() ? formats[index] : TextureLevelFormat{};
     value = l ? level_parameter(l->stored_width(), one_d ? 1 : l->height + 2 * l->border, depth,
                                 l->border, format, pname)
               : level_parameter(0, 0, 0, 0, format, pname);
   }
+  // §6.1.3: the compressed size of an image that is not compressed.
+  if (value == kNotCompressed) return record_error(c, GL_INVALID_OPERATION), std::nullopt;
   if (!value || *value < 0) return record_error(c, GL_INVALID_ENUM), std::nullopt;
   return value;
 }

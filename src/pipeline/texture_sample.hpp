@@ -56,6 +56,7 @@ using SpanSampler = void (*)(const PreparedTexture& texture, const float* s, con
                              const float* r, const float* lod, uint64_t mask, float* out);
 struct PreparedTexture {
   const TextureImage* image = nullptr;
+  const std::vector<TextureLevel>* levels = nullptr;  // image's (a cube map: one face's)
   TextureSampler sampler;
   Vec4 border;  // the border colour as a texel of the format, 0 … 255
   bool one_d = false;
@@ -66,6 +67,16 @@ struct PreparedTexture {
 };
 
 PreparedTexture prepare_texture(const TextureImage& image, const TextureSampler& sampler);
+
+// One face of a cube map (§3.8.6) as a 2D texture, both axes
+// CLAMP_TO_EDGE whatever the object's wrap modes: the filters stay inside
+// the face. That is llvmpipe's rule (gallium has no texture borders, so
+// the other modes cannot join faces anyway) and what the conformance
+// programs compare; §3.8.6 hands (s, t) to the rules of §3.8.7–3.8.9 with
+// the object's wrap modes, which differs under REPEAT only in the last
+// half texel of a face (LINEAR) or at s or t exactly 1 (NEAREST).
+PreparedTexture prepare_cube_face(const TextureImage& image, const TextureSampler& sampler,
+                                  int face);
 
 // τ for (s, t, r) at level of detail `lod` (texture_lod's value; bias and
 // clamps are applied here). NaN coordinates sample texel 0 of each axis.
