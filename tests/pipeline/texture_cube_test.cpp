@@ -119,7 +119,7 @@ TEST(CubeFace, SamplesAsAClampedTwoDimensionalTexture) {
     EXPECT_FLOAT_EQ(p.mag_threshold, 0.5f);
     const float s = 1.0f, t = 0.0f, lod = 0.0f;
     float out[4];
-    p.sample_span(p, &s, &t, &lod, 1, out);
+    p.sample_span(p, &s, &t, nullptr, &lod, 1, out);
     EXPECT_FLOAT_EQ(out[0], static_cast<float>(face * 40) / 255.0f) << "face " << face;
   }
 }
