@@ -92,15 +92,6 @@ void set_proxy_level(Context& c, const TexImage3dArgs& a, bool size_ok) {
   level.format = {a.internal_format, *base_format_of(a.internal_format)};
 }
 
-TextureObject& bound_3d(Context& c) {
-  TextureObject& object = bound_texture(c, active_unit(c), TextureBindingTarget::k3d);
-  // The default object has no target of its own (texture_objects.cpp
-  // store_level reads the image's).
-  if (object.image->target != pipeline::TextureTarget::k3d)
-    mutable_image(object).target = pipeline::TextureTarget::k3d;
-  return object;
-}
-
 void regenerate_mipmaps(TextureObject& object, GLint level) {
   if (object.parameters.generate_mipmap && level == object.parameters.base_level)
     generate_mipmaps(object);
@@ -159,7 +150,7 @@ void tex_image_3d(Context& c, const TexImage3dArgs& a, VolumeUpload v) {
       texels_of_base_format(base, level.texels.data(), count);
     else
       level.texels.assign(count, 0u);  // NULL data (§3.8.1: undefined; zeros here)
-    store_level(bound_3d(c), a.level, std::move(level), {a.internal_format, base});
+    store_level(object, a.level, std::move(level), {a.internal_format, base});
     regenerate_mipmaps(object, a.level);
   } catch (const std::bad_alloc&) {
     record_error(c, GL_OUT_OF_MEMORY);

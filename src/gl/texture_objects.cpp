@@ -126,14 +126,11 @@ void store_level(TextureObject& object, int level, pipeline::TextureLevel&& texe
   if (formats.size() <= index) formats.resize(index + 1);
   levels[index] = std::move(texels);
   formats[index] = format;
-  // The default 3D object has target 0: its image already says k3d
-  // (texture_image_3d.cpp).
   using pipeline::TextureTarget;
   image.target = object.target == GL_TEXTURE_1D         ? TextureTarget::k1d
+                 : object.target == GL_TEXTURE_3D       ? TextureTarget::k3d
                  : object.target == GL_TEXTURE_CUBE_MAP ? TextureTarget::kCubeMap
-                 : object.target == GL_TEXTURE_3D || image.target == TextureTarget::k3d
-                     ? TextureTarget::k3d
-                     : TextureTarget::k2d;
+                                                        : TextureTarget::k2d;
   sync_image_format(object);
 }
 

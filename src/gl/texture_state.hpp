@@ -79,6 +79,14 @@ struct ProxyTexture {
   std::vector<ProxyTextureLevel> levels;
 };
 
+// The default texture of `target`: bound from the start, so it has its
+// target (its images are 1D, 2D, 3D or a cube map's from the first).
+inline std::shared_ptr<TextureObject> default_texture(GLenum target) {
+  auto object = std::make_shared<TextureObject>();
+  object->target = target;
+  return object;
+}
+
 // The context's objects. Name 0 is the default texture of each target,
 // shared by every unit (spec §3.8.12: "the texture object name space,
 // including the initial texture objects, is shared among all texture
@@ -86,8 +94,8 @@ struct ProxyTexture {
 struct TextureObjects {
   std::unordered_map<GLuint, std::shared_ptr<TextureObject>> named;
   std::array<std::shared_ptr<TextureObject>, kTextureBindingTargets> defaults{
-      std::make_shared<TextureObject>(), std::make_shared<TextureObject>(),
-      std::make_shared<TextureObject>(), std::make_shared<TextureObject>()};
+      default_texture(GL_TEXTURE_1D), default_texture(GL_TEXTURE_2D),
+      default_texture(GL_TEXTURE_3D), default_texture(GL_TEXTURE_CUBE_MAP)};
   GLuint next_name = 1;  // glGenTextures searches upward from here
   ProxyTexture proxy_1d, proxy_2d, proxy_3d, proxy_cube_map;
 };

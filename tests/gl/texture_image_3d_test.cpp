@@ -110,5 +110,33 @@ TEST_F(TextureImage3dTest, HugeSizesAndOffsetsAreErrors) {
   EXPECT_EQ(take_error(), GLenum{GL_OUT_OF_MEMORY});
 }
 
+// The default textures (name 0) have their targets from the start, so
+// their images are sampled as 1D, 3D and cube maps, not as 2D ones.
+TEST_F(TextureImage3dTest, DefaultObjectsSampleAsTheirTarget) {
+  load_volume(2, 2, 2);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_3D);
+  pipeline::TextureUnit unit = make_texture_unit(context, 0);
+  ASSERT_TRUE(unit.enabled());
+  EXPECT_EQ(unit.image->target, pipeline::TextureTarget::k3d);
+  glDisable(GL_TEXTURE_3D);
+  const uint8_t texel[4] = {1, 2, 3, 4};
+  for (GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X; face <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z; ++face)
+    glTexImage2D(face, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_CUBE_MAP);
+  unit = make_texture_unit(context, 0);
+  ASSERT_TRUE(unit.enabled());
+  EXPECT_EQ(unit.image->target, pipeline::TextureTarget::kCubeMap);
+  glDisable(GL_TEXTURE_CUBE_MAP);
+  glTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+  glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glEnable(GL_TEXTURE_1D);
+  unit = make_texture_unit(context, 0);
+  ASSERT_TRUE(unit.enabled());
+  EXPECT_EQ(unit.image->target, pipeline::TextureTarget::k1d);
+  EXPECT_EQ(take_error(), GLenum{GL_NO_ERROR});
+}
+
 }  // namespace
 }  // namespace candela::gl
