@@ -11,9 +11,9 @@ namespace candela::gl {
 namespace {
 
 // Why GL 1.1 and not 1.5: the core versions above it still miss whole
-// features (1.2 3D textures, 1.3 cube maps and compressed images, 1.4 depth
-// textures and their compare modes, 1.5 buffer objects and occlusion
-// queries). docs/gl-api.md lists what is there.
+// features (1.2 3D textures, 1.4 depth textures and their compare modes,
+// 1.5 buffer objects and occlusion queries). docs/gl-api.md lists what is
+// there.
 //
 // Extensions whose every function and token is implemented, in
 // alphabetical order. Those without functions of their own name behaviour
@@ -24,6 +24,8 @@ constexpr std::array kExtensions{
     "GL_ARB_multitexture",
     "GL_ARB_point_parameters",
     "GL_ARB_texture_border_clamp",
+    "GL_ARB_texture_compression",
+    "GL_ARB_texture_cube_map",
     "GL_ARB_texture_env_add",
     "GL_ARB_texture_env_combine",
     "GL_ARB_texture_env_crossbar",
