@@ -10,11 +10,15 @@
 namespace candela::gl {
 namespace {
 
-// Why GL 1.1 and not 1.5: the core versions above it still miss whole
-// features (1.2 3D textures, 1.4 depth textures and their compare modes,
-// 1.5 buffer objects and occlusion queries). docs/gl-api.md lists what is
-// there.
-//
+// Why GL 1.3 and not 1.5: GL 1.4 still misses depth textures and their
+// compare modes (every function of 1.4 exists, but these are texture
+// formats and parameters), and GL 1.5 buffer objects and occlusion queries.
+// docs/gl-api.md lists what is there.
+constexpr std::array kFeaturesMissingFromNextVersion{
+    "depth textures (ARB_depth_texture, GL 1.4 §3.8.1)",
+    "texture comparison modes (ARB_shadow, GL 1.4 §3.8.13)",
+};
+
 // Extensions whose every function and token is implemented, in
 // alphabetical order. Those without functions of their own name behaviour
 // the core 1.2-1.4 paths already have (BGRA, rescale normal, separate
@@ -39,6 +43,7 @@ constexpr std::array kExtensions{
     "GL_EXT_blend_func_separate",
     "GL_EXT_blend_minmax",
     "GL_EXT_blend_subtract",
+    "GL_EXT_copy_texture",
     "GL_EXT_draw_range_elements",
     "GL_EXT_fog_coord",
     "GL_EXT_framebuffer_sRGB",
@@ -49,6 +54,7 @@ constexpr std::array kExtensions{
     "GL_EXT_separate_specular_color",
     "GL_EXT_stencil_wrap",
     "GL_EXT_subtexture",
+    "GL_EXT_texture3D",
     "GL_EXT_texture_env_add",
     "GL_EXT_texture_lod_bias",
     "GL_EXT_texture_object",
@@ -78,6 +84,10 @@ const char* advertised_version_string() {
 
 std::span<const char* const> advertised_extensions() {
   return kExtensions;
+}
+
+std::span<const char* const> features_missing_from_next_version() {
+  return kFeaturesMissingFromNextVersion;
 }
 
 const char* advertised_extensions_string() {

@@ -12,10 +12,15 @@
 namespace candela::gl {
 
 inline constexpr int kAdvertisedMajorVersion = 1;
-inline constexpr int kAdvertisedMinorVersion = 1;
+inline constexpr int kAdvertisedMinorVersion = 3;
 
-// "1.1 Candela <release>", as glGetString(GL_VERSION) returns it.
+// "1.3 Candela <release>", as glGetString(GL_VERSION) returns it.
 const char* advertised_version_string();
+
+// What the next core version (1.4) still lacks beyond its functions, which
+// all exist: tests/gl/advertised_api_test.cpp requires this list to be
+// empty exactly when GL_VERSION could move up.
+std::span<const char* const> features_missing_from_next_version();
 
 // The advertised extensions, one name each, and the space-separated string
 // glGetString(GL_EXTENSIONS) returns.

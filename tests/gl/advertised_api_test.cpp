@@ -150,15 +150,22 @@ TEST_F(AdvertisedApi, EveryFunctionOfEachAdvertisedExtensionResolves) {
   EXPECT_EQ(listed.size(), candela::gl::advertised_extensions().size());
 }
 
-// The core version right above the advertised one is not complete: if it
-// were, GL_VERSION should say so (and this test be moved up a version).
+// The core version right above the advertised one is not complete: some
+// of its functions are missing, or gl/gl_version.cpp names the features it
+// lacks (and then only those: its functions must all be there). When
+// neither holds, GL_VERSION should move up a version.
 TEST_F(AdvertisedApi, TheNextVersionIsNotCompleteYet) {
   const int next = candela::gl::kAdvertisedMinorVersion + 1;
   size_t missing = 0;
   for (const std::string& name : headers_.core(next))
     if (!OSMesaGetProcAddress(name.c_str())) ++missing;
-  EXPECT_GT(missing, 0u) << "every function of GL 1." << next
-                         << " resolves: advertise it if its features are complete";
+  const size_t missing_features = candela::gl::features_missing_from_next_version().size();
+  EXPECT_TRUE(missing > 0 || missing_features > 0)
+      << "every function of GL 1." << next
+      << " resolves and no missing feature is listed: advertise it";
+  if (missing_features > 0) {
+    EXPECT_EQ(missing, 0u) << "GL 1." << next << " misses functions as well as its listed features";
+  }
 }
 
 }  // namespace

@@ -234,7 +234,7 @@ TEST_F(GetTest, PointersAndStrings) {
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("(null)");
   };
   EXPECT_EQ(str(GL_VENDOR), "Candela");
-  EXPECT_EQ(str(GL_VERSION).rfind("1.1 Candela ", 0), 0u) << str(GL_VERSION);
+  EXPECT_EQ(str(GL_VERSION).rfind("1.3 Candela ", 0), 0u) << str(GL_VERSION);
   // Each listed extension is one Candela implements; multitexture's ARB
   // entry points are there.
   const std::string extensions = str(GL_EXTENSIONS);
